@@ -1,0 +1,11 @@
+//! Placeholder: the stability benchmark is filled in by its issue.
+use criterion::{Criterion, criterion_group, criterion_main};
+
+fn placeholder(c: &mut Criterion) {
+    c.bench_function("stability/placeholder", |b| {
+        b.iter(|| std::hint::black_box(1.0_f64).sqrt())
+    });
+}
+
+criterion_group!(benches, placeholder);
+criterion_main!(benches);

@@ -1,0 +1,93 @@
+//! The error type of the contact crate, also reused by the crates further down the chain.
+//!
+//! Every fallible public function returns [`Result`]. The binding crate maps
+//! [`Error::Input`] and [`Error::Parse`] to `squeal.InputError` and
+//! [`Error::Convergence`] to `squeal.ConvergenceError`.
+
+use std::path::PathBuf;
+
+/// What went wrong, with enough context for the user to fix it.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum Error {
+    /// An argument is out of its domain (NaN, non-positive load, unknown model, ...).
+    #[error("invalid argument `{name}`: {reason}")]
+    Input { name: String, reason: String },
+
+    /// A data file (profile, vehicle, modal table) cannot be read.
+    #[error("{file}, line {line}: {reason}")]
+    Parse {
+        file: PathBuf,
+        line: usize,
+        reason: String,
+    },
+
+    /// An iterative solve did not converge.
+    #[error(
+        "{what} did not converge after {iterations} iterations (residual {residual:.3e}): {detail}"
+    )]
+    Convergence {
+        what: String,
+        iterations: usize,
+        residual: f64,
+        detail: String,
+    },
+}
+
+pub type Result<T> = std::result::Result<T, Error>;
+
+impl Error {
+    /// Shorthand for an [`Error::Input`].
+    pub fn input(name: impl Into<String>, reason: impl Into<String>) -> Self {
+        Error::Input {
+            name: name.into(),
+            reason: reason.into(),
+        }
+    }
+}
+
+/// Check that `value` is finite; the error names the argument.
+pub fn finite(name: &str, value: f64) -> Result<f64> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(Error::input(name, format!("must be finite, got {value}")))
+    }
+}
+
+/// Check that `value` is finite and strictly positive.
+pub fn positive(name: &str, value: f64) -> Result<f64> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(Error::input(
+            name,
+            format!("must be finite and > 0, got {value}"),
+        ))
+    }
+}
+
+/// Check that `value` is finite and not negative.
+pub fn non_negative(name: &str, value: f64) -> Result<f64> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(Error::input(
+            name,
+            format!("must be finite and >= 0, got {value}"),
+        ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn checks_name_the_argument() {
+        let e = positive("normal_force", -1.0).unwrap_err();
+        assert!(e.to_string().contains("normal_force"));
+        assert!(finite("eta", f64::NAN).is_err());
+        assert!(non_negative("mu", 0.0).is_ok());
+        assert!(non_negative("mu", -0.1).is_err());
+    }
+}

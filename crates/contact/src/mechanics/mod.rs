@@ -1,0 +1,1 @@
+//! mechanics (filled in by its issue).

@@ -1,0 +1,27 @@
+//! `squeal._squeal`: the private native module behind the `squeal` Python package.
+//!
+//! It converts and nothing else: arguments in, numpy arrays out, core errors mapped to
+//! Python exceptions by [`error`]. Each submodule binds one concept of the chain; the
+//! public API is written in Python around it.
+
+mod curving;
+mod error;
+mod geometry;
+mod mechanics;
+mod profiles;
+mod stability;
+mod wheel;
+
+use pyo3::prelude::*;
+
+#[pymodule]
+fn _squeal(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    profiles::register(m)?;
+    geometry::register(m)?;
+    mechanics::register(m)?;
+    wheel::register(m)?;
+    stability::register(m)?;
+    curving::register(m)?;
+    Ok(())
+}

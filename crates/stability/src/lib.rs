@@ -1,0 +1,1 @@
+//! `stability`: the curve-squeal model (filled in by its issue).
