@@ -1,5 +1,17 @@
-# Type stubs of the private native module squeal._squeal. Each link adds its functions here.
+# Type stubs of the private native module squeal._squeal. Each link keeps its own section.
 
 __version__: str
 
 def _check_positive(x: float) -> float: ...
+
+# --- profiles -------------------------------------------------------------------------
+
+# --- geometry -------------------------------------------------------------------------
+
+# --- mechanics ------------------------------------------------------------------------
+
+# --- wheel ----------------------------------------------------------------------------
+
+# --- stability ------------------------------------------------------------------------
+
+# --- curving --------------------------------------------------------------------------

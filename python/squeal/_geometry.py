@@ -1,0 +1,1 @@
+"""Rigid contact geometry (see squeal.contact)."""

@@ -1,0 +1,1 @@
+"""Contact mechanics (see squeal.contact)."""

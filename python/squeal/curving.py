@@ -1,0 +1,1 @@
+"""squeal.curving (filled in by its issue)."""

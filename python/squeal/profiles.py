@@ -1,0 +1,1 @@
+"""squeal.profiles (filled in by its issue)."""

@@ -1,0 +1,1 @@
+"""squeal.stability (filled in by its issue)."""

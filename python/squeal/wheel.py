@@ -1,0 +1,1 @@
+"""squeal.wheel (filled in by its issue)."""
