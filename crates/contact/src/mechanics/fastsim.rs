@@ -2,10 +2,12 @@
 //! `L1 = 8a/(3 G C11)`, `L2 = 8a/(3 G C22)`, `L3 = π a √(a/b)/(4 G C23)`.
 //!
 //! Grid: `ny` strips of equal width across `y`; each strip `|x| ≤ a(y)` is divided into
-//! `nx` equal steps (Kalker's layout: every strip resolves its own length). Marching from
-//! the leading edge `x = a(y)` the traction is updated with the rigid slip at the step's
-//! midpoint, `p ← p - Δx (ξ/L1 - φ y/L3, η/L2 + φ x/L3)`, and projected on the traction
-//! bound `μ p_N(x, y)` at the step's end; forces integrate `p` by the trapezoidal rule.
+//! `nx` equal cells (Kalker's layout: every strip resolves its own length). Tractions live
+//! at the cell centres. Marching from the leading edge `x = a(y)` the traction is updated
+//! with the rigid slip at the middle of each step, `p ← p - Δx (ξ/L1 - φ y/L3, η/L2 + φ x/L3)`
+//! (exact for the linear slip field), projected on the traction bound `μ p_N` at the
+//! centre, and integrated by the midpoint rule. No centre lies on the trailing edge, so the
+//! linear regime carries no O(1/nx) loss there.
 //! Bound: parabolic `p_N = 2N/(πab)(1 - x²/a² - y²/b²)` (Kalker's FASTSIM) or the Hertz
 //! ellipsoid `p_N = 3N/(2πab)√(…)`.
 //!
@@ -44,7 +46,7 @@ pub struct Fastsim {
     bound: Bound,
     /// Per strip: `ŷ`, half-length `ŝ = √(1 - ŷ²)`.
     strips: Vec<(f64, f64)>,
-    /// Per strip and step end `k = 1..=nx`: normalised bound `q = 1 - x̂² - ŷ²` (or its root).
+    /// Per strip and cell centre: normalised bound `q = 1 - x̂² - ŷ²` (or its root).
     bound_q: Vec<f64>,
 }
 
@@ -63,8 +65,8 @@ impl Fastsim {
             let s = (1.0 - y * y).sqrt();
             strips.push((y, s));
             let dx = 2.0 * s / nx as f64;
-            for k in 1..=nx {
-                let x = s - k as f64 * dx;
+            for k in 0..nx {
+                let x = s - (k as f64 + 0.5) * dx;
                 let q = (1.0 - x * x - y * y).max(0.0);
                 bound_q.push(match bound {
                     Bound::Parabolic => q,
@@ -137,10 +139,15 @@ impl Fastsim {
             let (mut sx, mut sy, mut sm) = (0.0, 0.0, 0.0);
             let x_lead = a * sh;
             for (k, &qk) in q.iter().enumerate() {
-                let xm = x_lead - (k as f64 + 0.5) * dx;
-                let (ox, oy) = (px, py);
-                px -= wx;
-                py -= wy0 + wyx * xm;
+                let xc = x_lead - (k as f64 + 0.5) * dx;
+                if k == 0 {
+                    // half step from the leading edge, slip at its middle
+                    px -= 0.5 * wx;
+                    py -= 0.5 * (wy0 + wyx * (x_lead - 0.25 * dx));
+                } else {
+                    px -= wx;
+                    py -= wy0 + wyx * (xc + 0.5 * dx);
+                }
                 let g = gmax * qk;
                 let t2 = px * px + py * py;
                 if t2 > g * g {
@@ -148,10 +155,9 @@ impl Fastsim {
                     px *= s;
                     py *= s;
                 }
-                let (mx, my) = (0.5 * (ox + px), 0.5 * (oy + py));
-                sx += mx;
-                sy += my;
-                sm += xm * my;
+                sx += px;
+                sy += py;
+                sm += xc * py;
             }
             let da = dx * dy;
             fx += sx * da;
