@@ -3,10 +3,10 @@
 //! The Jacobian `J[i][j] = ∂(F_i/N)/∂c_j` (`F = [Fx, Fy, Mz]`, `c = [ξ, η, φ]`) is taken of
 //! the *composite* law `F(c, μ(c))`, so the falling friction of eq. (1) is included.
 //! FASTSIM is an algorithm, not a formula, so one scheme serves every model: central
-//! differences `(F(c + h e_j) - F(c - h e_j))/(2h)` with `h = 1e-6` for ξ, η and
-//! `h = 1e-6/√(ab)` for φ (the same dimensionless step). Saturation creepages are
-//! ~1e-3, so the truncation error is ~(h/κ)² ≈ 1e-6 relative and round-off ~1e-10
-//! (accuracy test: `mechanics_linearise.rs`, against the analytic linear and SHE
+//! differences `(F(c + h e_j) - F(c - h e_j))/(2h)` with `h = 1e-7` for ξ, η and
+//! `h = 1e-7/√(ab)` for φ (the same dimensionless step). Saturation creepages are
+//! ~1e-3, so the truncation error is ~(h/κ)² ≈ 1e-8 relative and round-off
+//! ~1e-16 κ/h ≈ 1e-12 (accuracy test: `mechanics_linearise.rs`, against the analytic linear and SHE
 //! Jacobians and a Richardson-extrapolated FASTSIM Jacobian).
 //!
 //! The Hertz stiffness is that of the prescribed semi-axes and load, `E* = G/(1-ν)`.
@@ -20,7 +20,7 @@ use super::patch::Patch;
 use crate::error::{Result, positive};
 
 /// Relative finite-difference step (dimensionless creepage).
-pub const FD_STEP: f64 = 1e-6;
+pub const FD_STEP: f64 = 1e-7;
 
 fn assemble<F: FnMut([f64; 3]) -> [f64; 3]>(
     patch: &Patch,

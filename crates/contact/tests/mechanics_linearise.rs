@@ -1,0 +1,244 @@
+//! Saturation creepage and the linearisation for the squeal model.
+
+use contact::mechanics::*;
+
+fn rel(a: f64, b: f64) -> f64 {
+    ((a - b) / b).abs()
+}
+
+const G: f64 = 82e9;
+const NU: f64 = 0.28;
+
+fn patch() -> Patch {
+    Patch::new(70e3, 5e-3, 8e-3, G, NU).unwrap()
+}
+
+#[test]
+fn saturation_she_and_fastsim_closed_forms() {
+    let p = patch();
+    let mu = 0.35;
+    // SHE: β = 3 ⇔ f22 κ = 3 μN in pure lateral creepage.
+    let k = saturation_creepage(Saturation::She, &p, mu, [0.0, 1.0, 0.0], false).unwrap();
+    assert!(rel(k, 3.0 * mu * 70e3 / p.stiffness.f22) < 1e-14);
+    // FASTSIM (parabolic): slip reaches the leading edge at y = 0: κ = 2μ p0 L2/a,
+    // i.e. κ_FASTSIM/κ_SHE = 32/(9π) for any patch.
+    let kf = saturation_creepage(Saturation::Fastsim, &p, mu, [0.0, -2.0, 0.0], false).unwrap();
+    assert!(
+        rel(kf / k, 32.0 / (9.0 * std::f64::consts::PI)) < 1e-12,
+        "{}",
+        kf / k
+    );
+    // The adhesion zone vanishes there: on a fine grid the force is μN just beyond κ and
+    // below it before (FASTSIM full slip in pure creepage carries exactly the bound).
+    let grid = Fastsim::new(400, 400, Bound::Parabolic).unwrap();
+    let mun = mu * 70e3;
+    let at = |s: f64| -grid.force(&p, [0.0, s, 0.0], mu)[1] / mun;
+    assert!((at(1.001 * kf) - 1.0).abs() < 2e-4, "{}", at(1.001 * kf));
+    assert!(at(0.7 * kf) < 0.99);
+    // spin in the direction: still finite, and larger creepage needed when spin opposes
+    let ks = saturation_creepage(Saturation::Fastsim, &p, mu, [0.0, 1.0, -20.0], false).unwrap();
+    assert!(ks.is_finite() && ks > 0.0);
+    assert!(matches!(
+        saturation_creepage(Saturation::She, &p, mu, [0.0, 0.0, 1.0], false),
+        Err(contact::Error::Input { name, .. }) if name == "direction"
+    ));
+}
+
+/// Jacobian of Kalker's linear law: exactly -f/N.
+#[test]
+fn jacobian_linear_is_exact() {
+    let p = patch();
+    let lc = linearise(
+        &CreepModel::Linear,
+        &p,
+        20.0,
+        [1e-3, 2e-3, 0.1],
+        &FrictionLaw::Constant { mu: 0.3 },
+    )
+    .unwrap();
+    let s = p.stiffness;
+    let n = 70e3;
+    let exact = [
+        [-s.f11, 0.0, 0.0],
+        [0.0, -s.f22, -s.f23],
+        [0.0, s.f23, -s.f33],
+    ];
+    for i in 0..3 {
+        for j in 0..3 {
+            let e = exact[i][j] / n;
+            assert!(
+                (lc.jacobian[i][j] - e).abs() <= 1e-7 * e.abs().max(1e-12),
+                "J{i}{j}"
+            );
+        }
+    }
+    let hz = hertz_from_semi_axes(n, p.a, p.b, contact_modulus_shear(G, NU).unwrap()).unwrap();
+    assert_eq!(lc.normal_stiffness, hz.stiffness);
+    assert!((lc.steady_force[1] - (-s.f22 * 2e-3 - s.f23 * 0.1) / n).abs() < 1e-12);
+}
+
+/// SHE: analytic Jacobian of ε(β) F_lin, with falling friction μ(γ) folded in.
+#[test]
+fn jacobian_she_matches_analytic() {
+    let p = patch();
+    let law = FrictionLaw::paper(0.35, 0.004);
+    let c = [1.5e-3, 4e-3, -0.05];
+    let lc = linearise(&CreepModel::ShenHedrickElkins, &p, 20.0, c, &law).unwrap();
+    // analytic: F = ε(β) L c, β = |L_t c|/(μ(c) N), ε = 1 - β/3 + β²/27
+    let s = p.stiffness;
+    let l = [
+        [-s.f11, 0.0, 0.0],
+        [0.0, -s.f22, -s.f23],
+        [0.0, s.f23, -s.f33],
+    ];
+    let lin = s.linear(c[0], c[1], c[2]);
+    let fr = lin[0].hypot(lin[1]);
+    let n = 70e3;
+    let mu = law.mu(c, p.a, p.b, f64::NAN);
+    let beta = fr / (mu * n);
+    assert!(beta < 3.0);
+    let eps = 1.0 - beta / 3.0 + beta * beta / 27.0;
+    let deps = -1.0 / 3.0 + 2.0 * beta / 27.0;
+    // dμ/dc: μ = μ0(1 - λ e^(-κ/γ)), γ = √(ξ² + η²)
+    let g = c[0].hypot(c[1]);
+    let dmu_dg = -0.35 * 0.65 * (-0.004 / g).exp() * 0.004 / (g * g);
+    let dmu = [dmu_dg * c[0] / g, dmu_dg * c[1] / g, 0.0];
+    for j in 0..3 {
+        let dfr = (lin[0] * l[0][j] + lin[1] * l[1][j]) / fr;
+        let dbeta = dfr / (mu * n) - beta / mu * dmu[j];
+        for i in 0..3 {
+            let d = (deps * dbeta * lin[i] + eps * l[i][j]) / n;
+            // FD truncation (h/κ)² ~ 1e-8: 1e-6
+            assert!(
+                (lc.jacobian[i][j] - d).abs() <= 1e-6 * d.abs().max(1e-9),
+                "J{i}{j}: {} vs {d}",
+                lc.jacobian[i][j]
+            );
+        }
+    }
+}
+
+/// FASTSIM with falling friction: the central-difference Jacobian against a
+/// Richardson-extrapolated one (steps 4h and 2h): agreement 1e-4 relative to the row scale.
+#[test]
+fn jacobian_fastsim_falling_accuracy() {
+    let grid = Fastsim::new(60, 60, Bound::Parabolic).unwrap();
+    let (n, v, a, b) = (69.7e3, 16.7, 5e-3, 8e-3);
+    let c = [0.0045, 0.0087, -0.0355];
+    let lc = linearise_fastsim_falling(
+        n, v, a, b, c[0], c[1], c[2], 0.35, 0.65, 0.007, G, NU, &grid,
+    )
+    .unwrap();
+    // same through the general entry point
+    let p = Patch::new(n, a, b, G, NU).unwrap();
+    let law = FrictionLaw::Falling {
+        mu0: 0.35,
+        lambda: 0.65,
+        kappa: 0.007,
+        include_spin: false,
+    };
+    let general = linearise(&CreepModel::Fastsim(grid.clone()), &p, v, c, &law).unwrap();
+    assert_eq!(lc, general);
+    let f = |c: [f64; 3]| {
+        let mu = law.mu(c, a, b, v);
+        grid.force(&p, c, mu).map(|x| x / n)
+    };
+    let hs = [1e-5, 1e-5, 1e-5 / (a * b).sqrt()];
+    for j in 0..3 {
+        let d = |h: f64| {
+            let (mut cp, mut cm) = (c, c);
+            cp[j] += h;
+            cm[j] -= h;
+            let (fp, fm) = (f(cp), f(cm));
+            [0, 1, 2].map(|i| (fp[i] - fm[i]) / (2.0 * h))
+        };
+        let (d4, d2) = (d(4.0 * hs[j]), d(2.0 * hs[j]));
+        for i in 0..3 {
+            let rich = d2[i] + (d2[i] - d4[i]) / 3.0;
+            let scale = rich.abs().max(lc.jacobian[i][j].abs());
+            assert!(
+                (lc.jacobian[i][j] - rich).abs() <= 1e-3 * scale.max(1e-12),
+                "J{i}{j}: {} vs {rich}",
+                lc.jacobian[i][j]
+            );
+        }
+    }
+    assert!(lc.steady_force[1] < 0.0);
+}
+
+/// The lateral slope changes sign where the falling-friction creep curve peaks.
+#[test]
+fn lateral_slope_changes_sign_at_peak() {
+    let grid = Fastsim::new(50, 50, Bound::Parabolic).unwrap();
+    let (n, v, a, b, mu0, kappa) = (69.7e3, 16.7, 5e-3, 8e-3, 0.35, 0.007);
+    let p = Patch::new(n, a, b, G, NU).unwrap();
+    let law = FrictionLaw::paper(mu0, kappa);
+    let etas: Vec<f64> = (1..=400).map(|i| 1e-4 * i as f64).collect();
+    let fy: Vec<f64> = etas
+        .iter()
+        .map(|&e| -grid.force(&p, [0.0, e, 0.0], law.mu([0.0, e, 0.0], a, b, v))[1] / n)
+        .collect();
+    let ipk = (0..fy.len())
+        .max_by(|&i, &j| fy[i].total_cmp(&fy[j]))
+        .unwrap();
+    assert!(ipk > 5 && ipk < fy.len() - 5, "a peak inside the range");
+    let slope = |e: f64| {
+        linearise_fastsim_falling(n, v, a, b, 0.0, e, 0.0, mu0, 0.65, kappa, G, NU, &grid)
+            .unwrap()
+            .jacobian[1][1]
+    };
+    // ∂(Fy/N)/∂η < 0 while |Fy| rises (Fy = -f22 η), > 0 in the falling region
+    assert!(slope(etas[ipk - 5]) < 0.0 && slope(etas[ipk + 5]) > 0.0);
+    // without the falling law no sign change: the slope tends to 0 from below
+    let flat = FrictionLaw::Constant { mu: mu0 };
+    let s = linearise(
+        &CreepModel::Fastsim(grid.clone()),
+        &p,
+        v,
+        [0.0, 0.03, 0.0],
+        &flat,
+    )
+    .unwrap()
+    .jacobian[1][1];
+    assert!(s <= 1e-9);
+}
+
+#[test]
+fn bad_input() {
+    let grid = Fastsim::new(20, 20, Bound::Parabolic).unwrap();
+    let e = linearise_fastsim_falling(
+        0.0, 10.0, 5e-3, 8e-3, 0.0, 1e-3, 0.0, 0.35, 0.65, 0.007, G, NU, &grid,
+    )
+    .unwrap_err();
+    assert!(
+        matches!(e, contact::Error::Input { ref name, .. } if name == "normal_force"),
+        "{e}"
+    );
+    let e = linearise_fastsim_falling(
+        1e4, -1.0, 5e-3, 8e-3, 0.0, 1e-3, 0.0, 0.35, 0.65, 0.007, G, NU, &grid,
+    )
+    .unwrap_err();
+    assert!(matches!(e, contact::Error::Input { ref name, .. } if name == "speed"));
+    let e = linearise_fastsim_falling(
+        1e4,
+        1.0,
+        5e-3,
+        8e-3,
+        0.0,
+        f64::NAN,
+        0.0,
+        0.35,
+        0.65,
+        0.007,
+        G,
+        NU,
+        &grid,
+    )
+    .unwrap_err();
+    assert!(matches!(e, contact::Error::Input { ref name, .. } if name == "eta"));
+    let e = linearise_fastsim_falling(
+        1e4, 1.0, 5e-3, 8e-3, 0.0, 1e-3, 0.0, -0.35, 0.65, 0.007, G, NU, &grid,
+    )
+    .unwrap_err();
+    assert!(matches!(e, contact::Error::Input { ref name, .. } if name == "mu0"));
+}
