@@ -151,7 +151,6 @@ pub fn hertz(
         normal_force,
         a,
         b,
-        alpha,
         beta,
         rf,
         e_star,
@@ -159,16 +158,7 @@ pub fn hertz(
     ))
 }
 
-fn finish(
-    n: f64,
-    a: f64,
-    b: f64,
-    _alpha: f64,
-    beta: f64,
-    rf: f64,
-    e_star: f64,
-    curv: [f64; 2],
-) -> Hertz {
+fn finish(n: f64, a: f64, b: f64, beta: f64, rf: f64, e_star: f64, curvature: [f64; 2]) -> Hertz {
     let p0 = 3.0 * n / (2.0 * PI * a * b);
     let approach = p0 * beta / e_star * rf;
     Hertz {
@@ -178,7 +168,7 @@ fn finish(
         approach,
         max_pressure: p0,
         stiffness: 1.5 * n / approach,
-        curvature: curv,
+        curvature,
     }
 }
 
@@ -192,15 +182,11 @@ pub fn hertz_from_semi_axes(normal_force: f64, a: f64, b: f64, e_star: f64) -> R
     let (alpha, beta) = if a >= b { (a, b) } else { (b, a) };
     let kp = beta / alpha;
     let (d1, d2, rf) = shape(kp);
-    let p0 = 3.0 * n_over(normal_force, a, b);
+    let p0 = 3.0 * normal_force / (2.0 * PI * a * b);
     let scale = p0 * beta / (e_star * alpha * alpha) / 3.0;
     let (amin, amax) = (scale * d1, scale * d2);
     let curv = if a >= b { [amin, amax] } else { [amax, amin] };
-    Ok(finish(normal_force, a, b, alpha, beta, rf, e_star, curv))
-}
-
-fn n_over(n: f64, a: f64, b: f64) -> f64 {
-    n / (2.0 * PI * a * b)
+    Ok(finish(normal_force, a, b, beta, rf, e_star, curv))
 }
 
 /// One Hertzian zone of the multi-Hertzian normal contact: `N = K δ^1.5`.

@@ -22,6 +22,7 @@ use std::f64::consts::PI;
 
 /// Rows g = 0.1, 0.2, …, 1.0; each row [C11 ×3 ν, C22 ×3, C23 ×3, C33 ×3].
 /// Block for a ≤ b, g = a/b.
+#[allow(clippy::approx_constant)] // 3.14 is Kalker's C22, not π
 const TABLE_A_LE_B: [[f64; 12]; 10] = [
     [
         2.51, 3.31, 4.85, 2.51, 2.52, 2.53, 0.334, 0.473, 0.731, 6.42, 8.28, 11.7,
