@@ -10,6 +10,40 @@ def _check_positive(x: float) -> float: ...
 
 # --- mechanics ------------------------------------------------------------------------
 
+import numpy as np
+from numpy.typing import NDArray
+
+_Friction = tuple[str, float, float, float, bool]  # (kind, p1, p2, p3, include_spin)
+_Hertz = tuple[float, float, float, float, float, float, float]  # a, b, approach, p0, k, A, B
+
+def mech_hertz(normal_force: float, curvature_long: float, curvature_lat: float, e_star: float) -> _Hertz: ...
+def mech_hertz_from_semi_axes(normal_force: float, a: float, b: float, e_star: float) -> _Hertz: ...
+def mech_hertz_zone(
+    penetration: float, curvature_long: float, curvature_lat: float, e_star: float
+) -> tuple[float, float, float, float, float, float]: ...
+def mech_contact_modulus(e1: float, nu1: float, e2: float, nu2: float) -> float: ...
+def mech_kalker_coefficients(a_over_b: float, poisson: float) -> tuple[float, float, float, float]: ...
+def mech_creep_forces(
+    model: str, normal_force: float, a: float, b: float, shear_modulus: float, poisson: float,
+    xi: NDArray[np.float64], eta: NDArray[np.float64], phi: NDArray[np.float64], friction: _Friction,
+    speed: float, nx: int, ny: int, bound: str, k_a: float, k_s: float,
+) -> NDArray[np.float64]: ...  # flat [Fx, Fy, Mz, mu] per point
+def mech_saturation_creepage(
+    method: str, normal_force: float, a: float, b: float, shear_modulus: float, poisson: float,
+    mu: float, xi: float, eta: float, phi: float, include_spin: bool,
+) -> float: ...
+def mech_linearise(
+    model: str, normal_force: float, speed: float, a: float, b: float, shear_modulus: float,
+    poisson: float, xi: float, eta: float, phi: float, friction: _Friction, nx: int, ny: int,
+    bound: str, k_a: float, k_s: float,
+) -> tuple[float, list[float], list[float]]: ...
+def mech_linearise_fastsim_falling(
+    normal_force: NDArray[np.float64], speed: NDArray[np.float64], a: NDArray[np.float64],
+    b: NDArray[np.float64], xi: NDArray[np.float64], eta: NDArray[np.float64], phi: NDArray[np.float64],
+    mu0: NDArray[np.float64], lambda_: NDArray[np.float64], kappa: NDArray[np.float64],
+    shear_modulus: float, poisson: float, nx: int, ny: int, bound: str,
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]: ...
+
 # --- wheel ----------------------------------------------------------------------------
 
 # --- stability ------------------------------------------------------------------------

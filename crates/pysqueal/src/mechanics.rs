@@ -1,7 +1,374 @@
-//! Bindings of the mechanics link (filled in by its issue).
+//! Bindings of the mechanics link: Hertz, Kalker, creep forces, saturation, linearisation.
+//! Arguments are plain numbers and 1-D float arrays; tables and objects are built in
+//! `squeal._mechanics`.
 
+use crate::error::{BindResult, detached};
+use contact::mechanics::{
+    self as m, Bound as TractionBound, CreepModel, Fastsim, FrictionLaw, Hertz, LinearContact,
+    Patch, Saturation,
+};
+use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
 
-pub fn register(_m: &Bound<'_, PyModule>) -> PyResult<()> {
+type Friction = (String, f64, f64, f64, bool);
+
+fn friction_law(f: &Friction) -> BindResult<FrictionLaw> {
+    let (kind, p1, p2, p3, spin) = (f.0.as_str(), f.1, f.2, f.3, f.4);
+    let law = match kind {
+        "constant" => FrictionLaw::Constant { mu: p1 },
+        "falling" => FrictionLaw::Falling {
+            mu0: p1,
+            lambda: p2,
+            kappa: p3,
+            include_spin: spin,
+        },
+        "exponential" => FrictionLaw::Exponential {
+            mu0: p1,
+            a_ratio: p2,
+            b_decay: p3,
+            include_spin: spin,
+        },
+        _ => {
+            return Err(contact::Error::input(
+                "friction",
+                format!("unknown friction law {kind:?}"),
+            )
+            .into());
+        }
+    };
+    law.validate()?;
+    Ok(law)
+}
+
+fn creep_model(
+    name: &str,
+    nx: usize,
+    ny: usize,
+    bound: &str,
+    k_a: f64,
+    k_s: f64,
+) -> BindResult<CreepModel> {
+    let model = match name {
+        "linear" => CreepModel::Linear,
+        "she" => CreepModel::ShenHedrickElkins,
+        "fastsim" => CreepModel::Fastsim(Fastsim::new(nx, ny, TractionBound::parse(bound)?)?),
+        "polach" => CreepModel::Polach { k_a, k_s },
+        _ => {
+            return Err(contact::Error::input(
+                "model",
+                format!(
+                    "must be one of \"linear\", \"she\", \"fastsim\", \"polach\", got {name:?}"
+                ),
+            )
+            .into());
+        }
+    };
+    model.validate()?;
+    Ok(model)
+}
+
+fn hertz_tuple(h: Hertz) -> (f64, f64, f64, f64, f64, f64, f64) {
+    (
+        h.a,
+        h.b,
+        h.approach,
+        h.max_pressure,
+        h.stiffness,
+        h.curvature[0],
+        h.curvature[1],
+    )
+}
+
+/// Hertz from curvatures: (a, b, approach, max_pressure, stiffness, A, B).
+#[pyfunction]
+fn mech_hertz(
+    py: Python<'_>,
+    normal_force: f64,
+    curvature_long: f64,
+    curvature_lat: f64,
+    e_star: f64,
+) -> PyResult<(f64, f64, f64, f64, f64, f64, f64)> {
+    detached(py, || {
+        Ok(hertz_tuple(m::hertz(
+            normal_force,
+            curvature_long,
+            curvature_lat,
+            e_star,
+        )?))
+    })
+}
+
+/// Hertz from semi-axes: (a, b, approach, max_pressure, stiffness, A, B).
+#[pyfunction]
+fn mech_hertz_from_semi_axes(
+    py: Python<'_>,
+    normal_force: f64,
+    a: f64,
+    b: f64,
+    e_star: f64,
+) -> PyResult<(f64, f64, f64, f64, f64, f64, f64)> {
+    detached(py, || {
+        Ok(hertz_tuple(m::hertz_from_semi_axes(
+            normal_force,
+            a,
+            b,
+            e_star,
+        )?))
+    })
+}
+
+/// Multi-Hertzian zone: (normal_force, coefficient, stiffness, a, b, max_pressure).
+#[pyfunction]
+fn mech_hertz_zone(
+    py: Python<'_>,
+    penetration: f64,
+    curvature_long: f64,
+    curvature_lat: f64,
+    e_star: f64,
+) -> PyResult<(f64, f64, f64, f64, f64, f64)> {
+    detached(py, || {
+        let z = m::hertz_zone(penetration, curvature_long, curvature_lat, e_star)?;
+        Ok((
+            z.normal_force,
+            z.coefficient,
+            z.stiffness,
+            z.a,
+            z.b,
+            z.max_pressure,
+        ))
+    })
+}
+
+/// Contact modulus E* of two materials.
+#[pyfunction]
+fn mech_contact_modulus(py: Python<'_>, e1: f64, nu1: f64, e2: f64, nu2: f64) -> PyResult<f64> {
+    detached(py, || Ok(m::contact_modulus(e1, nu1, e2, nu2)?))
+}
+
+/// Kalker's (C11, C22, C23, C33).
+#[pyfunction]
+fn mech_kalker_coefficients(
+    py: Python<'_>,
+    a_over_b: f64,
+    poisson: f64,
+) -> PyResult<(f64, f64, f64, f64)> {
+    detached(py, || {
+        let c = m::kalker_coefficients(a_over_b, poisson)?;
+        Ok((c[0], c[1], c[2], c[3]))
+    })
+}
+
+fn vec_of(a: &PyReadonlyArray1<'_, f64>) -> Vec<f64> {
+    a.as_array().to_vec()
+}
+
+/// Creep forces for arrays of creepages: flat [Fx, Fy, Mz, μ] per point (4n values).
+#[pyfunction]
+#[allow(clippy::too_many_arguments)]
+fn mech_creep_forces<'py>(
+    py: Python<'py>,
+    model: &str,
+    normal_force: f64,
+    a: f64,
+    b: f64,
+    shear_modulus: f64,
+    poisson: f64,
+    xi: PyReadonlyArray1<'py, f64>,
+    eta: PyReadonlyArray1<'py, f64>,
+    phi: PyReadonlyArray1<'py, f64>,
+    friction: Friction,
+    speed: f64,
+    nx: usize,
+    ny: usize,
+    bound: &str,
+    k_a: f64,
+    k_s: f64,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let (xi, eta, phi) = (vec_of(&xi), vec_of(&eta), vec_of(&phi));
+    let model = model.to_string();
+    let bound = bound.to_string();
+    let out = detached(py, move || {
+        let model = creep_model(&model, nx, ny, &bound, k_a, k_s)?;
+        let law = friction_law(&friction)?;
+        law.check_speed(speed)?;
+        let patch = Patch::new(normal_force, a, b, shear_modulus, poisson)?;
+        let mut out = Vec::with_capacity(4 * xi.len());
+        for i in 0..xi.len() {
+            let c = [xi[i], eta[i], phi[i]];
+            let f = m::creep_force(&model, &patch, c, &law, speed)?;
+            out.extend_from_slice(&f);
+            out.push(law.mu(c, a, b, speed));
+        }
+        Ok(out)
+    })?;
+    Ok(PyArray1::from_vec(py, out))
+}
+
+/// Saturation creepage κ.
+#[pyfunction]
+#[allow(clippy::too_many_arguments)]
+fn mech_saturation_creepage(
+    py: Python<'_>,
+    method: &str,
+    normal_force: f64,
+    a: f64,
+    b: f64,
+    shear_modulus: f64,
+    poisson: f64,
+    mu: f64,
+    xi: f64,
+    eta: f64,
+    phi: f64,
+    include_spin: bool,
+) -> PyResult<f64> {
+    let method = method.to_string();
+    detached(py, move || {
+        let patch = Patch::new(normal_force, a, b, shear_modulus, poisson)?;
+        Ok(m::saturation_creepage(
+            Saturation::parse(&method)?,
+            &patch,
+            mu,
+            [xi, eta, phi],
+            include_spin,
+        )?)
+    })
+}
+
+fn lc_tuple(lc: LinearContact) -> (f64, Vec<f64>, Vec<f64>) {
+    (
+        lc.normal_stiffness,
+        lc.jacobian.iter().flatten().copied().collect(),
+        lc.steady_force.to_vec(),
+    )
+}
+
+/// Linearise one state: (normal_stiffness, jacobian row-major 9, steady_force 3).
+#[pyfunction]
+#[allow(clippy::too_many_arguments)]
+fn mech_linearise(
+    py: Python<'_>,
+    model: &str,
+    normal_force: f64,
+    speed: f64,
+    a: f64,
+    b: f64,
+    shear_modulus: f64,
+    poisson: f64,
+    xi: f64,
+    eta: f64,
+    phi: f64,
+    friction: Friction,
+    nx: usize,
+    ny: usize,
+    bound: &str,
+    k_a: f64,
+    k_s: f64,
+) -> PyResult<(f64, Vec<f64>, Vec<f64>)> {
+    let (model, bound) = (model.to_string(), bound.to_string());
+    detached(py, move || {
+        let model = creep_model(&model, nx, ny, &bound, k_a, k_s)?;
+        let law = friction_law(&friction)?;
+        let patch = Patch::new(normal_force, a, b, shear_modulus, poisson)?;
+        Ok(lc_tuple(m::linearise(
+            &model,
+            &patch,
+            speed,
+            [xi, eta, phi],
+            &law,
+        )?))
+    })
+}
+
+/// Vectorised FASTSIM + falling friction linearisation (Monte Carlo): arrays of equal
+/// length in; flat (stiffness n, jacobian 9n, steady 3n) out.
+#[pyfunction]
+#[allow(clippy::too_many_arguments)]
+fn mech_linearise_fastsim_falling<'py>(
+    py: Python<'py>,
+    normal_force: PyReadonlyArray1<'py, f64>,
+    speed: PyReadonlyArray1<'py, f64>,
+    a: PyReadonlyArray1<'py, f64>,
+    b: PyReadonlyArray1<'py, f64>,
+    xi: PyReadonlyArray1<'py, f64>,
+    eta: PyReadonlyArray1<'py, f64>,
+    phi: PyReadonlyArray1<'py, f64>,
+    mu0: PyReadonlyArray1<'py, f64>,
+    lambda: PyReadonlyArray1<'py, f64>,
+    kappa: PyReadonlyArray1<'py, f64>,
+    shear_modulus: f64,
+    poisson: f64,
+    nx: usize,
+    ny: usize,
+    bound: &str,
+) -> PyResult<(
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<f64>>,
+)> {
+    let cols: Vec<Vec<f64>> = [
+        &normal_force,
+        &speed,
+        &a,
+        &b,
+        &xi,
+        &eta,
+        &phi,
+        &mu0,
+        &lambda,
+        &kappa,
+    ]
+    .iter()
+    .map(|c| vec_of(c))
+    .collect();
+    let bound = bound.to_string();
+    let (k, j, s) = detached(py, move || {
+        let grid = Fastsim::new(nx, ny, TractionBound::parse(&bound)?)?;
+        let n = cols[0].len();
+        let (mut k, mut j, mut s) = (
+            Vec::with_capacity(n),
+            Vec::with_capacity(9 * n),
+            Vec::with_capacity(3 * n),
+        );
+        for i in 0..n {
+            let c = |q: usize| cols[q][i];
+            let lc = m::linearise_fastsim_falling(
+                c(0),
+                c(1),
+                c(2),
+                c(3),
+                c(4),
+                c(5),
+                c(6),
+                c(7),
+                c(8),
+                c(9),
+                shear_modulus,
+                poisson,
+                &grid,
+            )?;
+            let (kk, jj, ss) = lc_tuple(lc);
+            k.push(kk);
+            j.extend(jj);
+            s.extend(ss);
+        }
+        Ok((k, j, s))
+    })?;
+    Ok((
+        PyArray1::from_vec(py, k),
+        PyArray1::from_vec(py, j),
+        PyArray1::from_vec(py, s),
+    ))
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(mech_hertz, m)?)?;
+    m.add_function(wrap_pyfunction!(mech_hertz_from_semi_axes, m)?)?;
+    m.add_function(wrap_pyfunction!(mech_hertz_zone, m)?)?;
+    m.add_function(wrap_pyfunction!(mech_contact_modulus, m)?)?;
+    m.add_function(wrap_pyfunction!(mech_kalker_coefficients, m)?)?;
+    m.add_function(wrap_pyfunction!(mech_creep_forces, m)?)?;
+    m.add_function(wrap_pyfunction!(mech_saturation_creepage, m)?)?;
+    m.add_function(wrap_pyfunction!(mech_linearise, m)?)?;
+    m.add_function(wrap_pyfunction!(mech_linearise_fastsim_falling, m)?)?;
     Ok(())
 }

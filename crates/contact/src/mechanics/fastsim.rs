@@ -9,7 +9,8 @@
 //! centre, and integrated by the midpoint rule. No centre lies on the trailing edge, so the
 //! linear regime carries no O(1/nx) loss there.
 //! Bound: parabolic `p_N = 2N/(πab)(1 - x²/a² - y²/b²)` (Kalker's FASTSIM) or the Hertz
-//! ellipsoid `p_N = 3N/(2πab)√(…)`.
+//! ellipsoid `p_N = 3N/(2πab)√(…)`, scaled by the grid's quadrature so that the discrete
+//! pressures sum to exactly N.
 //!
 //! [`Fastsim`] holds the normalised grid (its only allocation, made once); evaluating
 //! forces allocates nothing, so one grid is reused for every patch and call.
@@ -46,6 +47,9 @@ pub struct Fastsim {
     bound: Bound,
     /// Per strip: `ŷ`, half-length `ŝ = √(1 - ŷ²)`.
     strips: Vec<(f64, f64)>,
+    /// Continuum/discrete integral of the bound: scales it so that the discrete normal
+    /// pressure carries exactly N (full slip then gives exactly μN on any grid).
+    bound_scale: f64,
     /// Per strip and cell centre: normalised bound `q = 1 - x̂² - ŷ²` (or its root).
     bound_q: Vec<f64>,
 }
@@ -74,12 +78,27 @@ impl Fastsim {
                 });
             }
         }
+        // ∫∫ over the unit disc: (1 - r²) -> π/2, √(1 - r²) -> 2π/3.
+        let exact = match bound {
+            Bound::Parabolic => PI / 2.0,
+            Bound::Elliptic => 2.0 * PI / 3.0,
+        };
+        let dy = 2.0 / ny as f64;
+        let discrete: f64 = strips
+            .iter()
+            .enumerate()
+            .map(|(j, &(_, s))| {
+                bound_q[j * nx..(j + 1) * nx].iter().sum::<f64>() * 2.0 * s / nx as f64 * dy
+            })
+            .sum();
+        let bound_scale = exact / discrete;
         Ok(Self {
             nx,
             ny,
             bound,
             strips,
             bound_q,
+            bound_scale,
         })
     }
 
@@ -125,7 +144,7 @@ impl Fastsim {
             Bound::Parabolic => 2.0 * n / (PI * a * b),
             Bound::Elliptic => 1.5 * n / (PI * a * b),
         };
-        let gmax = mu.max(0.0) * p0;
+        let gmax = mu.max(0.0) * p0 * self.bound_scale;
         let dy = 2.0 * b / self.ny as f64;
         let (mut fx, mut fy, mut mz) = (0.0, 0.0, 0.0);
         for (j, &(yh, sh)) in self.strips.iter().enumerate() {
