@@ -39,66 +39,74 @@ impl Bound {
     }
 }
 
+/// Strips marched in lockstep: independent dependency chains the CPU overlaps (and
+/// vectorises); a strip alone is latency-bound by its sqrt/div chain.
+const LANES: usize = 4;
+
 /// A reusable FASTSIM grid (normalised to the unit circle).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Fastsim {
     nx: usize,
     ny: usize,
     bound: Bound,
-    /// Per strip: `ŷ`, half-length `ŝ = √(1 - ŷ²)`.
-    strips: Vec<(f64, f64)>,
+    /// Per group of [`LANES`] strips (padded with empty strips): `ŷ` and half-length `ŝ = √(1 - ŷ²)`.
+    groups: Vec<([f64; LANES], [f64; LANES])>,
     /// Continuum/discrete integral of the bound: scales it so that the discrete normal
     /// pressure carries exactly N (full slip then gives exactly μN on any grid).
     bound_scale: f64,
-    /// Per strip and cell centre: normalised bound `q = 1 - x̂² - ŷ²` (or its root).
-    bound_q: Vec<f64>,
+    /// Per group, cell centre and lane: normalised bound `q = 1 - x̂² - ŷ²` (or its root).
+    bound_q: Vec<[f64; LANES]>,
 }
 
 impl Fastsim {
-    /// Grid with `nx` steps per strip and `ny` strips (each 2 … 2000).
+    /// Grid with `nx` cells per strip and `ny` strips (each 2 … 2000).
     pub fn new(nx: usize, ny: usize, bound: Bound) -> Result<Self> {
         for (name, v) in [("nx", nx), ("ny", ny)] {
             if !(2..=2000).contains(&v) {
                 return Err(Error::input(name, format!("must be in 2..=2000, got {v}")));
             }
         }
-        let mut strips = Vec::with_capacity(ny);
-        let mut bound_q = Vec::with_capacity(nx * ny);
-        for j in 0..ny {
-            let y = -1.0 + (j as f64 + 0.5) * 2.0 / ny as f64;
-            let s = (1.0 - y * y).sqrt();
-            strips.push((y, s));
-            let dx = 2.0 * s / nx as f64;
-            for k in 0..nx {
-                let x = s - (k as f64 + 0.5) * dx;
-                let q = (1.0 - x * x - y * y).max(0.0);
-                bound_q.push(match bound {
-                    Bound::Parabolic => q,
-                    Bound::Elliptic => q.sqrt(),
-                });
+        let ngroups = ny.div_ceil(LANES);
+        let mut groups = Vec::with_capacity(ngroups);
+        let mut bound_q = vec![[0.0; LANES]; ngroups * nx];
+        let mut discrete = 0.0;
+        for gi in 0..ngroups {
+            let (mut ys, mut ss) = ([0.0; LANES], [0.0; LANES]);
+            for l in 0..LANES {
+                let j = gi * LANES + l;
+                if j >= ny {
+                    continue; // empty padding strip: ŝ = 0 contributes nothing
+                }
+                let y = -1.0 + (j as f64 + 0.5) * 2.0 / ny as f64;
+                let s = (1.0 - y * y).sqrt();
+                ys[l] = y;
+                ss[l] = s;
+                let dx = 2.0 * s / nx as f64;
+                for k in 0..nx {
+                    let x = s - (k as f64 + 0.5) * dx;
+                    let q = (1.0 - x * x - y * y).max(0.0);
+                    let q = match bound {
+                        Bound::Parabolic => q,
+                        Bound::Elliptic => q.sqrt(),
+                    };
+                    bound_q[gi * nx + k][l] = q;
+                    discrete += q * dx * 2.0 / ny as f64;
+                }
             }
+            groups.push((ys, ss));
         }
         // ∫∫ over the unit disc: (1 - r²) -> π/2, √(1 - r²) -> 2π/3.
         let exact = match bound {
             Bound::Parabolic => PI / 2.0,
             Bound::Elliptic => 2.0 * PI / 3.0,
         };
-        let dy = 2.0 / ny as f64;
-        let discrete: f64 = strips
-            .iter()
-            .enumerate()
-            .map(|(j, &(_, s))| {
-                bound_q[j * nx..(j + 1) * nx].iter().sum::<f64>() * 2.0 * s / nx as f64 * dy
-            })
-            .sum();
-        let bound_scale = exact / discrete;
         Ok(Self {
             nx,
             ny,
             bound,
-            strips,
+            groups,
+            bound_scale: exact / discrete,
             bound_q,
-            bound_scale,
         })
     }
 
@@ -146,42 +154,71 @@ impl Fastsim {
         };
         let gmax = mu.max(0.0) * p0 * self.bound_scale;
         let dy = 2.0 * b / self.ny as f64;
+        let nx = self.nx;
         let (mut fx, mut fy, mut mz) = (0.0, 0.0, 0.0);
-        for (j, &(yh, sh)) in self.strips.iter().enumerate() {
-            let y = b * yh;
-            let dx = 2.0 * a * sh / self.nx as f64;
-            let wx = dx * (xi / l1 - phi * y / l3); // constant along the strip
-            let wy0 = dx * eta / l2;
-            let wyx = dx * phi / l3;
-            let q = &self.bound_q[j * self.nx..(j + 1) * self.nx];
-            let (mut px, mut py) = (0.0_f64, 0.0_f64);
-            let (mut sx, mut sy, mut sm) = (0.0, 0.0, 0.0);
-            let x_lead = a * sh;
-            for (k, &qk) in q.iter().enumerate() {
-                let xc = x_lead - (k as f64 + 0.5) * dx;
-                if k == 0 {
-                    // half step from the leading edge, slip at its middle
-                    px -= 0.5 * wx;
-                    py -= 0.5 * (wy0 + wyx * (x_lead - 0.25 * dx));
-                } else {
-                    px -= wx;
-                    py -= wy0 + wyx * (xc + 0.5 * dx);
-                }
-                let g = gmax * qk;
-                let t2 = px * px + py * py;
-                if t2 > g * g {
-                    let s = g / t2.sqrt();
-                    px *= s;
-                    py *= s;
-                }
-                sx += px;
-                sy += py;
-                sm += xc * py;
+        for (gi, (yh, sh)) in self.groups.iter().enumerate() {
+            let q = &self.bound_q[gi * nx..(gi + 1) * nx];
+            let mut y = [0.0; LANES];
+            let mut dx = [0.0; LANES];
+            let mut wx = [0.0; LANES];
+            let mut wy0 = [0.0; LANES];
+            let mut wyx = [0.0; LANES];
+            let mut x = [0.0; LANES];
+            let mut px = [0.0; LANES];
+            let mut py = [0.0; LANES];
+            for l in 0..LANES {
+                y[l] = b * yh[l];
+                dx[l] = 2.0 * a * sh[l] / nx as f64;
+                wx[l] = dx[l] * (xi / l1 - phi * y[l] / l3); // constant along the strip
+                wy0[l] = dx[l] * eta / l2;
+                wyx[l] = dx[l] * phi / l3;
+                let lead = a * sh[l];
+                x[l] = lead - 0.5 * dx[l]; // first cell centre
+                // half step from the leading edge, slip at its middle
+                px[l] = -0.5 * wx[l];
+                py[l] = -0.5 * (wy0[l] + wyx[l] * (lead - 0.25 * dx[l]));
             }
-            let da = dx * dy;
-            fx += sx * da;
-            fy += sy * da;
-            mz += (sm - y * sx) * da;
+            let (mut sx, mut sy, mut sm) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+            // slip increment of the y-traction at step k: wy0 + wyx (x_k + dx/2), decreasing by
+            // wyx·dx per step
+            let mut iy = [0.0; LANES];
+            let mut diy = [0.0; LANES];
+            for l in 0..LANES {
+                iy[l] = wy0[l] + wyx[l] * (x[l] - 0.5 * dx[l]);
+                diy[l] = wyx[l] * dx[l];
+            }
+            let mut cell = |qk: &[f64; LANES],
+                            px: &mut [f64; LANES],
+                            py: &mut [f64; LANES],
+                            x: &mut [f64; LANES]| {
+                for l in 0..LANES {
+                    // projection on the bound; min() maps 0/0 (no bound, no traction) to 1
+                    let g = gmax * qk[l];
+                    let t = (px[l] * px[l] + py[l] * py[l]).sqrt();
+                    let s = (g / t).min(1.0);
+                    px[l] *= s;
+                    py[l] *= s;
+                    sx[l] += px[l];
+                    sy[l] += py[l];
+                    sm[l] += x[l] * py[l];
+                    x[l] -= dx[l];
+                }
+            };
+            cell(&q[0], &mut px, &mut py, &mut x);
+            for qk in &q[1..] {
+                for l in 0..LANES {
+                    px[l] -= wx[l];
+                    py[l] -= iy[l];
+                    iy[l] -= diy[l];
+                }
+                cell(qk, &mut px, &mut py, &mut x);
+            }
+            for l in 0..LANES {
+                let da = dx[l] * dy;
+                fx += sx[l] * da;
+                fy += sy[l] * da;
+                mz += (sm[l] - y[l] * sx[l]) * da;
+            }
         }
         [fx, fy, mz]
     }

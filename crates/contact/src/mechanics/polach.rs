@@ -30,7 +30,7 @@ pub fn polach_force(patch: &Patch, creepage: [f64; 3], mu: f64, k_a: f64, k_s: f
     } else {
         eta
     };
-    let sc = xi.hypot(syc);
+    let sc = (xi * xi + syc * syc).sqrt();
     if sc == 0.0 {
         return [0.0; 3];
     }
@@ -43,8 +43,10 @@ pub fn polach_force(patch: &Patch, creepage: [f64; 3], mu: f64, k_a: f64, k_s: f
     let eps_m = 8.0 / 3.0 * g * b * (a * b).sqrt() / mun * c[2] * sc / shape;
     let e2 = eps_m * eps_m;
     let d = (e2 - 1.0) / (e2 + 1.0);
-    let km = eps_m.abs() * (d * d * d / 3.0 - d * d / 2.0 + 1.0 / 6.0)
-        - (1.0 - d * d).max(0.0).powf(1.5) / 3.0;
+    let km = eps_m.abs() * (d * d * d / 3.0 - d * d / 2.0 + 1.0 / 6.0) - {
+        let u = (1.0 - d * d).max(0.0);
+        u * u.sqrt() / 3.0
+    };
     let fys = 9.0 / 16.0 * a * mun * km * shape * phi / sc;
     let f_lin = g * a * b * cjj * sc;
     let ratio = if f_lin > 0.0 { f / f_lin } else { 1.0 };

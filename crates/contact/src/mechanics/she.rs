@@ -10,7 +10,7 @@ pub fn she_force(patch: &Patch, creepage: [f64; 3], mu: f64) -> [f64; 3] {
     let lin = patch
         .stiffness
         .linear(creepage[0], creepage[1], creepage[2]);
-    let fr = lin[0].hypot(lin[1]);
+    let fr = (lin[0] * lin[0] + lin[1] * lin[1]).sqrt();
     let mun = mu * patch.normal_force;
     if mun <= 0.0 {
         return [0.0; 3];
