@@ -16,6 +16,8 @@ pub struct Patch {
     pub poisson: f64,
     /// Kalker's `f11, f22, f23, f33`.
     pub stiffness: CreepStiffness,
+    /// Polach's spin shape factor `1 + 6.3 (1 - e^(-a/b))`, precomputed for the hot path.
+    pub spin_shape: f64,
 }
 
 impl Patch {
@@ -28,7 +30,9 @@ impl Patch {
     ) -> Result<Self> {
         positive("normal_force", normal_force)?;
         let stiffness = CreepStiffness::new(a, b, shear_modulus, poisson)?;
+        let spin_shape = 1.0 + 6.3 * (1.0 - (-a / b).exp());
         Ok(Self {
+            spin_shape,
             normal_force,
             a,
             b,

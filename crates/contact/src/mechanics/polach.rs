@@ -39,7 +39,7 @@ pub fn polach_force(patch: &Patch, creepage: [f64; 3], mu: f64, k_a: f64, k_s: f
     let eps = 2.0 / 3.0 * cc * PI * a * a * b * sc / mun;
     let ka_eps = k_a * eps;
     let f = 2.0 * mun / PI * (ka_eps / (1.0 + ka_eps * ka_eps) + (k_s * eps).atan());
-    let shape = 1.0 + 6.3 * (1.0 - (-a / b).exp());
+    let shape = patch.spin_shape;
     let eps_m = 8.0 / 3.0 * g * b * (a * b).sqrt() / mun * c[2] * sc / shape;
     let e2 = eps_m * eps_m;
     let d = (e2 - 1.0) / (e2 + 1.0);
