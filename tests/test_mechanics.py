@@ -90,9 +90,12 @@ def test_vectorised_matches_scalar_and_curve():
         assert one == pytest.approx((fx[3], fy[3], mz[3]), rel=1e-14)
     df = sc.creep_curve("fastsim", eta=np.linspace(0, 0.02, 41), friction=sc.FallingFriction(0.35, 0.007), **kw)
     assert isinstance(df, pl.DataFrame)
-    assert df.columns == ["eta", "mu", "fx_over_n", "fy_over_n", "mz_over_n"]
+    assert df.columns == ["eta", "mu", "fx_over_n", "fy_over_n", "mz_over_n", "fy_over_n_mu0"]
     peak = df["fy_over_n"].arg_min()
     assert 0 < peak < 40  # the falling-friction curve peaks inside, as the paper's Figure 4
+    # without falling friction the curve saturates monotonically at μ0
+    assert np.all(np.diff(df["fy_over_n_mu0"].to_numpy()) <= 1e-12)
+    assert df["fy_over_n_mu0"][-1] == pytest.approx(-0.35, rel=1e-3)
 
 
 def test_linearise_contract():

@@ -273,15 +273,18 @@ def creep_curve(model: str, *, eta: Any, normal_force: float, a: float, b: float
     """Normalised creep forces against lateral creepage (as the paper's Figure 4).
 
     Columns: ``eta``, ``mu`` (the friction law's value), ``fx_over_n``, ``fy_over_n``,
-    ``mz_over_n`` (m). Use ``friction=FallingFriction(...)`` and a constant one for the two curves.
+    ``mz_over_n`` (m) with the friction law, and ``fy_over_n_mu0`` with the constant static
+    μ0 (the curve without falling friction).
     """
     eta = np.atleast_1d(np.asarray(eta, dtype=float))
     if eta.ndim != 1:
         raise InputError("invalid argument `eta`: a 1-D array")
     f, _, _ = _forces(model, normal_force, a, b, xi, eta, phi, friction, shear_modulus, poisson, speed, options)
+    c, _, _ = _forces(model, normal_force, a, b, xi, eta, phi, _static_mu(friction), shear_modulus, poisson,
+                      speed, options)
     n = float(normal_force)
     return pl.DataFrame({"eta": eta, "mu": f[:, 3], "fx_over_n": f[:, 0] / n, "fy_over_n": f[:, 1] / n,
-                         "mz_over_n": f[:, 2] / n})
+                         "mz_over_n": f[:, 2] / n, "fy_over_n_mu0": c[:, 1] / n})
 
 
 def saturation_creepage(method: str = "she", *, normal_force: float, a: float, b: float,

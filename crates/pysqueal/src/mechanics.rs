@@ -11,6 +11,11 @@ use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
 
 type Friction = (String, f64, f64, f64, bool);
+type Arrays3<'py> = (
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<f64>>,
+);
 
 fn friction_law(f: &Friction) -> BindResult<FrictionLaw> {
     let (kind, p1, p2, p3, spin) = (f.0.as_str(), f.1, f.2, f.3, f.4);
@@ -300,11 +305,7 @@ fn mech_linearise_fastsim_falling<'py>(
     nx: usize,
     ny: usize,
     bound: &str,
-) -> PyResult<(
-    Bound<'py, PyArray1<f64>>,
-    Bound<'py, PyArray1<f64>>,
-    Bound<'py, PyArray1<f64>>,
-)> {
+) -> PyResult<Arrays3<'py>> {
     let cols: Vec<Vec<f64>> = [
         &normal_force,
         &speed,
@@ -329,6 +330,7 @@ fn mech_linearise_fastsim_falling<'py>(
             Vec::with_capacity(9 * n),
             Vec::with_capacity(3 * n),
         );
+        #[allow(clippy::needless_range_loop)] // i indexes ten parallel columns
         for i in 0..n {
             let c = |q: usize| cols[q][i];
             let lc = m::linearise_fastsim_falling(
