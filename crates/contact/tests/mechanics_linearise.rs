@@ -35,9 +35,18 @@ fn saturation_she_and_fastsim_closed_forms() {
     let at = |s: f64| -grid.force(&p, [0.0, s, 0.0], mu)[1] / mun;
     assert!((at(1.001 * kf) - 1.0).abs() < 2e-4, "{}", at(1.001 * kf));
     assert!(at(0.7 * kf) < 0.99);
-    // spin in the direction: still finite, and larger creepage needed when spin opposes
-    let ks = saturation_creepage(Saturation::Fastsim, &p, mu, [0.0, 1.0, -20.0], false).unwrap();
-    assert!(ks.is_finite() && ks > 0.0);
+    // the adhesion area vanishes at κ (fine grid: cells straddling the edge, 1e-3)
+    let adh = |c: [f64; 3]| grid.force_with_adhesion(&p, c, mu).1;
+    assert!(adh([0.0, 1.001 * kf, 0.0]) < 1e-3);
+    assert!(adh([0.0, 0.97 * kf, 0.0]) > 1e-3);
+    // with spin in the direction (the paper's ratio: φ/η ≈ -4 1/m ... here -20 1/m)
+    for dir in [[0.0, 1.0, -20.0], [0.5, 1.0, -4.0]] {
+        let ks = saturation_creepage(Saturation::Fastsim, &p, mu, dir, false).unwrap();
+        let g = (dir[0] * dir[0] + dir[1] * dir[1]).sqrt();
+        let at = |s: f64| adh(dir.map(|v| v * s / g));
+        assert!(at(1.01 * ks) < 2e-3, "{dir:?}: {}", at(1.01 * ks));
+        assert!(at(0.9 * ks) > 2e-3, "{dir:?}: {}", at(0.9 * ks));
+    }
     assert!(matches!(
         saturation_creepage(Saturation::She, &p, mu, [0.0, 0.0, 1.0], false),
         Err(contact::Error::Input { name, .. }) if name == "direction"

@@ -145,6 +145,27 @@ impl Fastsim {
         mu: f64,
         flex: [f64; 3],
     ) -> [f64; 3] {
+        self.kernel::<false>(patch, creepage, mu, flex).0
+    }
+
+    /// Forces and the fraction of the contact area in adhesion (traction inside the bound):
+    /// 0 once the patch is saturated ([`super::saturation`]).
+    pub fn force_with_adhesion(
+        &self,
+        patch: &Patch,
+        creepage: [f64; 3],
+        mu: f64,
+    ) -> ([f64; 3], f64) {
+        self.kernel::<true>(patch, creepage, mu, Self::flexibilities(patch))
+    }
+
+    fn kernel<const STATS: bool>(
+        &self,
+        patch: &Patch,
+        creepage: [f64; 3],
+        mu: f64,
+        flex: [f64; 3],
+    ) -> ([f64; 3], f64) {
         let [xi, eta, phi] = creepage;
         let (a, b, n) = (patch.a, patch.b, patch.normal_force);
         let [l1, l2, l3] = flex;
@@ -156,6 +177,7 @@ impl Fastsim {
         let dy = 2.0 * b / self.ny as f64;
         let nx = self.nx;
         let (mut fx, mut fy, mut mz) = (0.0, 0.0, 0.0);
+        let (mut adh_area, mut area) = (0.0, 0.0);
         for (gi, (yh, sh)) in self.groups.iter().enumerate() {
             let q = &self.bound_q[gi * nx..(gi + 1) * nx];
             let mut y = [0.0; LANES];
@@ -179,6 +201,7 @@ impl Fastsim {
                 py[l] = -0.5 * (wy0[l] + wyx[l] * (lead - 0.25 * dx[l]));
             }
             let (mut sx, mut sy, mut sm) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+            let mut adh = [0.0; LANES];
             // slip increment of the y-traction at step k: wy0 + wyx (x_k + dx/2), decreasing by
             // wyx·dx per step
             let mut iy = [0.0; LANES];
@@ -196,6 +219,9 @@ impl Fastsim {
                     let g = gmax * qk[l];
                     let t = (px[l] * px[l] + py[l] * py[l]).sqrt();
                     let s = (g / t).min(1.0);
+                    if STATS && t < g {
+                        adh[l] += 1.0;
+                    }
                     px[l] *= s;
                     py[l] *= s;
                     sx[l] += px[l];
@@ -218,8 +244,10 @@ impl Fastsim {
                 fx += sx[l] * da;
                 fy += sy[l] * da;
                 mz += (sm[l] - y[l] * sx[l]) * da;
+                adh_area += adh[l] * da;
+                area += nx as f64 * da;
             }
         }
-        [fx, fy, mz]
+        ([fx, fy, mz], if STATS { adh_area / area } else { 0.0 })
     }
 }
