@@ -128,11 +128,22 @@ def test_saturation_creepage():
 @settings(max_examples=40, deadline=None)
 @given(st.floats(-0.05, 0.05), st.floats(-0.05, 0.05), st.floats(-2.0, 2.0), st.sampled_from(["she", "polach", "fastsim"]))
 def test_force_bounded_by_mu_n(xi, eta, phi, model):
-    fx, fy, _ = sc.creep_force(model, normal_force=50e3, a=6e-3, b=4e-3, xi=xi, eta=eta, phi=phi,
-                               friction=0.3, shear_modulus=G, poisson=NU, nx=20, ny=20) if model == "fastsim" else \
-        sc.creep_force(model, normal_force=50e3, a=6e-3, b=4e-3, xi=xi, eta=eta, phi=phi, friction=0.3,
-                       shear_modulus=G, poisson=NU)
+    # |(Fx, Fy)| ≤ μN for every saturating model (FASTSIM's bound carries exactly N)
+    opts = dict(nx=20, ny=20) if model == "fastsim" else {}
+    fx, fy, _ = sc.creep_force(model, normal_force=50e3, a=6e-3, b=4e-3, xi=xi, eta=eta, phi=phi, friction=0.3,
+                               shear_modulus=G, poisson=NU, **opts)
     assert math.hypot(fx, fy) <= 0.3 * 50e3 * (1 + 1e-9)
+
+
+def test_materials_and_zone_api():
+    same = sc.hertz(5e4, 1.0, 3.0)
+    soft = sc.hertz(5e4, 1.0, 3.0, youngs_modulus_rail=1.7e11, poisson_rail=0.26)
+    assert soft.a > same.a and soft.max_pressure < same.max_pressure
+    z = sc.hertz_zone(same.approach, 1.0, 3.0)
+    assert z.normal_force == pytest.approx(5e4, rel=1e-10)
+    assert z.stiffness == pytest.approx(same.stiffness, rel=1e-10)
+    with pytest.raises(squeal.InputError, match="`lambda_`"):
+        sc.FallingFriction(0.35, 0.007, lambda_=1.5)
 
 
 @pytest.mark.parametrize(

@@ -74,6 +74,13 @@ class FallingFriction:
     lambda_: float = 0.65
     include_spin: bool = False
 
+    def __post_init__(self) -> None:
+        _num("mu0", self.mu0)
+        _num("kappa", self.kappa)
+        lam = _num("lambda_", self.lambda_)
+        if not 0.0 <= lam <= 1.0:
+            raise InputError(f"invalid argument `lambda_`: must be in [0, 1], got {lam!r}")
+
     def _native(self) -> tuple:
         return ("falling", float(self.mu0), float(self.lambda_), float(self.kappa), bool(self.include_spin))
 
@@ -334,6 +341,9 @@ def linearise_fastsim_falling(*, normal_force: Any, speed: Any, a: Any, b: Any, 
     except (TypeError, ValueError):
         raise InputError("invalid argument `normal_force`: arguments must be numbers or broadcastable arrays") from None
     arrs = [np.ascontiguousarray(x.ravel()) for x in arrs]
+    lam = arrs[8]
+    if not np.all((lam >= 0.0) & (lam <= 1.0)):
+        raise InputError("invalid argument `lambda_`: must be in [0, 1]")
     k, j, s = _squeal.mech_linearise_fastsim_falling(*arrs, _num("shear_modulus", shear_modulus),
                                                      _num("poisson", poisson), int(nx), int(ny), bound)
     return {"normal_stiffness": np.asarray(k), "jacobian": np.asarray(j).reshape(-1, 3, 3),
