@@ -41,7 +41,7 @@ impl Bound {
 
 /// Strips marched in lockstep: independent dependency chains the CPU overlaps (and
 /// vectorises); a strip alone is latency-bound by its sqrt/div chain.
-const LANES: usize = 4;
+const LANES: usize = 8;
 
 /// A reusable FASTSIM grid (normalised to the unit circle).
 #[derive(Debug, Clone, PartialEq)]
@@ -207,14 +207,20 @@ impl Fastsim {
             let mut iy = [0.0; LANES];
             let mut diy = [0.0; LANES];
             for l in 0..LANES {
-                iy[l] = wy0[l] + wyx[l] * (x[l] - 0.5 * dx[l]);
+                iy[l] = wy0[l] + wyx[l] * (x[l] + 0.5 * dx[l]); // virtual step before the first
                 diy[l] = wyx[l] * dx[l];
             }
-            let mut cell = |qk: &[f64; LANES],
-                            px: &mut [f64; LANES],
-                            py: &mut [f64; LANES],
-                            x: &mut [f64; LANES]| {
+            // Pre-add the first full step so that one uniform loop yields the half step
+            // from the leading edge for the first cell.
+            for l in 0..LANES {
+                px[l] += wx[l];
+                py[l] += iy[l];
+            }
+            for qk in q {
                 for l in 0..LANES {
+                    px[l] -= wx[l];
+                    py[l] -= iy[l];
+                    iy[l] -= diy[l];
                     // projection on the bound; min() maps 0/0 (no bound, no traction) to 1
                     let g = gmax * qk[l];
                     let t = (px[l] * px[l] + py[l] * py[l]).sqrt();
@@ -229,15 +235,6 @@ impl Fastsim {
                     sm[l] += x[l] * py[l];
                     x[l] -= dx[l];
                 }
-            };
-            cell(&q[0], &mut px, &mut py, &mut x);
-            for qk in &q[1..] {
-                for l in 0..LANES {
-                    px[l] -= wx[l];
-                    py[l] -= iy[l];
-                    iy[l] -= diy[l];
-                }
-                cell(qk, &mut px, &mut py, &mut x);
             }
             for l in 0..LANES {
                 let da = dx[l] * dy;
