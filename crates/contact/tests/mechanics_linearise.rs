@@ -86,49 +86,113 @@ fn jacobian_linear_is_exact() {
     assert!((lc.steady_force[1] - (-s.f22 * 2e-3 - s.f23 * 0.1) / n).abs() < 1e-12);
 }
 
-/// SHE: analytic Jacobian of ε(β) F_lin, with falling friction μ(γ) folded in.
-#[test]
-fn jacobian_she_matches_analytic() {
-    let p = patch();
-    let law = FrictionLaw::paper(0.35, 0.004);
-    let c = [1.5e-3, 4e-3, -0.05];
-    let lc = linearise(&CreepModel::ShenHedrickElkins, &p, 20.0, c, &law).unwrap();
-    // analytic: F = ε(β) L c, β = |L_t c|/(μ(c) N), ε = 1 - β/3 + β²/27
-    let s = p.stiffness;
-    let l = [
-        [-s.f11, 0.0, 0.0],
-        [0.0, -s.f22, -s.f23],
-        [0.0, s.f23, -s.f33],
-    ];
-    let lin = s.linear(c[0], c[1], c[2]);
-    let fr = lin[0].hypot(lin[1]);
-    let n = 70e3;
-    let mu = law.mu(c, p.a, p.b, f64::NAN);
-    let beta = fr / (mu * n);
-    assert!(beta < 3.0);
-    let eps = 1.0 - beta / 3.0 + beta * beta / 27.0;
-    let deps = -1.0 / 3.0 + 2.0 * beta / 27.0;
-    // dμ/dc: μ = μ0(1 - λ e^(-κ/γ)), γ = √(ξ² + η²)
-    let g = c[0].hypot(c[1]);
-    let dmu_dg = -0.35 * 0.65 * (-0.004 / g).exp() * 0.004 / (g * g);
-    let dmu = [dmu_dg * c[0] / g, dmu_dg * c[1] / g, 0.0];
+/// Central differences of the composite force law `F(c, μ(c))/N` (independent of the code's
+/// Jacobian), step `h` (ξ, η) and `h/√(ab)` (φ).
+fn fd_jacobian(
+    m: &CreepModel,
+    p: &Patch,
+    c: [f64; 3],
+    law: &FrictionLaw,
+    v: f64,
+    h: f64,
+) -> [[f64; 3]; 3] {
+    let hs = [h, h, h / (p.a * p.b).sqrt()];
+    let mut jac = [[0.0; 3]; 3];
     for j in 0..3 {
-        let dfr = (lin[0] * l[0][j] + lin[1] * l[1][j]) / fr;
-        let dbeta = dfr / (mu * n) - beta / mu * dmu[j];
+        let (mut cp, mut cm) = (c, c);
+        cp[j] += hs[j];
+        cm[j] -= hs[j];
+        let (fp, fm) = (m.force_law(p, cp, law, v), m.force_law(p, cm, law, v));
         for i in 0..3 {
-            let d = (deps * dbeta * lin[i] + eps * l[i][j]) / n;
-            // FD truncation (h/κ)² ~ 1e-8: 1e-6
-            assert!(
-                (lc.jacobian[i][j] - d).abs() <= 1e-6 * d.abs().max(1e-9),
-                "J{i}{j}: {} vs {d}",
-                lc.jacobian[i][j]
-            );
+            jac[i][j] = (fp[i] - fm[i]) / (2.0 * hs[j] * p.normal_force);
+        }
+    }
+    jac
+}
+
+/// SHE: the analytic Jacobian (chain rule through ε(β) and μ(c)) against finite differences,
+/// in the partial-slip (β < 3) and the saturated (β > 3) branch, for every friction law.
+#[test]
+fn jacobian_she_analytic_matches_fd() {
+    let p = patch();
+    let laws = [
+        FrictionLaw::Constant { mu: 0.35 },
+        FrictionLaw::paper(0.35, 0.004),
+        FrictionLaw::Falling {
+            mu0: 0.35,
+            lambda: 0.65,
+            kappa: 0.004,
+            include_spin: true,
+        },
+        FrictionLaw::Exponential {
+            mu0: 0.36,
+            a_ratio: 0.4,
+            b_decay: 0.6,
+            include_spin: true,
+        },
+    ];
+    for law in &laws {
+        for c in [[1.5e-3, 4e-3, -0.05], [0.01, -0.02, 0.3]] {
+            let lc = linearise(&CreepModel::ShenHedrickElkins, &p, 20.0, c, law).unwrap();
+            let fd = fd_jacobian(&CreepModel::ShenHedrickElkins, &p, c, law, 20.0, 1e-8);
+            let scale = fd.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
+            for i in 0..3 {
+                for j in 0..3 {
+                    // FD truncation (h/κ)² and round-off ~1e-16 κ/h: 1e-6 of the largest entry
+                    assert!(
+                        (lc.jacobian[i][j] - fd[i][j]).abs() <= 1e-6 * scale,
+                        "{law:?} {c:?} J{i}{j}: {} vs {}",
+                        lc.jacobian[i][j],
+                        fd[i][j]
+                    );
+                }
+            }
         }
     }
 }
 
+/// Friction-law gradients against finite differences.
+#[test]
+fn friction_gradient_matches_fd() {
+    let (a, b, v) = (5e-3, 8e-3, 20.0);
+    let laws = [
+        FrictionLaw::paper(0.35, 0.004),
+        FrictionLaw::Falling {
+            mu0: 0.35,
+            lambda: 0.65,
+            kappa: 0.004,
+            include_spin: true,
+        },
+        FrictionLaw::Exponential {
+            mu0: 0.36,
+            a_ratio: 0.4,
+            b_decay: 0.6,
+            include_spin: false,
+        },
+    ];
+    let c = [2e-3, -3e-3, 0.2];
+    for law in &laws {
+        let g = law.mu_gradient(c, a, b, v);
+        for j in 0..3 {
+            let h = if j == 2 { 1e-7 / (a * b).sqrt() } else { 1e-7 };
+            let (mut cp, mut cm) = (c, c);
+            cp[j] += h;
+            cm[j] -= h;
+            let fd = (law.mu(cp, a, b, v) - law.mu(cm, a, b, v)) / (2.0 * h);
+            assert!(
+                (g[j] - fd).abs() <= 1e-6 * g.iter().fold(0.0_f64, |m, x| m.max(x.abs())),
+                "{law:?} {j}"
+            );
+        }
+    }
+    assert_eq!(
+        FrictionLaw::paper(0.35, 0.004).mu_gradient([0.0; 3], a, b, v),
+        [0.0; 3]
+    );
+}
+
 /// FASTSIM with falling friction: the central-difference Jacobian against a
-/// Richardson-extrapolated one (steps 4h and 2h): agreement 1e-4 relative to the row scale.
+/// Richardson-extrapolated one (steps 4h and 2h): agreement 1e-3 relative.
 #[test]
 fn jacobian_fastsim_falling_accuracy() {
     let grid = Fastsim::new(60, 60, Bound::Parabolic).unwrap();

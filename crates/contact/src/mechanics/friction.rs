@@ -137,6 +137,48 @@ impl FrictionLaw {
         }
     }
 
+    /// Gradient `∂μ/∂[ξ, η, φ]`. At γ_tot = 0 the falling law is flat (all derivatives of
+    /// `e^(-κ/γ)` vanish); the velocity law has a cone there and 0 is returned.
+    pub fn mu_gradient(&self, creepage: [f64; 3], a: f64, b: f64, speed: f64) -> [f64; 3] {
+        let (include_spin, dmu_dg) = match *self {
+            FrictionLaw::Constant { .. } => return [0.0; 3],
+            FrictionLaw::Falling {
+                mu0,
+                lambda,
+                kappa,
+                include_spin,
+            } => {
+                let g = total_creepage(creepage, a, b, include_spin);
+                if g <= 0.0 {
+                    return [0.0; 3];
+                }
+                (
+                    include_spin,
+                    -mu0 * lambda * (-kappa / g).exp() * kappa / (g * g),
+                )
+            }
+            FrictionLaw::Exponential {
+                mu0,
+                a_ratio,
+                b_decay,
+                include_spin,
+            } => {
+                let g = total_creepage(creepage, a, b, include_spin);
+                (
+                    include_spin,
+                    -mu0 * (1.0 - a_ratio) * b_decay * speed * (-b_decay * speed * g).exp(),
+                )
+            }
+        };
+        let g = total_creepage(creepage, a, b, include_spin);
+        if g <= 0.0 {
+            return [0.0; 3];
+        }
+        let s2 = if include_spin { a * b } else { 0.0 };
+        let [xi, eta, phi] = creepage;
+        [dmu_dg * xi / g, dmu_dg * eta / g, dmu_dg * s2 * phi / g]
+    }
+
     /// Validate `speed` when the law needs it.
     pub fn check_speed(&self, speed: f64) -> Result<()> {
         if self.needs_speed() {

@@ -2,8 +2,9 @@
 //!
 //! The Jacobian `J[i][j] = ∂(F_i/N)/∂c_j` (`F = [Fx, Fy, Mz]`, `c = [ξ, η, φ]`) is taken of
 //! the *composite* law `F(c, μ(c))`, so the falling friction of eq. (1) is included.
-//! FASTSIM is an algorithm, not a formula, so one scheme serves every model: central
-//! differences `(F(c + h e_j) - F(c - h e_j))/(2h)` with `h = 1e-7` for ξ, η and
+//! Analytic for the linear law and for SHE (chain rule through `ε(β)`, `β = |F_lin|/(μN)`,
+//! and the friction law's gradient). FASTSIM is an algorithm and Polach's spin term is
+//! piecewise, so for those: central differences `(F(c + h e_j) - F(c - h e_j))/(2h)` with `h = 1e-7` for ξ, η and
 //! `h = 1e-7/√(ab)` for φ (the same dimensionless step). Saturation creepages are
 //! ~1e-3, so the truncation error is ~(h/κ)² ≈ 1e-8 relative and round-off
 //! ~1e-16 κ/h ≈ 1e-12 (accuracy test: `mechanics_linearise.rs`, against the analytic linear and SHE
@@ -21,6 +22,72 @@ use crate::error::{Result, positive};
 
 /// Relative finite-difference step (dimensionless creepage).
 pub const FD_STEP: f64 = 1e-7;
+
+/// Kalker's linear matrix `L` with `F_lin = L c`.
+fn linear_matrix(patch: &Patch) -> [[f64; 3]; 3] {
+    let s = patch.stiffness;
+    [
+        [-s.f11, 0.0, 0.0],
+        [0.0, -s.f22, -s.f23],
+        [0.0, s.f23, -s.f33],
+    ]
+}
+
+/// Analytic SHE Jacobian of `F = ε(β) L c` (not normalised by N).
+fn she_jacobian(patch: &Patch, c: [f64; 3], mu: f64, dmu: [f64; 3]) -> [[f64; 3]; 3] {
+    let l = linear_matrix(patch);
+    let lin = patch.stiffness.linear(c[0], c[1], c[2]);
+    let fr = (lin[0] * lin[0] + lin[1] * lin[1]).sqrt();
+    let mun = mu * patch.normal_force;
+    if mun <= 0.0 {
+        return [[0.0; 3]; 3];
+    }
+    let beta = fr / mun;
+    let (eps, deps) = if beta < 3.0 {
+        (
+            1.0 - beta / 3.0 + beta * beta / 27.0,
+            -1.0 / 3.0 + 2.0 * beta / 27.0,
+        )
+    } else {
+        (1.0 / beta, -1.0 / (beta * beta))
+    };
+    let mut jac = [[0.0; 3]; 3];
+    for j in 0..3 {
+        // at F_lin = 0 the ε' term multiplies L c = 0: no cone derivative needed
+        let dfr = if fr > 0.0 {
+            (lin[0] * l[0][j] + lin[1] * l[1][j]) / fr
+        } else {
+            0.0
+        };
+        let dbeta = dfr / mun - beta / mu * dmu[j];
+        for i in 0..3 {
+            jac[i][j] = deps * dbeta * lin[i] + eps * l[i][j];
+        }
+    }
+    jac
+}
+
+fn analytic(
+    patch: &Patch,
+    speed: f64,
+    force: [f64; 3],
+    jac: [[f64; 3]; 3],
+) -> Result<LinearContact> {
+    let n = patch.normal_force;
+    let hz = hertz_from_semi_axes(
+        n,
+        patch.a,
+        patch.b,
+        contact_modulus_shear(patch.shear_modulus, patch.poisson)?,
+    )?;
+    LinearContact::new(
+        n,
+        speed,
+        hz.stiffness,
+        jac.map(|r| r.map(|v| v / n)),
+        force.map(|v| v / n),
+    )
+}
 
 fn assemble<F: FnMut([f64; 3]) -> [f64; 3]>(
     patch: &Patch,
@@ -62,9 +129,24 @@ pub fn linearise(
     model.validate()?;
     friction.validate()?;
     check_creepage(creepage)?;
-    assemble(patch, speed, creepage, |c| {
-        model.force_law(patch, c, friction, speed)
-    })
+    match model {
+        CreepModel::Linear => {
+            let f = patch
+                .stiffness
+                .linear(creepage[0], creepage[1], creepage[2]);
+            analytic(patch, speed, f, linear_matrix(patch))
+        }
+        CreepModel::ShenHedrickElkins => {
+            let (a, b) = (patch.a, patch.b);
+            let mu = friction.mu(creepage, a, b, speed);
+            let dmu = friction.mu_gradient(creepage, a, b, speed);
+            let f = model.force_mu(patch, creepage, mu);
+            analytic(patch, speed, f, she_jacobian(patch, creepage, mu, dmu))
+        }
+        _ => assemble(patch, speed, creepage, |c| {
+            model.force_law(patch, c, friction, speed)
+        }),
+    }
 }
 
 /// Fast entry point for the Monte Carlo: FASTSIM on a reusable `grid` with the paper's
