@@ -76,7 +76,7 @@ fn jacobian_linear_is_exact() {
         for j in 0..3 {
             let e = exact[i][j] / n;
             assert!(
-                (lc.jacobian[i][j] - e).abs() <= 1e-7 * e.abs().max(1e-12),
+                (lc.jacobian[i][j] - e).abs() <= 1e-14 * e.abs(),
                 "J{i}{j}"
             );
         }
