@@ -215,7 +215,7 @@ fn fastsim_traction_curve_matches_contact() {
     // (so CONTACT's blending leaves L1 unchanged). CONTACT's grid is coarse (48×44
     // rectangular elements over the ellipse): even in the linear regime its force is 3 %
     // above the continuum value f11 ξ that both theories share, while ours (200×200 strips)
-    // is within 0.6 % of it. Hence 3 % (+0.002 absolute) on the whole curve, shrinking to
+    // is within 0.2 % of it. Hence 3 % (+0.002 absolute) on the whole curve, shrinking to
     // agreement at saturation, where both give μN.
     let cases = parse("tractcurv.ref_out");
     let series: Vec<&Case> = cases
@@ -250,7 +250,7 @@ fn fastsim_traction_curve_matches_contact() {
     let c0 = series[0];
     let lin = -patch.stiffness.f11 * c0.creep[0] / (0.33 * n);
     let ours = grid.force(&patch, c0.creep, 0.33)[0] / (0.33 * n);
-    assert!(rel(ours, lin) < 0.006, "ours {ours} vs linear {lin}");
+    assert!(rel(ours, lin) < 0.002, "ours {ours} vs linear {lin}");
     let off = rel(c0.fx_mu_n, lin);
     assert!(
         (0.025..0.035).contains(&off),

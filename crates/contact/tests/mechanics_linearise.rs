@@ -75,10 +75,7 @@ fn jacobian_linear_is_exact() {
     for i in 0..3 {
         for j in 0..3 {
             let e = exact[i][j] / n;
-            assert!(
-                (lc.jacobian[i][j] - e).abs() <= 1e-14 * e.abs(),
-                "J{i}{j}"
-            );
+            assert!((lc.jacobian[i][j] - e).abs() <= 1e-14 * e.abs(), "J{i}{j}");
         }
     }
     let hz = hertz_from_semi_axes(n, p.a, p.b, contact_modulus_shear(G, NU).unwrap()).unwrap();
