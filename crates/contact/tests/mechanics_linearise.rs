@@ -188,52 +188,93 @@ fn friction_gradient_matches_fd() {
     );
 }
 
-/// FASTSIM with falling friction: the central-difference Jacobian against a
-/// Richardson-extrapolated one (steps 4h and 2h): agreement 1e-3 relative.
+/// FASTSIM: the forward-mode Jacobian (constant μ, both bounds, with spin) and the composite
+/// Jacobian with falling friction (fast entry point) against finite differences of the
+/// forces. FD with h = 1e-7 (error ~1e-8 of the entry scale) is compared at 1e-5 of the
+/// largest entry: the discrete law has kinks where a cell changes state, rarely straddled.
 #[test]
-fn jacobian_fastsim_falling_accuracy() {
-    let grid = Fastsim::new(60, 60, Bound::Parabolic).unwrap();
+fn jacobian_fastsim_matches_fd() {
     let (n, v, a, b) = (69.7e3, 16.7, 5e-3, 8e-3);
-    let c = [0.0045, 0.0087, -0.0355];
-    let lc = linearise_fastsim_falling(
-        n, v, a, b, c[0], c[1], c[2], 0.35, 0.65, 0.007, G, NU, &grid,
-    )
-    .unwrap();
-    // same through the general entry point
     let p = Patch::new(n, a, b, G, NU).unwrap();
-    let law = FrictionLaw::Falling {
-        mu0: 0.35,
-        lambda: 0.65,
-        kappa: 0.007,
-        include_spin: false,
-    };
-    let general = linearise(&CreepModel::Fastsim(grid.clone()), &p, v, c, &law).unwrap();
-    assert_eq!(lc, general);
-    let f = |c: [f64; 3]| {
-        let mu = law.mu(c, a, b, v);
-        grid.force(&p, c, mu).map(|x| x / n)
-    };
-    let hs = [1e-5, 1e-5, 1e-5 / (a * b).sqrt()];
-    for j in 0..3 {
-        let d = |h: f64| {
-            let (mut cp, mut cm) = (c, c);
-            cp[j] += h;
-            cm[j] -= h;
-            let (fp, fm) = (f(cp), f(cm));
-            [0, 1, 2].map(|i| (fp[i] - fm[i]) / (2.0 * h))
-        };
-        let (d4, d2) = (d(4.0 * hs[j]), d(2.0 * hs[j]));
-        for i in 0..3 {
-            let rich = d2[i] + (d2[i] - d4[i]) / 3.0;
-            let scale = rich.abs().max(lc.jacobian[i][j].abs());
-            assert!(
-                (lc.jacobian[i][j] - rich).abs() <= 1e-3 * scale.max(1e-12),
-                "J{i}{j}: {} vs {rich}",
-                lc.jacobian[i][j]
+    let cases = [
+        [0.0045, 0.0087, -0.0355],
+        [1e-4, -3e-4, 0.3],
+        [0.0, 0.02, 0.0],
+    ];
+    for bound in [Bound::Parabolic, Bound::Elliptic] {
+        let grid = Fastsim::new(60, 60, bound).unwrap();
+        let model = CreepModel::Fastsim(grid.clone());
+        for c in cases {
+            let flat = FrictionLaw::Constant { mu: 0.35 };
+            let (f, jac) = grid.force_jacobian(&p, c, 0.35);
+            let plain = grid.force(&p, c, 0.35);
+            for i in 0..3 {
+                // same algorithm, different summation order
+                let tol = 1e-12 * f[0].abs().max(f[1].abs());
+                assert!((f[i] - plain[i]).abs() <= tol, "forces {f:?} {plain:?}");
+            }
+            let fd = fd_jacobian(&model, &p, c, &flat, v, 1e-7);
+            let scale = fd.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
+            for i in 0..3 {
+                for j in 0..3 {
+                    let e = jac[i][j] / n;
+                    assert!(
+                        (e - fd[i][j]).abs() <= 1e-5 * scale,
+                        "{bound:?} {c:?} J{i}{j}: {e} vs {}",
+                        fd[i][j]
+                    );
+                }
+            }
+            let law = FrictionLaw::Falling {
+                mu0: 0.35,
+                lambda: 0.65,
+                kappa: 0.007,
+                include_spin: false,
+            };
+            let lc = linearise_fastsim_falling(
+                n, v, a, b, c[0], c[1], c[2], 0.35, 0.65, 0.007, G, NU, &grid,
+            )
+            .unwrap();
+            assert_eq!(
+                lc,
+                linearise(&model, &p, v, c, &law).unwrap(),
+                "fast and general entry agree"
             );
+            let fd = fd_jacobian(&model, &p, c, &law, v, 1e-7);
+            let scale = fd.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
+            for i in 0..3 {
+                for j in 0..3 {
+                    assert!(
+                        (lc.jacobian[i][j] - fd[i][j]).abs() <= 1e-5 * scale,
+                        "falling {bound:?} {c:?} J{i}{j}: {} vs {}",
+                        lc.jacobian[i][j],
+                        fd[i][j]
+                    );
+                }
+            }
         }
     }
-    assert!(lc.steady_force[1] < 0.0);
+}
+
+/// Polach (finite-difference Jacobian): against a Richardson-extrapolated FD (steps 4h, 2h).
+#[test]
+fn jacobian_polach_fd_accuracy() {
+    let p = patch();
+    let law = FrictionLaw::paper(0.35, 0.007);
+    let m = CreepModel::Polach { k_a: 0.8, k_s: 0.4 };
+    let c = [0.0045, 0.0087, -0.0355];
+    let lc = linearise(&m, &p, 16.7, c, &law).unwrap();
+    let (j4, j2) = (
+        fd_jacobian(&m, &p, c, &law, 16.7, 4e-6),
+        fd_jacobian(&m, &p, c, &law, 16.7, 2e-6),
+    );
+    let scale = j2.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
+    for i in 0..3 {
+        for j in 0..3 {
+            let rich = j2[i][j] + (j2[i][j] - j4[i][j]) / 3.0;
+            assert!((lc.jacobian[i][j] - rich).abs() <= 1e-6 * scale, "J{i}{j}");
+        }
+    }
 }
 
 /// The lateral slope changes sign where the falling-friction creep curve peaks.

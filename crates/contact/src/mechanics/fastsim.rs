@@ -247,4 +247,96 @@ impl Fastsim {
         }
         ([fx, fy, mz], if STATS { adh_area / area } else { 0.0 })
     }
+    /// Forces and their exact Jacobian `∂[Fx, Fy, Mz]/∂[ξ, η, φ]` at constant μ: forward-mode
+    /// differentiation of the same discrete algorithm (the elastic march is linear in the
+    /// creepages; a slipping cell maps `dp` by `(g/|p|)(I - n nᵀ)`, `n = p/|p|`). Exact
+    /// almost everywhere (the discrete law has kinks where a cell changes state).
+    pub fn force_jacobian(
+        &self,
+        patch: &Patch,
+        creepage: [f64; 3],
+        mu: f64,
+    ) -> ([f64; 3], [[f64; 3]; 3]) {
+        let [xi, eta, phi] = creepage;
+        let (a, b, n) = (patch.a, patch.b, patch.normal_force);
+        let [l1, l2, l3] = Self::flexibilities(patch);
+        let p0 = match self.bound {
+            Bound::Parabolic => 2.0 * n / (PI * a * b),
+            Bound::Elliptic => 1.5 * n / (PI * a * b),
+        };
+        let gmax = mu.max(0.0) * p0 * self.bound_scale;
+        let dy = 2.0 * b / self.ny as f64;
+        let nx = self.nx;
+        let mut f = [0.0; 3];
+        let mut jac = [[0.0; 3]; 3];
+        for (gi, (yh, sh)) in self.groups.iter().enumerate() {
+            for l in 0..LANES {
+                if sh[l] <= 0.0 {
+                    continue; // padding strip
+                }
+                let y = b * yh[l];
+                let dx = 2.0 * a * sh[l] / nx as f64;
+                let lead = a * sh[l];
+                let (mut px, mut py) = (0.0, 0.0);
+                let (mut dpx, mut dpy) = ([0.0; 3], [0.0; 3]);
+                let (mut sx, mut sy, mut sm) = (0.0, 0.0, 0.0);
+                let (mut dsx, mut dsy, mut dsm) = ([0.0; 3], [0.0; 3], [0.0; 3]);
+                for k in 0..nx {
+                    let x = lead - (k as f64 + 0.5) * dx;
+                    // step to this centre: half a step from the leading edge for the first cell
+                    let (h, xm) = if k == 0 {
+                        (0.5 * dx, lead - 0.25 * dx)
+                    } else {
+                        (dx, x + 0.5 * dx)
+                    };
+                    px -= h * (xi / l1 - phi * y / l3);
+                    py -= h * (eta / l2 + phi * xm / l3);
+                    dpx[0] -= h / l1;
+                    dpx[2] += h * y / l3;
+                    dpy[1] -= h / l2;
+                    dpy[2] -= h * xm / l3;
+                    let g = gmax * bound_at(&self.bound_q, gi * nx + k, l);
+                    let t = (px * px + py * py).sqrt();
+                    if t > g {
+                        let s = if t > 0.0 { g / t } else { 0.0 };
+                        let (nxv, nyv) = if t > 0.0 {
+                            (px / t, py / t)
+                        } else {
+                            (0.0, 0.0)
+                        };
+                        for j in 0..3 {
+                            let dot = nxv * dpx[j] + nyv * dpy[j];
+                            dpx[j] = s * (dpx[j] - nxv * dot);
+                            dpy[j] = s * (dpy[j] - nyv * dot);
+                        }
+                        px *= s;
+                        py *= s;
+                    }
+                    sx += px;
+                    sy += py;
+                    sm += x * py;
+                    for j in 0..3 {
+                        dsx[j] += dpx[j];
+                        dsy[j] += dpy[j];
+                        dsm[j] += x * dpy[j];
+                    }
+                }
+                let da = dx * dy;
+                f[0] += sx * da;
+                f[1] += sy * da;
+                f[2] += (sm - y * sx) * da;
+                for j in 0..3 {
+                    jac[0][j] += dsx[j] * da;
+                    jac[1][j] += dsy[j] * da;
+                    jac[2][j] += (dsm[j] - y * dsx[j]) * da;
+                }
+            }
+        }
+        (f, jac)
+    }
+}
+
+#[inline]
+fn bound_at(q: &[[f64; LANES]], cell: usize, lane: usize) -> f64 {
+    q[cell][lane]
 }

@@ -3,8 +3,9 @@
 //! The Jacobian `J[i][j] = ∂(F_i/N)/∂c_j` (`F = [Fx, Fy, Mz]`, `c = [ξ, η, φ]`) is taken of
 //! the *composite* law `F(c, μ(c))`, so the falling friction of eq. (1) is included.
 //! Analytic for the linear law and for SHE (chain rule through `ε(β)`, `β = |F_lin|/(μN)`,
-//! and the friction law's gradient). FASTSIM is an algorithm and Polach's spin term is
-//! piecewise, so for those: central differences `(F(c + h e_j) - F(c - h e_j))/(2h)` with `h = 1e-7` for ξ, η and
+//! and the friction law's gradient), exact for FASTSIM (forward-mode differentiation of the
+//! discrete algorithm, [`Fastsim::force_jacobian`], plus the friction law through FASTSIM's
+//! homogeneity `F(c, μ) = μ F(c/μ, 1)`). Polach's spin term is piecewise: central differences `(F(c + h e_j) - F(c - h e_j))/(2h)` with `h = 1e-7` for ξ, η and
 //! `h = 1e-7/√(ab)` for φ (the same dimensionless step). Saturation creepages are
 //! ~1e-3, so the truncation error is ~(h/κ)² ≈ 1e-8 relative and round-off
 //! ~1e-16 κ/h ≈ 1e-12 (accuracy test: `mechanics_linearise.rs`, against the analytic linear and SHE
@@ -143,10 +144,37 @@ pub fn linearise(
             let f = model.force_mu(patch, creepage, mu);
             analytic(patch, speed, f, she_jacobian(patch, creepage, mu, dmu))
         }
-        _ => assemble(patch, speed, creepage, |c| {
+        CreepModel::Fastsim(grid) => fastsim_linear(grid, patch, speed, creepage, friction),
+        CreepModel::Polach { .. } => assemble(patch, speed, creepage, |c| {
             model.force_law(patch, c, friction, speed)
         }),
     }
+}
+
+/// FASTSIM: the exact forward-mode Jacobian at constant μ, plus the friction law through
+/// FASTSIM's homogeneity `F(c, μ) = μ F(c/μ, 1)`, i.e. `∂F/∂μ = (F - J_c c)/μ`.
+fn fastsim_linear(
+    grid: &Fastsim,
+    patch: &Patch,
+    speed: f64,
+    c: [f64; 3],
+    friction: &FrictionLaw,
+) -> Result<LinearContact> {
+    let (a, b) = (patch.a, patch.b);
+    let mu = friction.mu(c, a, b, speed);
+    let (f, mut jac) = grid.force_jacobian(patch, c, mu);
+    if mu > 0.0 {
+        let dmu = friction.mu_gradient(c, a, b, speed);
+        for row in jac.iter_mut().zip(f) {
+            let (ji, fi) = row;
+            let jc: f64 = (0..3).map(|k| ji[k] * c[k]).sum();
+            let df_dmu = (fi - jc) / mu;
+            for j in 0..3 {
+                ji[j] += df_dmu * dmu[j];
+            }
+        }
+    }
+    analytic(patch, speed, f, jac)
 }
 
 /// Fast entry point for the Monte Carlo: FASTSIM on a reusable `grid` with the paper's
@@ -179,7 +207,5 @@ pub fn linearise_fastsim_falling(
     friction.validate()?;
     let creepage = [xi, eta, phi];
     check_creepage(creepage)?;
-    assemble(&patch, speed, creepage, |c| {
-        grid.force(&patch, c, friction.mu(c, a, b, speed))
-    })
+    fastsim_linear(grid, &patch, speed, creepage, &friction)
 }
