@@ -269,74 +269,71 @@ impl Fastsim {
         let nx = self.nx;
         let mut f = [0.0; 3];
         let mut jac = [[0.0; 3]; 3];
+        // Lockstep over LANES strips as in the force kernel; D = ∂p/∂c per lane.
         for (gi, (yh, sh)) in self.groups.iter().enumerate() {
+            let q = &self.bound_q[gi * nx..(gi + 1) * nx];
+            let (mut y, mut dx, mut x) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+            let (mut px, mut py) = ([0.0; LANES], [0.0; LANES]);
+            let (mut dpx, mut dpy) = ([[0.0; LANES]; 3], [[0.0; LANES]; 3]);
+            let (mut sx, mut sy, mut sm) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+            let (mut dsx, mut dsy, mut dsm) =
+                ([[0.0; LANES]; 3], [[0.0; LANES]; 3], [[0.0; LANES]; 3]);
             for l in 0..LANES {
-                if sh[l] <= 0.0 {
-                    continue; // padding strip
-                }
-                let y = b * yh[l];
-                let dx = 2.0 * a * sh[l] / nx as f64;
-                let lead = a * sh[l];
-                let (mut px, mut py) = (0.0, 0.0);
-                let (mut dpx, mut dpy) = ([0.0; 3], [0.0; 3]);
-                let (mut sx, mut sy, mut sm) = (0.0, 0.0, 0.0);
-                let (mut dsx, mut dsy, mut dsm) = ([0.0; 3], [0.0; 3], [0.0; 3]);
-                for k in 0..nx {
-                    let x = lead - (k as f64 + 0.5) * dx;
+                y[l] = b * yh[l];
+                dx[l] = 2.0 * a * sh[l] / nx as f64;
+                x[l] = a * sh[l] - 0.5 * dx[l];
+            }
+            for (k, qk) in q.iter().enumerate() {
+                for l in 0..LANES {
                     // step to this centre: half a step from the leading edge for the first cell
                     let (h, xm) = if k == 0 {
-                        (0.5 * dx, lead - 0.25 * dx)
+                        (0.5 * dx[l], x[l] + 0.25 * dx[l])
                     } else {
-                        (dx, x + 0.5 * dx)
+                        (dx[l], x[l] + 0.5 * dx[l])
                     };
-                    px -= h * (xi / l1 - phi * y / l3);
-                    py -= h * (eta / l2 + phi * xm / l3);
-                    dpx[0] -= h / l1;
-                    dpx[2] += h * y / l3;
-                    dpy[1] -= h / l2;
-                    dpy[2] -= h * xm / l3;
-                    let g = gmax * bound_at(&self.bound_q, gi * nx + k, l);
-                    let t = (px * px + py * py).sqrt();
-                    if t > g {
-                        let s = if t > 0.0 { g / t } else { 0.0 };
-                        let (nxv, nyv) = if t > 0.0 {
-                            (px / t, py / t)
-                        } else {
-                            (0.0, 0.0)
-                        };
-                        for j in 0..3 {
-                            let dot = nxv * dpx[j] + nyv * dpy[j];
-                            dpx[j] = s * (dpx[j] - nxv * dot);
-                            dpy[j] = s * (dpy[j] - nyv * dot);
-                        }
-                        px *= s;
-                        py *= s;
-                    }
-                    sx += px;
-                    sy += py;
-                    sm += x * py;
+                    px[l] -= h * (xi / l1 - phi * y[l] / l3);
+                    py[l] -= h * (eta / l2 + phi * xm / l3);
+                    dpx[0][l] -= h / l1;
+                    dpx[2][l] += h * y[l] / l3;
+                    dpy[1][l] -= h / l2;
+                    dpy[2][l] -= h * xm / l3;
+                    let g = gmax * qk[l];
+                    let t = (px[l] * px[l] + py[l] * py[l]).sqrt();
+                    let s = (g / t).min(1.0);
+                    let (slip, inv) = if t > g && t > 0.0 {
+                        (1.0, 1.0 / t)
+                    } else {
+                        (0.0, 0.0)
+                    };
+                    let (nxv, nyv) = (px[l] * inv, py[l] * inv);
                     for j in 0..3 {
-                        dsx[j] += dpx[j];
-                        dsy[j] += dpy[j];
-                        dsm[j] += x * dpy[j];
+                        let dot = slip * (nxv * dpx[j][l] + nyv * dpy[j][l]);
+                        dpx[j][l] = s * (dpx[j][l] - nxv * dot);
+                        dpy[j][l] = s * (dpy[j][l] - nyv * dot);
+                        dsx[j][l] += dpx[j][l];
+                        dsy[j][l] += dpy[j][l];
+                        dsm[j][l] += x[l] * dpy[j][l];
                     }
+                    px[l] *= s;
+                    py[l] *= s;
+                    sx[l] += px[l];
+                    sy[l] += py[l];
+                    sm[l] += x[l] * py[l];
+                    x[l] -= dx[l];
                 }
-                let da = dx * dy;
-                f[0] += sx * da;
-                f[1] += sy * da;
-                f[2] += (sm - y * sx) * da;
+            }
+            for l in 0..LANES {
+                let da = dx[l] * dy;
+                f[0] += sx[l] * da;
+                f[1] += sy[l] * da;
+                f[2] += (sm[l] - y[l] * sx[l]) * da;
                 for j in 0..3 {
-                    jac[0][j] += dsx[j] * da;
-                    jac[1][j] += dsy[j] * da;
-                    jac[2][j] += (dsm[j] - y * dsx[j]) * da;
+                    jac[0][j] += dsx[j][l] * da;
+                    jac[1][j] += dsy[j][l] * da;
+                    jac[2][j] += (dsm[j][l] - y[l] * dsx[j][l]) * da;
                 }
             }
         }
         (f, jac)
     }
-}
-
-#[inline]
-fn bound_at(q: &[[f64; LANES]], cell: usize, lane: usize) -> f64 {
-    q[cell][lane]
 }
