@@ -79,8 +79,8 @@ fn axis_ratio(ratio: f64) -> f64 {
         let (d1, d2, _) = shape(u.exp());
         (d2 / d1).ln() - ratio.ln()
     };
-    // Bracket: k' = 1 gives f < 0 side... f(0) = -ln r < 0; f decreases with k', so
-    // small k' gives f > 0. Start from the classical estimate k' ≈ r^(-2/3).
+    // Bracket in u = ln k': f(0) = -ln r < 0 and f decreases with k', so a small enough k'
+    // gives f > 0; start just below the classical estimate k' ≈ r^(-2/3).
     let (mut lo, mut hi) = (ratio.powf(-2.0 / 3.0).ln() - 1.0, 0.0_f64);
     while f(lo) < 0.0 && lo > -40.0 {
         lo -= 2.0;
