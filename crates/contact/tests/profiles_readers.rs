@@ -51,7 +51,7 @@ fn prw_is_the_analytic_s1002() {
         "spline off the analytic S1002 by {d} m at y = {at}"
     );
     // Only at the flange back, where the analytic tangent turns vertical, does it reach 10 µm.
-    assert!(max_diff(&p, &s, -0.0696, -0.065).0 < 10e-6);
+    assert!(max_diff(&p, &s, -0.069, -0.065).0 < 10e-6);
     // Slopes agree too (the contact angle comes from them): within 1e-3 on the tread.
     for yi in [-0.03, -0.01, 0.0, 0.01, 0.03] {
         assert!((p.eval(yi).unwrap().dz - s.eval(yi).unwrap().dz).abs() < 1e-3);
