@@ -1,1 +1,20 @@
-//! geometry (filled in by its issue).
+//! Rigid wheelset-on-track contact geometry.
+//!
+//! * [`setup`]: a wheelset (two profiled wheels, back-to-back, flange-back position,
+//!   nominal radius) placed on two inclined rails at a gauge measured below the crown.
+//! * [`gap`]: the low-level primitive: for any wheelset pose, every local minimum of the
+//!   wheel-rail gap on each wheel (the gap may be negative), allocation-free.
+//! * [`rigid`]: the classical rigid solution (roll and vertical position such that both
+//!   wheels touch) per lateral shift, with Δr; [`conicity`]: EN 15302 equivalent conicity.
+//!
+//! Frames follow [`crate::frames`]: track `y` positive to the left, `z` up; the tables use
+//! the Manchester *lateral shift*, positive towards the right rail.
+
+pub mod conicity;
+pub mod gap;
+pub mod rigid;
+pub mod setup;
+
+pub use gap::{GapMinimum, GapScratch, MAX_MINIMA, Pose};
+pub use rigid::{RigidContact, RigidSolver};
+pub use setup::{ContactGeometry, Side, Track, Wheelset};
