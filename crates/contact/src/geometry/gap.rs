@@ -7,7 +7,8 @@
 //! line*): exact for any yaw, it reduces the 3-D problem to the plane curve of trace points
 //! against the rail profile. The gap is measured along the rail's own vertical axis
 //! (normal to the inclined rail base): `gap = z_r(trace point) - h_rail(y_r)`. Its local
-//! minima over `y_w` are bracketed on a 0.5 mm scan and refined by Brent's method.
+//! minima over `y_w` are bracketed on a 1 mm scan and refined as roots of the gap slope
+//! (Brent-Dekker), falling back to Brent's minimisation.
 //! Positive gap: separation; negative: interpenetration (for multi-Hertzian contact).
 //! `normal_gap = gap cos α` (α the local rail slope angle) is the distance along the
 //! contact normal when the surfaces are locally parallel.
@@ -98,8 +99,9 @@ pub(crate) struct Frame {
     e3: [f64; 3],
     /// Trace-line coefficients: `A sin θ + B cos θ = -k sin ψ cos φ`, `k = dr/dη`.
     yawed: bool,
-    rho: f64,
-    phase: f64,
+    /// cos and sin of the phase `atan2(B, A)`.
+    cph: f64,
+    sph: f64,
     c: f64,
 }
 
@@ -118,9 +120,45 @@ impl Frame {
             e2,
             e3,
             yawed: p.yaw != 0.0,
-            rho: a.hypot(b),
-            phase: b.atan2(a),
-            c: -sp * cf,
+            cph: a / a.hypot(b),
+            sph: b / a.hypot(b),
+            c: -sp * cf / a.hypot(b),
+        }
+    }
+
+    /// Trace point and its derivative along `y_w` at fixed trace angle.
+    #[inline]
+    fn point_and_tangent(
+        &self,
+        g: &ContactGeometry,
+        s: f64,
+        y_w: f64,
+        h: f64,
+        dh: f64,
+    ) -> ([f64; 3], [f64; 3]) {
+        let (st, ct) = self.trace(s, dh);
+        let eta = s * (g.datum + y_w);
+        let r = g.wheelset.wheel_radius + h;
+        let mut p = [0.0; 3];
+        let mut dp = [0.0; 3];
+        for i in 0..3 {
+            let radial = st * self.e1[i] - ct * self.e3[i];
+            p[i] = self.o[i] + eta * self.e2[i] + r * radial;
+            dp[i] = s * self.e2[i] + dh * radial;
+        }
+        (p, dp)
+    }
+
+    /// `(sin θ, cos θ)` of the trace angle for wheel slope `dh` on side `s`.
+    #[inline]
+    fn trace(&self, s: f64, dh: f64) -> (f64, f64) {
+        if self.yawed {
+            // θ = asin(q) - phase, expanded to avoid the trigonometric calls.
+            let q = (self.c * s * dh).clamp(-1.0, 1.0);
+            let cq = (1.0 - q * q).sqrt();
+            (q * self.cph - cq * self.sph, cq * self.cph + q * self.sph)
+        } else {
+            (0.0, 1.0)
         }
     }
 
@@ -129,13 +167,7 @@ impl Frame {
     fn point(&self, g: &ContactGeometry, s: f64, y_w: f64, h: f64, dh: f64) -> [f64; 3] {
         let eta = s * (g.datum + y_w);
         let r = g.wheelset.wheel_radius + h;
-        let (st, ct) = if self.yawed {
-            // dr/dη = s·h'; the trace angle solves n·ex = 0 (clamped on a vertical flank).
-            let q = (self.c * s * dh / self.rho).clamp(-1.0, 1.0);
-            (q.asin() - self.phase).sin_cos()
-        } else {
-            (0.0, 1.0)
-        };
+        let (st, ct) = self.trace(s, dh);
         let mut p = [0.0; 3];
         for i in 0..3 {
             p[i] = self.o[i] + eta * self.e2[i] + r * (st * self.e1[i] - ct * self.e3[i]);
@@ -174,16 +206,41 @@ impl ContactGeometry {
         scratch: &mut GapScratch,
         out: &mut Vec<GapMinimum>,
     ) -> Result<()> {
+        self.gap_minima_below(pose, side, f64::INFINITY, scratch, out)
+    }
+
+    /// As [`ContactGeometry::gap_minima`], keeping only minima with `gap <= max_gap` (m):
+    /// cheaper, as the others are not refined.
+    pub fn gap_minima_below(
+        &self,
+        pose: &Pose,
+        side: Side,
+        max_gap: f64,
+        scratch: &mut GapScratch,
+        out: &mut Vec<GapMinimum>,
+    ) -> Result<()> {
         pose.check()?;
+        if max_gap.is_nan() {
+            return Err(crate::Error::input("max_gap", "must not be NaN"));
+        }
         let f = Frame::new(self, pose);
-        self.minima_in_frame(&f, side, scratch, out);
+        self.minima_in_frame(&f, side, max_gap, scratch, out);
         Ok(())
+    }
+
+    /// The gap (m) and rail coordinate at wheel coordinate `wheel_y` for `pose`: the
+    /// function whose minima [`ContactGeometry::gap_minima`] returns, for strip-wise
+    /// (multi-Hertzian, semi-Hertzian) contact models. `None` off either profile.
+    pub fn gap_at(&self, pose: &Pose, side: Side, wheel_y: f64) -> Option<GapMinimum> {
+        pose.check().ok()?;
+        self.describe(&Frame::new(self, pose), side, wheel_y)
     }
 
     pub(crate) fn minima_in_frame(
         &self,
         f: &Frame,
         side: Side,
+        max_gap: f64,
         scratch: &mut GapScratch,
         out: &mut Vec<GapMinimum>,
     ) {
@@ -195,16 +252,31 @@ impl ContactGeometry {
         let n = grid.y.len();
         scratch.gap.clear();
         scratch.gap.resize(n, f64::INFINITY);
-        for i in 0..n {
+        // Only the wheel slices above the rail head: the field-positive offset of a slice
+        // is about `datum + y_w + s·lateral` (roll and yaw move it by far less than 5 mm).
+        let (rlo, rhi) = rail.domain();
+        let (off, _) = self.rail_origin[k];
+        let shift = s * f.o[1];
+        let w_of = |u: f64| u - self.datum - shift;
+        let margin = 5e-3 + 0.1 * f.e2[2].abs();
+        let (ylo, yhi) = (
+            w_of(off + rlo * self.cos_b) - margin,
+            w_of(off + rhi * self.cos_b) + margin,
+        );
+        let step = (grid.y[n - 1] - grid.y[0]) / (n - 1) as f64;
+        let i0 = (((ylo - grid.y[0]) / step).floor().max(0.0) as usize).min(n);
+        let i1 = (((yhi - grid.y[0]) / step).ceil().max(0.0) as usize + 1).min(n);
+        for i in i0..i1 {
             let p = f.point(self, s, grid.y[i], grid.h[i], grid.dh[i]);
             let (yr, zr) = to_rail(self, k, s, &p);
-            if let Some(e) = rail.eval(yr) {
-                scratch.gap[i] = zr - e.z;
+            if let Some(h) = rail.height_at(yr) {
+                scratch.gap[i] = zr - h;
             }
         }
         let gap = &scratch.gap;
         for i in 1..n.saturating_sub(1) {
             if gap[i].is_finite()
+                && gap[i] <= max_gap
                 && gap[i] <= gap[i - 1]
                 && gap[i] < gap[i + 1]
                 && gap[i + 1].is_finite()
@@ -219,13 +291,35 @@ impl ContactGeometry {
 
     /// Refine a bracketed minimum and describe it.
     pub(crate) fn refine(&self, f: &Frame, side: Side, a: f64, b: f64) -> Option<GapMinimum> {
-        let y = brent_min(
-            |y| self.gap_exact(f, side, y).unwrap_or(f64::INFINITY),
-            a,
-            b,
-            1e-10,
-        );
+        // The minimum is the root of the gap slope along the wheel (trace angle held
+        // fixed: its own derivative vanishes at the minimum, where the normals are
+        // parallel). Bracketed, a Brent-Dekker root search needs ~6 evaluations; without
+        // a sign change fall back to Brent's minimisation of the gap itself.
+        let d = |y: f64| self.gap_slope(f, side, y);
+        let y = match (d(a), d(b)) {
+            (Some(da), Some(db)) if da < 0.0 && db > 0.0 => zero_in(d, a, b, da, db, 1e-10),
+            _ => brent_min(
+                |y| self.gap_exact(f, side, y).unwrap_or(f64::INFINITY),
+                a,
+                b,
+                1e-10,
+            ),
+        };
         self.describe(f, side, y)
+    }
+
+    /// `d gap / d y_w` at fixed trace angle.
+    #[inline]
+    fn gap_slope(&self, f: &Frame, side: Side, y_w: f64) -> Option<f64> {
+        let k = side.index();
+        let s = side.sign();
+        let e = self.wheels[k].eval(y_w)?;
+        let (p, dp) = f.point_and_tangent(self, s, y_w, e.z, e.dz);
+        let (yr, _) = to_rail(self, k, s, &p);
+        let r = self.rails[k].eval(yr)?;
+        let dyr = s * dp[1] * self.cos_b + dp[2] * self.sin_b;
+        let dzr = -s * dp[1] * self.sin_b + dp[2] * self.cos_b;
+        Some(dzr - r.dz * dyr)
     }
 
     /// The contact quantities at wheel coordinate `y_w`.
@@ -333,4 +427,67 @@ pub(crate) fn brent_min(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64, tol: f64
         }
     }
     x
+}
+
+/// Brent-Dekker root of `f` on `[a, b]` with `f(a) = fa < 0 < fb = f(b)`; a `None`
+/// evaluation is treated as a bisection request.
+pub(crate) fn zero_in(
+    f: impl Fn(f64) -> Option<f64>,
+    mut a: f64,
+    mut b: f64,
+    mut fa: f64,
+    mut fb: f64,
+    tol: f64,
+) -> f64 {
+    let (mut c, mut fc) = (a, fa);
+    let (mut d, mut e) = (b - a, b - a);
+    for _ in 0..100 {
+        if (fb > 0.0) == (fc > 0.0) {
+            (c, fc) = (a, fa);
+            d = b - a;
+            e = d;
+        }
+        if fc.abs() < fb.abs() {
+            (a, b, c) = (b, c, b);
+            (fa, fb, fc) = (fb, fc, fb);
+        }
+        let tol1 = 2.0 * f64::EPSILON * b.abs() + 0.5 * tol;
+        let xm = 0.5 * (c - b);
+        if xm.abs() <= tol1 || fb == 0.0 {
+            return b;
+        }
+        if e.abs() >= tol1 && fa.abs() > fb.abs() {
+            let s = fb / fa;
+            let (mut p, mut q);
+            if a == c {
+                p = 2.0 * xm * s;
+                q = 1.0 - s;
+            } else {
+                let (qq, r) = (fa / fc, fb / fc);
+                p = s * (2.0 * xm * qq * (qq - r) - (b - a) * (r - 1.0));
+                q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
+            }
+            if p > 0.0 {
+                q = -q;
+            }
+            p = p.abs();
+            if 2.0 * p < (3.0 * xm * q - (tol1 * q).abs()).min((e * q).abs()) {
+                e = d;
+                d = p / q;
+            } else {
+                d = xm;
+                e = d;
+            }
+        } else {
+            d = xm;
+            e = d;
+        }
+        (a, fa) = (b, fb);
+        b += if d.abs() > tol1 { d } else { tol1.copysign(xm) };
+        fb = match f(b) {
+            Some(v) => v,
+            None => return a,
+        };
+    }
+    b
 }

@@ -42,8 +42,13 @@ const JUMP: f64 = 1e-8;
 pub struct RigidSolver<'a> {
     geom: &'a ContactGeometry,
     scratch: GapScratch,
-    warm: Option<Pose>,
+    /// Previous solution and its tracked wheel coordinates.
+    warm: Option<(Pose, [f64; 2])>,
+    max_gap: f64,
 }
+
+/// Default of [`RigidSolver::with_max_gap`]: minima up to 1 mm of gap are reported.
+pub const DEFAULT_MAX_GAP: f64 = 1e-3;
 
 impl<'a> RigidSolver<'a> {
     pub fn new(geom: &'a ContactGeometry) -> Self {
@@ -51,7 +56,23 @@ impl<'a> RigidSolver<'a> {
             geom,
             scratch: GapScratch::new(),
             warm: None,
+            max_gap: DEFAULT_MAX_GAP,
         }
+    }
+
+    /// Report the local gap minima with `gap <= max_gap` (m) besides the contact; all
+    /// minima with `f64::INFINITY`.
+    pub fn with_max_gap(mut self, max_gap: f64) -> Result<Self> {
+        crate::error::non_negative(
+            "max_gap",
+            if max_gap == f64::INFINITY {
+                0.0
+            } else {
+                max_gap
+            },
+        )?;
+        self.max_gap = max_gap;
+        Ok(self)
     }
 
     /// Solve at `lateral_shift` (m, towards the right rail) and `yaw` (rad).
@@ -70,13 +91,16 @@ impl<'a> RigidSolver<'a> {
     ) -> Result<()> {
         finite("lateral_shift", lateral_shift)?;
         finite("yaw", yaw)?;
-        if let Some(w) = self.warm {
+        if let Some((w, tracked)) = self.warm {
             // A warm start from a distant shift can bracket the wrong minima: retry cold.
-            if self.attempt(lateral_shift, yaw, w, out).is_ok() {
+            if self
+                .attempt(lateral_shift, yaw, w, Some(tracked), out)
+                .is_ok()
+            {
                 return Ok(());
             }
         }
-        self.attempt(lateral_shift, yaw, Pose::default(), out)
+        self.attempt(lateral_shift, yaw, Pose::default(), None, out)
     }
 
     fn attempt(
@@ -84,6 +108,7 @@ impl<'a> RigidSolver<'a> {
         lateral_shift: f64,
         yaw: f64,
         w: Pose,
+        warm_tracked: Option<[f64; 2]>,
         out: &mut RigidContact,
     ) -> Result<()> {
         let g = self.geom;
@@ -95,13 +120,20 @@ impl<'a> RigidSolver<'a> {
         };
         let mut frame = Frame::new(g, &pose);
         let mut tracked = [0.0; 2];
-        for side in Side::BOTH {
-            let list = &mut out.contacts[side.index()];
-            g.minima_in_frame(&frame, side, &mut self.scratch, list);
-            tracked[side.index()] = list
-                .first()
-                .map(|m| m.wheel_y)
-                .ok_or_else(|| no_contact(side, &pose))?;
+        match warm_tracked {
+            // From the previous shift: the Newton loop's tracking follows the contact and
+            // the final scan catches any jump.
+            Some(t) => tracked = t,
+            None => {
+                for side in Side::BOTH {
+                    let list = &mut out.contacts[side.index()];
+                    g.minima_in_frame(&frame, side, f64::INFINITY, &mut self.scratch, list);
+                    tracked[side.index()] = list
+                        .first()
+                        .map(|m| m.wheel_y)
+                        .ok_or_else(|| no_contact(side, &pose))?;
+                }
+            }
         }
         let mut residual = f64::INFINITY;
         for _restart in 0..6 {
@@ -142,7 +174,7 @@ impl<'a> RigidSolver<'a> {
             for side in Side::BOTH {
                 let k = side.index();
                 let list = &mut out.contacts[k];
-                g.minima_in_frame(&frame, side, &mut self.scratch, list);
+                g.minima_in_frame(&frame, side, self.max_gap, &mut self.scratch, list);
                 if let Some(deepest) = list.first() {
                     if deepest.gap < -JUMP && (deepest.wheel_y - tracked[k]).abs() > SCAN_STEP {
                         tracked[k] = deepest.wheel_y;
@@ -162,7 +194,7 @@ impl<'a> RigidSolver<'a> {
             if !jumped {
                 out.lateral_shift = lateral_shift;
                 out.pose = pose;
-                self.warm = Some(pose);
+                self.warm = Some((pose, tracked));
                 return Ok(());
             }
         }

@@ -99,9 +99,10 @@ pub struct ContactGeometry {
     pub(crate) sin_b: f64,
 }
 
-/// Spacing of the scan that brackets the gap minima (m). Minima closer than this merge;
-/// 0.5 mm resolves the flange-root / flange two-point contact of new profiles.
-pub const SCAN_STEP: f64 = 0.5e-3;
+/// Spacing of the scan that brackets the gap minima (m). Minima less than two steps apart
+/// merge into one; the tread, flange-root and flange minima of new profiles lie 10-30 mm
+/// apart, and the minima themselves are refined on the exact profiles.
+pub const SCAN_STEP: f64 = 1.0e-3;
 
 impl ContactGeometry {
     /// The same wheel and rail profile on both sides.

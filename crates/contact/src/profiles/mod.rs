@@ -250,6 +250,16 @@ impl Profile {
         })
     }
 
+    /// Height at `y` without derivatives, `None` outside the domain.
+    #[inline]
+    pub fn height_at(&self, y: f64) -> Option<f64> {
+        match &self.shape {
+            Shape::S1002 => s1002::eval(y).map(|e| e.0),
+            Shape::Rail60E1(r) => r.height(y),
+            Shape::Spline(s) => s.value(y),
+        }
+    }
+
     /// Height at `y` (m), NaN outside the domain.
     pub fn height(&self, y: f64) -> f64 {
         self.eval(y).map_or(f64::NAN, |e| e.z)

@@ -73,6 +73,25 @@ impl Rail60E1 {
         [Y_CROWN, Y_SIDE, self.t3.0]
     }
 
+    /// Height only (the scan of the gap search needs no derivatives).
+    #[inline]
+    pub fn height(&self, y: f64) -> Option<f64> {
+        let a = y.abs();
+        if !(a <= self.y_end) {
+            return None;
+        }
+        let arc = |c: (f64, f64), r: f64| c.1 + (r * r - (a - c.0) * (a - c.0)).max(0.0).sqrt();
+        Some(if a <= Y_CROWN {
+            arc((0.0, -R_CROWN), R_CROWN)
+        } else if a <= Y_SIDE {
+            arc(self.c80, R_SIDE)
+        } else if a <= self.t3.0 {
+            arc(self.c13, R_CORNER)
+        } else {
+            self.t3.1 - (a - self.t3.0) / FLANK
+        })
+    }
+
     /// `(height, slope, d2height/dy2)` at `y`, or `None` outside the domain.
     pub fn eval(&self, y: f64) -> Option<(f64, f64, f64)> {
         let a = y.abs();

@@ -87,6 +87,23 @@ impl Spline {
         (self.y[0], self.y[self.y.len() - 1])
     }
 
+    /// Value only.
+    #[inline]
+    pub fn value(&self, y: f64) -> Option<f64> {
+        let (lo, hi) = self.domain();
+        if !(y >= lo && y <= hi) {
+            return None;
+        }
+        let i = self
+            .y
+            .partition_point(|&k| k <= y)
+            .clamp(1, self.y.len() - 1)
+            - 1;
+        let t = y - self.y[i];
+        let [a, b, c, d] = self.coef[i];
+        Some(a + t * (b + t * (c + t * d)))
+    }
+
     /// `(value, slope, second derivative)` at `y`, `None` outside the knots.
     #[inline]
     pub fn eval(&self, y: f64) -> Option<(f64, f64, f64)> {
