@@ -1,7 +1,179 @@
-//! Bindings of the geometry link (filled in by its issue).
+//! Bindings of the geometry link: the rigid contact table and equivalent conicity.
 
+use crate::error::detached;
+use crate::profiles::PyProfile;
+use contact::Error;
+use contact::geometry::{ContactGeometry, RigidSolver, Track, Wheelset, conicity};
+use numpy::{IntoPyArray, PyReadonlyArray1};
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 
-pub fn register(_m: &Bound<'_, PyModule>) -> PyResult<()> {
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(geometry_table, m)?)?;
+    m.add_function(wrap_pyfunction!(equivalent_conicity, m)?)?;
     Ok(())
+}
+
+#[allow(clippy::too_many_arguments)]
+fn setup(
+    wheel: &PyProfile,
+    rail: &PyProfile,
+    gauge: f64,
+    gauge_height: f64,
+    back_to_back: f64,
+    flange_back: f64,
+    wheel_radius: f64,
+    inclination: f64,
+) -> contact::Result<ContactGeometry> {
+    ContactGeometry::new(
+        &wheel.inner,
+        &rail.inner,
+        Track {
+            gauge,
+            gauge_height,
+            inclination,
+        },
+        Wheelset {
+            back_to_back,
+            flange_back,
+            wheel_radius,
+        },
+    )
+}
+
+/// Rigid contact table: one row per gap minimum (dict of numpy columns).
+#[pyfunction]
+#[pyo3(signature = (wheel, rail, lateral_shift, yaw, gauge, gauge_height, back_to_back, flange_back, wheel_radius, inclination, max_gap))]
+#[allow(clippy::too_many_arguments)]
+fn geometry_table<'py>(
+    py: Python<'py>,
+    wheel: PyRef<'py, PyProfile>,
+    rail: PyRef<'py, PyProfile>,
+    lateral_shift: PyReadonlyArray1<'py, f64>,
+    yaw: PyReadonlyArray1<'py, f64>,
+    gauge: f64,
+    gauge_height: f64,
+    back_to_back: f64,
+    flange_back: f64,
+    wheel_radius: f64,
+    inclination: f64,
+    max_gap: f64,
+) -> PyResult<Bound<'py, PyDict>> {
+    let shifts = lateral_shift.as_array().to_vec();
+    let yaws = yaw.as_array().to_vec();
+    let geom = setup(
+        &wheel,
+        &rail,
+        gauge,
+        gauge_height,
+        back_to_back,
+        flange_back,
+        wheel_radius,
+        inclination,
+    )
+    .map_err(crate::error::BindError::from)?;
+    let cols = detached(py, move || {
+        if yaws.len() != shifts.len() {
+            return Err(Error::input("yaw", "must be a scalar or match lateral_shift").into());
+        }
+        let mut solver = RigidSolver::new(&geom).with_max_gap(max_gap)?;
+        let mut c = Columns::default();
+        for (&s, &psi) in shifts.iter().zip(&yaws) {
+            let r = solver.solve(s, psi)?;
+            let dr = r.delta_r();
+            for (k, list) in r.contacts.iter().enumerate() {
+                for (j, m) in list.iter().enumerate() {
+                    c.f[0].push(s);
+                    c.side.push(k as u8);
+                    c.contact.push(j as u32);
+                    for (col, v) in c.f[1..].iter_mut().zip([
+                        m.wheel_y,
+                        m.rail_y,
+                        m.rolling_radius,
+                        m.contact_angle,
+                        r.pose.roll,
+                        m.gap,
+                        psi,
+                        r.pose.vertical,
+                        dr,
+                        m.normal_gap,
+                        m.wheel_curvature,
+                        m.rail_curvature,
+                        m.wheel_point[0],
+                        m.wheel_point[1],
+                        m.wheel_point[2],
+                    ]) {
+                        col.push(v);
+                    }
+                }
+            }
+        }
+        Ok(c)
+    })?;
+    let d = PyDict::new(py);
+    let Columns { f, side, contact } = cols;
+    d.set_item("side", side.into_pyarray(py))?;
+    d.set_item("contact", contact.into_pyarray(py))?;
+    for (name, col) in NAMES.iter().zip(f) {
+        d.set_item(name, col.into_pyarray(py))?;
+    }
+    Ok(d)
+}
+
+const NAMES: [&str; 16] = [
+    "lateral_shift",
+    "wheel_y",
+    "rail_y",
+    "rolling_radius",
+    "contact_angle",
+    "roll",
+    "gap",
+    "yaw",
+    "vertical",
+    "delta_r",
+    "normal_gap",
+    "wheel_curvature",
+    "rail_curvature",
+    "x",
+    "y",
+    "z",
+];
+
+#[derive(Default)]
+struct Columns {
+    f: [Vec<f64>; 16],
+    side: Vec<u8>,
+    contact: Vec<u32>,
+}
+
+/// Equivalent conicity (EN 15302 integration method) at `amplitude` (m).
+#[pyfunction]
+#[pyo3(signature = (wheel, rail, amplitude, gauge, gauge_height, back_to_back, flange_back, wheel_radius, inclination))]
+#[allow(clippy::too_many_arguments)]
+fn equivalent_conicity(
+    py: Python<'_>,
+    wheel: PyRef<'_, PyProfile>,
+    rail: PyRef<'_, PyProfile>,
+    amplitude: f64,
+    gauge: f64,
+    gauge_height: f64,
+    back_to_back: f64,
+    flange_back: f64,
+    wheel_radius: f64,
+    inclination: f64,
+) -> PyResult<f64> {
+    let geom = setup(
+        &wheel,
+        &rail,
+        gauge,
+        gauge_height,
+        back_to_back,
+        flange_back,
+        wheel_radius,
+        inclination,
+    )
+    .map_err(crate::error::BindError::from)?;
+    detached(py, move || {
+        Ok(conicity::equivalent_conicity(&geom, amplitude)?)
+    })
 }

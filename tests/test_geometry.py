@@ -1,0 +1,96 @@
+"""squeal.contact geometry: the Python contract and its agreement with the benchmark."""
+
+import math
+
+import numpy as np
+import polars as pl
+import pytest
+
+import squeal
+from squeal import contact, profiles
+
+COLUMNS = ["lateral_shift", "side", "contact", "wheel_y", "rail_y", "rolling_radius", "contact_angle", "roll", "gap"]
+
+
+@pytest.fixture(scope="module")
+def pair():
+    return profiles.s1002(), profiles.rail_60e1()
+
+
+def test_geometry_table_contract(pair):
+    w, r = pair
+    shifts = np.linspace(-0.01, 0.01, 41)
+    t = contact.geometry_table(w, r, shifts)
+    assert isinstance(t, pl.DataFrame)
+    assert all(c in t.columns for c in COLUMNS)
+    main = t.filter(pl.col("contact") == 0)
+    assert main.height == 2 * shifts.size
+    assert set(main["side"].unique()) == {"left", "right"}
+    assert main["gap"].abs().max() < 1e-9
+    # Positive shift moves the wheelset to the right: the right wheel rolls on a larger radius
+    # and reaches the flange (contact angle > 1 rad) at +10 mm, the left at -10 mm.
+    end = main.filter(pl.col("lateral_shift") == shifts[-1])
+    right = end.filter(pl.col("side") == "right")
+    left = end.filter(pl.col("side") == "left")
+    assert right["rolling_radius"][0] > left["rolling_radius"][0]
+    assert right["contact_angle"][0] > 0.7 > left["contact_angle"][0]
+    assert right["roll"][0] < 0  # the right side drops
+    start = main.filter(pl.col("lateral_shift") == shifts[0])
+    assert start.filter(pl.col("side") == "left")["contact_angle"][0] > 0.7
+    # Mirror symmetry of the symmetric wheelset: shift -s on the left equals +s on the right.
+    a = main.filter((pl.col("side") == "left") & (pl.col("lateral_shift") < 0)).sort("lateral_shift", descending=True)
+    b = main.filter((pl.col("side") == "right") & (pl.col("lateral_shift") > 0)).sort("lateral_shift")
+    assert np.allclose(a["wheel_y"].to_numpy(), b["wheel_y"].to_numpy(), atol=1e-7)
+    assert np.allclose(a["roll"].to_numpy(), -b["roll"].to_numpy(), atol=1e-9)
+
+
+def test_yaw_moves_the_flange_contact_ahead(pair):
+    w, r = pair
+    psi = -0.02
+    t = contact.geometry_table(w, r, [0.009], yaw=psi)
+    f = t.filter((pl.col("side") == "right") & (pl.col("contact") == 0))
+    x, delta, rr, yw = f["x"][0], f["contact_angle"][0], f["rolling_radius"][0], f["wheel_y"][0]
+    # Small-angle trace line of the right wheel: the yawed wheel plane sits at
+    # x = (0.75 + y_w)·ψ and the contact leads by -r·tan(δ)·ψ on the circle. Terms of
+    # order r·ψ·roll (0.1 mm here) are neglected, hence 0.3 mm; the exact lead is checked
+    # against CONTACT in the Rust Manchester test.
+    expected = (0.75 + yw) * psi - rr * math.tan(delta) * psi
+    assert abs(x - expected) < 0.3e-3
+    assert abs(rr * math.tan(delta) * psi) > 5e-3  # the lead is large on the flange
+    none = contact.geometry_table(w, r, [0.009])
+    assert abs(none.filter(pl.col("contact") == 0)["x"]).max() < 1e-12
+
+
+def test_manchester_flange_onset(refdir):
+    w = profiles.read(refdir / "MBench_S1002_v3.prw")
+    r = profiles.read(refdir / "MBench_UIC60_v3.prr", cant=math.atan(1 / 40))
+    shifts = np.arange(0, 10.01, 0.5) * 1e-3
+    t = contact.geometry_table(w, r, shifts, yaw=-2.4 * shifts, inclination=math.atan(1 / 40))
+    right = t.filter((pl.col("side") == "right") & (pl.col("contact") == 0)).sort("lateral_shift")
+    flange = right["contact_angle"].to_numpy() > 0.6
+    first = shifts[np.argmax(flange)]
+    # CONTACT's reference output: flange root at 6.0 mm, flange from 6.5 mm.
+    assert first == pytest.approx(6.5e-3) and not flange[shifts < 6.4e-3].any()
+
+
+def test_equivalent_conicity(pair):
+    w, r = pair
+    g = contact.equivalent_conicity(w, r, 0.003)
+    assert 0.034 < g < 0.5
+    assert contact.equivalent_conicity(w, r, 0.003, gauge=1.437) != pytest.approx(g, rel=1e-6)
+
+
+def test_errors_name_the_argument(pair):
+    w, r = pair
+    with pytest.raises(squeal.InputError, match="gauge"):
+        contact.geometry_table(w, r, [0.0], gauge=-1)
+    with pytest.raises(squeal.InputError, match="rail"):
+        contact.geometry_table(w, w, [0.0])
+    with pytest.raises(squeal.InputError, match="lateral_shift"):
+        contact.geometry_table(w, r, [math.nan])
+    with pytest.raises(squeal.InputError, match="yaw"):
+        contact.geometry_table(w, r, [0.0, 0.001], yaw=[0.0, 0.1, 0.2])
+    with pytest.raises(squeal.InputError, match="amplitude"):
+        contact.equivalent_conicity(w, r, -1.0)
+    with pytest.raises(squeal.InputError, match="lateral_shift"):
+        contact.geometry_table(w, r, [0.2])
