@@ -19,6 +19,12 @@ fn _check_positive(py: Python<'_>, x: f64) -> PyResult<f64> {
     crate::error::detached(py, move || Ok(contact::error::positive("x", x)?))
 }
 
+type Triple<'py> = (
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<f64>>,
+);
+
 /// A wheel or rail profile (immutable, shared).
 #[pyclass(name = "_Profile", module = "squeal._squeal", frozen)]
 pub struct PyProfile {
@@ -110,11 +116,7 @@ impl PyProfile {
         &self,
         py: Python<'py>,
         y: PyReadonlyArray1<'py, f64>,
-    ) -> PyResult<(
-        Bound<'py, PyArray1<f64>>,
-        Bound<'py, PyArray1<f64>>,
-        Bound<'py, PyArray1<f64>>,
-    )> {
+    ) -> PyResult<Triple<'py>> {
         let y = y.as_array().to_vec();
         let p = self.inner.clone();
         let (a, b, c) = detached(py, move || {

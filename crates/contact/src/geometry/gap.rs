@@ -168,11 +168,9 @@ impl Frame {
         let eta = s * (g.datum + y_w);
         let r = g.wheelset.wheel_radius + h;
         let (st, ct) = self.trace(s, dh);
-        let mut p = [0.0; 3];
-        for i in 0..3 {
-            p[i] = self.o[i] + eta * self.e2[i] + r * (st * self.e1[i] - ct * self.e3[i]);
-        }
-        p
+        std::array::from_fn(|i| {
+            self.o[i] + eta * self.e2[i] + r * (st * self.e1[i] - ct * self.e3[i])
+        })
     }
 }
 

@@ -10,6 +10,9 @@
 //! Frames follow [`crate::frames`]: track `y` positive to the left, `z` up; the tables use
 //! the Manchester *lateral shift*, positive towards the right rail.
 
+// `!(x > 0.0)` is deliberate throughout: it is also true for NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod conicity;
 pub mod gap;
 pub mod rigid;

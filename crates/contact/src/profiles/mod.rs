@@ -9,6 +9,9 @@
 //! profiles are evaluated from their definition, read profiles through a cubic
 //! smoothing spline ([`spline`]).
 
+// `!(x > 0.0)` is deliberate throughout: it is also true for NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod rail60e1;
 pub mod readers;
 pub mod s1002;

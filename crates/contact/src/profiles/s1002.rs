@@ -69,7 +69,7 @@ fn arc(a: f64, r: f64, c: f64, sign: f64, s: f64) -> (f64, f64, f64) {
 /// `(height, slope, d2height/dy2)` in SI at `y` (m), or `None` outside [`DOMAIN`].
 pub fn eval(y: f64) -> Option<(f64, f64, f64)> {
     let s = y * 1e3;
-    if !(s >= BOUNDS[0] && s <= BOUNDS[8]) {
+    if !(BOUNDS[0]..=BOUNDS[8]).contains(&s) {
         return None;
     }
     let (f, df, ddf) = if s < BOUNDS[1] {
