@@ -21,6 +21,27 @@
 //! * Curvatures (1/m) are lateral profile curvatures, positive where the surface is
 //!   convex towards the other body (rail crown +1/0.3; S1002 flange root negative), so the
 //!   lateral relative curvature of Hertz theory is `wheel_curvature + rail_curvature`.
+//!
+//! # Example: penetrations of a lowered, yawed wheelset (inside a Newton loop)
+//! ```
+//! use contact::geometry::{ContactGeometry, GapScratch, Pose, RigidSolver, Side, Track, Wheelset};
+//! use contact::profiles::Profile;
+//!
+//! let g = ContactGeometry::new(&Profile::s1002(), &Profile::rail_60e1(),
+//!                              Track::default(), Wheelset::default())?;
+//! // Start from the rigid solution at 4 mm shift (towards the right rail), 2 mrad yaw ...
+//! let rigid = RigidSolver::new(&g).solve(0.004, 0.002)?;
+//! // ... and lower the wheelset by 50 µm, as an elastic solve would.
+//! let pose = Pose { vertical: rigid.pose.vertical - 50e-6, ..rigid.pose };
+//! let (mut scratch, mut minima) = (GapScratch::new(), Vec::new()); // reuse across calls
+//! g.gap_minima(&pose, Side::Right, &mut scratch, &mut minima)?;
+//! let m = &minima[0]; // deepest first
+//! assert!(m.gap < 0.0); // 50 µm lowered: interpenetration
+//! let penetration = -m.normal_gap;                        // along the contact normal (m)
+//! let b_lateral = m.wheel_curvature + m.rail_curvature;   // Hertz lateral curvature (1/m)
+//! # assert!(penetration > 0.0 && b_lateral > 0.0 && m.contact_angle > 0.0);
+//! # Ok::<(), contact::Error>(())
+//! ```
 
 use super::setup::{ContactGeometry, Side};
 use crate::Result;
