@@ -1,8 +1,8 @@
 //! Manchester contact benchmark, case A-2.2 (CONTACT's reference output, Apache-2.0).
 
-use contact::geometry::{ContactGeometry, Track, Wheelset, rigid};
+use contact::geometry::{ContactGeometry, Pose, Side, Track, Wheelset};
 use contact::profiles::Profile;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 const REF: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
@@ -166,7 +166,8 @@ fn manchester_a22_positions_and_angles() {
             // (R300/R80 against the 1:40 tread, relative curvature < 1/100 mm): the 10 kN
             // patch is ~10 mm wide and the gap is not symmetric about its minimum, so
             // CONTACT's reference point sits up to 0.3 mm from the rigid point (largest
-            // on the left wheel at 1.0-1.5 mm shift, 0.28 and 0.22 mm); angles then differ
+            // on the left wheel at 1.0-1.5 mm shift, 0.28 and 0.22 mm; see
+            // `tread_offsets_are_the_elastic_patch`); angles then differ
             // by the rail slope over that distance, < 2 mrad.
             let (dy, dd, dx) = if flange {
                 (0.05e-3, 0.01, 0.15e-3)
@@ -251,4 +252,64 @@ fn flange_contact_onset_between_6_and_6_5_mm() {
             s * 1e3
         );
     }
+}
+
+/// CONTACT's normal approach per case (mm → m), from the `APPROACH` column.
+fn approaches(side: &str) -> Vec<f64> {
+    let out = std::fs::read_to_string(reference(&format!("mbench_a22_{side}.ref_out"))).unwrap();
+    let l: Vec<&str> = out.lines().collect();
+    (0..l.len())
+        .filter(|&i| l[i].contains("APPROACH"))
+        .map(|i| floats(l[i + 1])[3] * 1e-3)
+        .collect()
+}
+
+#[test]
+fn tread_offsets_are_the_elastic_patch() {
+    // Why the tread tolerance is 0.3 mm: lower the rigid wheelset by CONTACT's own
+    // approach (16-25 µm) and take the middle of the interpenetration region (the patch
+    // of a simple "overlap" model). On the tread CONTACT's reference location always lies
+    // between that middle and the rigid point (pressure concentrates towards the deepest
+    // penetration), so the rigid-elastic difference is the patch asymmetry, not an error.
+    let g = geometry(true);
+    let right = cases("right");
+    let sol = solve(&g, &right);
+    let mut checked = 0;
+    for (k, name, side) in [(0usize, "left", Side::Left), (1, "right", Side::Right)] {
+        let cs = cases(name);
+        let appr = approaches(name);
+        assert_eq!(appr.len(), 21);
+        for (i, r) in sol.iter().enumerate() {
+            let m = r.contacts[k][0];
+            // Tread contacts with a single minimum nearby (no two-point state).
+            if m.contact_angle > 0.2
+                || r.contacts[k].get(1).is_some_and(|q| q.gap < 0.05e-3)
+                || i < 2
+            {
+                continue;
+            }
+            let low = Pose {
+                vertical: r.pose.vertical - appr[i],
+                ..r.pose
+            };
+            let gap = |y: f64| g.gap_at(&low, side, y).map_or(1.0, |q| q.gap);
+            let (mut a, mut b) = (m.wheel_y, m.wheel_y);
+            while gap(a) < 0.0 {
+                a -= 1e-6;
+            }
+            while gap(b) < 0.0 {
+                b += 1e-6;
+            }
+            let mid = g.gap_at(&low, side, 0.5 * (a + b)).unwrap().rail_point[1];
+            let (lo, hi) = (mid.min(m.rail_point[1]), mid.max(m.rail_point[1]));
+            let theirs = -cs[i].ycp_tr;
+            // 0.02 mm slack: CONTACT's 0.2 mm grid.
+            assert!(
+                theirs > lo - 0.02e-3 && theirs < hi + 0.02e-3,
+                "{name} {i}: {theirs} not in [{lo}, {hi}]"
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked >= 20, "{checked}");
 }
