@@ -196,3 +196,38 @@ fn bad_setups_name_the_argument() {
     // Far off the rail: an error, not a panic.
     assert!(s.solve(0.2, 0.0).is_err());
 }
+
+mod robustness {
+    use super::*;
+    use contact::profiles::Kind;
+    use proptest::prelude::*;
+
+    fn profile(kind: Kind, pts: &[(f64, f64)]) -> Option<Profile> {
+        let mut v: Vec<(f64, f64)> = pts.to_vec();
+        v.sort_by(|a, b| a.0.total_cmp(&b.0));
+        v.dedup_by(|a, b| a.0 == b.0);
+        let (y, z): (Vec<f64>, Vec<f64>) = v.into_iter().unzip();
+        Profile::from_points(&y, &z, kind, 0.0).ok()
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 150, .. ProptestConfig::default() })]
+        /// Arbitrary (even absurd) profiles and poses: results or errors, never a panic.
+        #[test]
+        fn no_profile_or_pose_panics(
+            w in proptest::collection::vec((-0.08f64..0.08, -0.03f64..0.03), 4..25),
+            r in proptest::collection::vec((-0.05f64..0.05, -0.04f64..0.01), 4..25),
+            shift in -0.03f64..0.03, yaw in -0.1f64..0.1, gh in 0.0f64..0.05,
+        ) {
+            let (Some(w), Some(r)) = (profile(Kind::Wheel, &w), profile(Kind::Rail, &r)) else { return Ok(()); };
+            let track = Track { gauge_height: gh, ..Track::default() };
+            if let Ok(g) = ContactGeometry::new(&w, &r, track, Wheelset::default()) {
+                let _ = RigidSolver::new(&g).solve(shift, yaw);
+                let (mut s, mut out) = (GapScratch::new(), Vec::new());
+                let pose = Pose { lateral: shift, vertical: -0.001, roll: 0.01, yaw };
+                let _ = g.gap_minima(&pose, Side::Left, &mut s, &mut out);
+                let _ = contact::geometry::conicity::equivalent_conicity(&g, 0.003);
+            }
+        }
+    }
+}

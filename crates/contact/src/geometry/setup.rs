@@ -242,7 +242,7 @@ fn place_rail(r: &Profile, track: &Track, sin_b: f64, cos_b: f64) -> Result<(f64
     if at(ys[k]).1 > target {
         return Err(Error::input("gauge_height", "deeper than the rail profile"));
     }
-    let (mut a, mut b) = (ys[k], ys[k + 1]);
+    let (mut a, mut b) = (ys[k], ys[(k + 1).min(n)]);
     for _ in 0..80 {
         let m = 0.5 * (a + b);
         if at(m).1 > target { b = m } else { a = m }
