@@ -61,6 +61,54 @@ fn rigid_pose_touches_and_lowering_penetrates_by_the_envelope_rate() {
 }
 
 #[test]
+fn gap_gradient_matches_finite_differences() {
+    let g = geometry();
+    let (mut scratch, mut out) = (GapScratch::new(), Vec::new());
+    let base = Pose {
+        lateral: -0.0045,
+        vertical: 2e-4,
+        roll: -3e-4,
+        yaw: 0.008,
+    };
+    for side in Side::BOTH {
+        g.gap_minima(&base, side, &mut scratch, &mut out).unwrap();
+        for m in out.clone() {
+            let grad = g.gap_gradient(&base, side, &m);
+            // Central differences of the refined minimum (h = 1e-6): error O(h²·curvature)
+            // plus the 1e-10 m refinement tolerance / h, below 1e-4.
+            for (k, h) in [(0, 1e-6), (1, 1e-6), (2, 1e-6), (3, 1e-6)] {
+                let bump = |d: f64| {
+                    let mut p = base;
+                    match k {
+                        0 => p.lateral += d,
+                        1 => p.vertical += d,
+                        2 => p.roll += d,
+                        _ => p.yaw += d,
+                    }
+                    let (mut s2, mut o2) = (GapScratch::new(), Vec::new());
+                    g.gap_minima(&p, side, &mut s2, &mut o2).unwrap();
+                    o2.iter()
+                        .min_by(|a, b| {
+                            (a.wheel_y - m.wheel_y)
+                                .abs()
+                                .total_cmp(&(b.wheel_y - m.wheel_y).abs())
+                        })
+                        .unwrap()
+                        .gap
+                };
+                let fd = (bump(h) - bump(-h)) / (2.0 * h);
+                assert!(
+                    (fd - grad[k]).abs() < 1e-4 * (1.0 + fd.abs()),
+                    "{side:?} y_w {} d{k}: {fd} vs {}",
+                    m.wheel_y,
+                    grad[k]
+                );
+            }
+        }
+    }
+}
+
+#[test]
 fn mirrored_pose_swaps_the_wheels() {
     let g = geometry();
     let (mut scratch, mut a, mut b) = (GapScratch::new(), Vec::new(), Vec::new());

@@ -308,6 +308,35 @@ impl ContactGeometry {
         }
     }
 
+    /// Derivatives of a minimum's gap with respect to the pose, `[∂/∂lateral,
+    /// ∂/∂vertical, ∂/∂roll, ∂/∂yaw]` (m/m, m/rad), for a Newton solve on the pose. By the
+    /// envelope theorem they are those of the wheel point held fixed on the wheel
+    /// (translations; `e₁ × (P − O)` for roll, `e_z × (P − O)` for yaw), exact to first
+    /// order at the minimum; `m` must come from [`ContactGeometry::gap_minima`] at `pose`.
+    pub fn gap_gradient(&self, pose: &Pose, side: Side, m: &GapMinimum) -> [f64; 4] {
+        self.gradient_in_frame(&Frame::new(self, pose), side, m)
+    }
+
+    pub(crate) fn gradient_in_frame(&self, f: &Frame, side: Side, m: &GapMinimum) -> [f64; 4] {
+        let s = side.sign();
+        let slope = (m.contact_angle - self.track.inclination).tan();
+        let dg = |d: [f64; 3]| {
+            let dyr = s * d[1] * self.cos_b + d[2] * self.sin_b;
+            let dzr = -s * d[1] * self.sin_b + d[2] * self.cos_b;
+            dzr - slope * dyr
+        };
+        let p = m.wheel_point;
+        let r = [p[0] - f.o[0], p[1] - f.o[1], p[2] - f.o[2]];
+        let e = f.e1;
+        let roll = [
+            e[1] * r[2] - e[2] * r[1],
+            e[2] * r[0] - e[0] * r[2],
+            e[0] * r[1] - e[1] * r[0],
+        ];
+        let yaw = [-r[1], r[0], 0.0];
+        [dg([0.0, 1.0, 0.0]), dg([0.0, 0.0, 1.0]), dg(roll), dg(yaw)]
+    }
+
     /// Refine a bracketed minimum and describe it.
     pub(crate) fn refine(&self, f: &Frame, side: Side, a: f64, b: f64) -> Option<GapMinimum> {
         // The minimum is the root of the gap slope along the wheel (trace angle held

@@ -226,23 +226,8 @@ impl<'a> RigidSolver<'a> {
 
     /// `[∂g/∂z, ∂g/∂φ]` at a minimum, by the envelope theorem.
     fn jacobian_row(&self, f: &Frame, side: Side, m: &GapMinimum) -> [f64; 2] {
-        let g = self.geom;
-        let s = side.sign();
-        let slope = (m.contact_angle - g.track.inclination).tan();
-        let dg = |d: [f64; 3]| {
-            let dyr = s * d[1] * g.cos_b + d[2] * g.sin_b;
-            let dzr = -s * d[1] * g.sin_b + d[2] * g.cos_b;
-            dzr - slope * dyr
-        };
-        let p = m.wheel_point;
-        let r = [p[0] - f.o[0], p[1] - f.o[1], p[2] - f.o[2]];
-        let e = f.e1;
-        let dphi = [
-            e[1] * r[2] - e[2] * r[1],
-            e[2] * r[0] - e[0] * r[2],
-            e[0] * r[1] - e[1] * r[0],
-        ];
-        [dg([0.0, 0.0, 1.0]), dg(dphi)]
+        let d = self.geom.gradient_in_frame(f, side, m);
+        [d[1], d[2]]
     }
 }
 
