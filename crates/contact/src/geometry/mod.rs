@@ -17,6 +17,7 @@ pub mod conicity;
 pub mod gap;
 pub mod rigid;
 pub mod setup;
+mod solve1d;
 
 pub use gap::{GapMinimum, GapScratch, MAX_MINIMA, Pose};
 pub use rigid::{RigidContact, RigidSolver};
