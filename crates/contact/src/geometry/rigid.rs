@@ -27,8 +27,12 @@ pub struct RigidContact {
 impl RigidContact {
     /// Rolling-radius difference `r_right - r_left` of the main contacts (m): positive
     /// for a positive (rightward) shift on conical treads.
+    /// NaN for a default (unsolved) value.
     pub fn delta_r(&self) -> f64 {
-        self.contacts[1][0].rolling_radius - self.contacts[0][0].rolling_radius
+        match (self.contacts[0].first(), self.contacts[1].first()) {
+            (Some(l), Some(r)) => r.rolling_radius - l.rolling_radius,
+            _ => f64::NAN,
+        }
     }
 }
 
@@ -190,6 +194,12 @@ impl<'a> RigidSolver<'a> {
                     }
                 }
                 list.sort_by(|a, b| a.gap.total_cmp(&b.gap));
+            }
+            if let Some(side) = Side::BOTH
+                .into_iter()
+                .find(|s| out.contacts[s.index()].is_empty())
+            {
+                return Err(no_contact(side, &pose));
             }
             if !jumped {
                 out.lateral_shift = lateral_shift;
