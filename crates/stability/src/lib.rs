@@ -1,8 +1,16 @@
 //! `stability`: the curve-squeal model (wheel and rail dynamics, linearised contact,
 //! open-loop Nyquist stability, closed-loop poles, Monte Carlo).
 //!
+//! Conventions are those of `contact::frames`: contact frame x forward, y lateral (left),
+//! z normal into the wheel; forces on the wheel; relative velocity wheel minus rail.
 //! Errors are [`contact::Error`], shared by the whole chain.
 
+pub mod beam;
+pub mod coupling;
 pub mod modal;
+pub mod rail;
+pub mod tread;
+pub mod wheel;
 
+pub use contact::mechanics::LinearContact;
 pub use contact::{Error, Result};

@@ -1,0 +1,148 @@
+//! The coupled wheel/rail/contact model in the frequency domain.
+//!
+//! Forces on the wheel `F = [Fx, Fy, N, Mz]` per contact; wheel velocity `Y_w F`, rail
+//! velocity `−Y_r F` (the rail carries the opposite force), so the wheel-minus-rail
+//! velocity is `Δv = (Y_w + Y_r) F`. The linearised contact closes the loop,
+//! `F = A(ω) Δv` with, per contact,
+//! `A_tt = (N/V)·J` on (x, y, spin), `A_zz = −k_N/(iω)` (Hertz spring, `Δu_n = Δv_z/(iω)`)
+//! and `A_tz = f0·A_zz` (steady force ratios times ΔN). The open loop is
+//! `G(ω) = A(ω)·Y(ω) = −K_c·Y(ω)` and the closed loop is unstable where `det(I − G) = 0`
+//! has roots in the right half plane.
+
+use crate::rail::Rail;
+use crate::wheel::{DOF, WheelModes};
+use contact::error::finite;
+use contact::mechanics::LinearContact;
+use contact::{Error, Result};
+use num_complex::Complex64 as C64;
+use std::f64::consts::TAU;
+
+/// Index of each contact-law DOF in the 4-vector `[x, y, z, spin]`.
+pub const TANGENTIAL: [usize; 3] = [0, 1, 3];
+
+/// One contact patch of the coupled model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Contact {
+    pub linear: LinearContact,
+    /// Contact angle (rad), used to rotate the rail mobility.
+    pub angle: f64,
+}
+
+/// Wheel, rail and contacts.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Model {
+    pub wheel: WheelModes,
+    pub rail: Rail,
+    pub contacts: Vec<Contact>,
+}
+
+/// Velocity-proportional (`A_v`) and displacement-proportional (`A_u`) parts of the contact
+/// law of one contact: `F = A_v Δv + A_u Δu`, 4×4 each.
+pub fn contact_law(c: &LinearContact) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
+    let mut av = [[0.0; 4]; 4];
+    let mut au = [[0.0; 4]; 4];
+    let g = c.normal_load / c.speed;
+    for (a, &i) in TANGENTIAL.iter().enumerate() {
+        for (b, &j) in TANGENTIAL.iter().enumerate() {
+            av[i][j] = g * c.jacobian[a][b];
+        }
+        au[i][2] = -c.normal_stiffness * c.steady_force[a];
+    }
+    au[2][2] = -c.normal_stiffness;
+    (av, au)
+}
+
+impl Model {
+    pub fn new(wheel: WheelModes, rail: Rail, contacts: Vec<Contact>) -> Result<Self> {
+        if contacts.len() != wheel.n_contacts() {
+            return Err(Error::input(
+                "contact",
+                format!(
+                    "{} contacts given but the wheel shapes are for {} contact point(s)",
+                    contacts.len(),
+                    wheel.n_contacts()
+                ),
+            ));
+        }
+        for c in &contacts {
+            finite("contact_angle", c.angle)?;
+            let l = &c.linear;
+            LinearContact::new(
+                l.normal_load,
+                l.speed,
+                l.normal_stiffness,
+                l.jacobian,
+                l.steady_force,
+            )?;
+        }
+        Ok(Self {
+            wheel,
+            rail,
+            contacts,
+        })
+    }
+
+    /// Size of the open loop: 4 per contact.
+    pub fn dim(&self) -> usize {
+        DOF * self.contacts.len()
+    }
+
+    /// Total mobility `Y_w + Y_r` into `y` (row-major `dim × dim`).
+    pub fn mobility_into(&self, frequency: f64, y: &mut [C64]) {
+        let m = self.dim();
+        self.wheel.mobility_into(frequency, y);
+        if self.rail.is_rigid() {
+            return;
+        }
+        if let Rail::Beam { .. } = self.rail {
+            // Same rail section for every contact: track mobility once, rotate per pair.
+            let yt = self.rail.track_mobility(frequency);
+            for (c, cc) in self.contacts.iter().enumerate() {
+                for (d, cd) in self.contacts.iter().enumerate() {
+                    let r = crate::rail::rotate(&yt, cc.angle, cd.angle);
+                    for i in 0..DOF {
+                        for j in 0..DOF {
+                            y[(c * DOF + i) * m + d * DOF + j] += r[i][j];
+                        }
+                    }
+                }
+            }
+            return;
+        }
+        for (c, cc) in self.contacts.iter().enumerate() {
+            for (d, cd) in self.contacts.iter().enumerate() {
+                let r = self.rail.contact_mobility(frequency, cc.angle, cd.angle);
+                for i in 0..DOF {
+                    for j in 0..DOF {
+                        y[(c * DOF + i) * m + d * DOF + j] += r[i][j];
+                    }
+                }
+            }
+        }
+    }
+
+    /// Open loop `G = A(ω) Y(ω)` into `g`, using `y` as scratch (both `dim × dim`).
+    pub fn open_loop_into(&self, frequency: f64, y: &mut [C64], g: &mut [C64]) {
+        let m = self.dim();
+        self.mobility_into(frequency, y);
+        let w = TAU * frequency;
+        let inv_iw = C64::new(0.0, -1.0 / w);
+        g[..m * m].fill(C64::new(0.0, 0.0));
+        for (c, cc) in self.contacts.iter().enumerate() {
+            let (av, au) = contact_law(&cc.linear);
+            for i in 0..DOF {
+                let row = c * DOF + i;
+                for k in 0..DOF {
+                    let a = C64::from(av[i][k]) + inv_iw * au[i][k];
+                    if a == C64::new(0.0, 0.0) {
+                        continue;
+                    }
+                    let yrow = (c * DOF + k) * m;
+                    for j in 0..m {
+                        g[row * m + j] += a * y[yrow + j];
+                    }
+                }
+            }
+        }
+    }
+}
