@@ -7,7 +7,11 @@
 
 pub mod beam;
 pub mod coupling;
+pub mod eig;
+pub mod grid;
 pub mod modal;
+pub mod nyquist;
+pub mod poles;
 pub mod rail;
 pub mod tread;
 pub mod wheel;

@@ -1,0 +1,53 @@
+//! Adaptive frequency grid: a logarithmic base grid plus, around every wheel mode, points
+//! spaced in units of its half-power half-bandwidth `ζ_r f_r` (0.5 Hz at 5 kHz for
+//! ζ = 1e-4), dense at the peak and geometric away from it. A uniform grid resolving such
+//! peaks would need ~10⁶ points over 50 Hz–10 kHz.
+
+use crate::wheel::WheelModes;
+
+/// Offsets from a resonance in half-bandwidths (one side; mirrored).
+const OFFSETS: [f64; 16] = [
+    0.0, 0.2, 0.4, 0.6, 0.8, 1.0, 1.3, 1.7, 2.2, 3.0, 4.2, 6.0, 9.0, 14.0, 22.0, 35.0,
+];
+
+/// Grid options.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GridOptions {
+    /// Points of the logarithmic base grid over the band.
+    pub base_points: usize,
+    /// Smallest half-bandwidth used for refinement, relative to the mode frequency
+    /// (guards against ζ = 0).
+    pub min_relative_halfwidth: f64,
+}
+
+impl Default for GridOptions {
+    fn default() -> Self {
+        Self {
+            base_points: 400,
+            min_relative_halfwidth: 1e-6,
+        }
+    }
+}
+
+/// Sorted, de-duplicated grid over `[f_min, f_max]` (Hz).
+pub fn frequency_grid(wheel: &WheelModes, f_min: f64, f_max: f64, o: &GridOptions) -> Vec<f64> {
+    let mut f = Vec::with_capacity(o.base_points + wheel.n_modes() * 2 * OFFSETS.len());
+    let n = o.base_points.max(2);
+    let ratio = (f_max / f_min).ln() / (n - 1) as f64;
+    f.extend((0..n).map(|k| f_min * (ratio * k as f64).exp()));
+    for (&fr, &z) in wheel.frequency().iter().zip(wheel.damping()) {
+        let h = fr * z.max(o.min_relative_halfwidth);
+        for &t in &OFFSETS {
+            for x in [fr - t * h, fr + t * h] {
+                if x > f_min && x < f_max {
+                    f.push(x);
+                }
+            }
+        }
+    }
+    f.push(f_max);
+    f.sort_by(|a, b| a.total_cmp(b));
+    // Drop points closer than 1e-9 relative (coincident offsets, overlapping modes).
+    f.dedup_by(|b, a| (*b - *a) <= 1e-9 * *a);
+    f
+}

@@ -1,0 +1,436 @@
+//! Generalised Nyquist criterion on the open loop `G(ω) = A(ω)·Y(ω)` (see [`crate::coupling`]).
+//!
+//! The closed loop `det(I − G(s)) = 0` has, since the open loop is stable, as many
+//! right-half-plane roots as clockwise encirclements of +1 by the eigenvalue loci of `G`.
+//! Counting encirclements as crossings of the ray (1, +∞): a locus crossing it downwards
+//! (Im λ from + to − as ω increases) adds one unstable pair, upwards removes one.
+//! Eigenvalues are tracked by continuity (a per-frequency sort swaps branches where they
+//! pass close and creates crossings that do not exist), and crossings of one branch that
+//! cancel are paired off; the remaining downward crossings are the instabilities.
+
+use crate::coupling::{Model, contact_law};
+use crate::eig::ComplexEig;
+use crate::grid::{GridOptions, frequency_grid};
+use crate::wheel::DOF;
+use contact::{Error, Result};
+use num_complex::Complex64 as C64;
+use std::f64::consts::TAU;
+
+/// A step is halved when a branch moves by more than `STEP_REL·|λ| + STEP_ABS` (the absolute
+/// part ignores the round-off branches near 0, irrelevant for crossings beyond +1).
+const STEP_REL: f64 = 0.3;
+const STEP_ABS: f64 = 0.05;
+
+/// How eigenvalues are connected from one frequency to the next.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Tracking {
+    /// Match each eigenvalue to the linear extrapolation of a branch (the correct way).
+    Continuity,
+    /// Sort by real part at every frequency (diagnostic only: shows spurious crossings).
+    SortedByRealPart,
+}
+
+/// Sweep options.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NyquistOptions {
+    pub f_min: f64,
+    pub f_max: f64,
+    pub grid: GridOptions,
+    pub tracking: Tracking,
+    /// Bisection steps locating each crossing beyond +1 (0: linear interpolation only).
+    pub refine_iterations: usize,
+}
+
+impl Default for NyquistOptions {
+    fn default() -> Self {
+        Self {
+            f_min: 50.0,
+            f_max: 10_000.0,
+            grid: GridOptions::default(),
+            tracking: Tracking::Continuity,
+            refine_iterations: 30,
+        }
+    }
+}
+
+impl NyquistOptions {
+    pub fn validate(&self) -> Result<()> {
+        if !(self.f_min.is_finite() && self.f_min > 0.0) {
+            return Err(Error::input(
+                "f_min",
+                format!("must be finite and > 0, got {}", self.f_min),
+            ));
+        }
+        if !(self.f_max.is_finite() && self.f_max > self.f_min) {
+            return Err(Error::input(
+                "f_max",
+                format!(
+                    "must be finite and > f_min = {}, got {}",
+                    self.f_min, self.f_max
+                ),
+            ));
+        }
+        if self.grid.base_points < 2 {
+            return Err(Error::input("base_points", "need at least 2"));
+        }
+        Ok(())
+    }
+}
+
+/// A crossing of the real axis beyond +1 by one eigenvalue branch.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Crossing {
+    /// Frequency of the crossing (Hz).
+    pub frequency: f64,
+    /// Real part of the eigenvalue at the crossing (> 1).
+    pub real: f64,
+    pub branch: usize,
+    /// Downward (Im + → −): destabilising; upward: stabilising.
+    pub downward: bool,
+}
+
+/// Objective mechanism classification of an instability.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Mechanism {
+    /// The dominant wheel mode alone is negatively damped by the contact:
+    /// `ψᵀ A_v ψ > 2 ζ ω` (its effective damping ratio is negative).
+    FallingFriction,
+    /// The dominant mode alone is stable: the instability needs two or more modes
+    /// exchanging energy through the contact coupling.
+    ModeCoupling,
+}
+
+impl Mechanism {
+    pub fn name(self) -> &'static str {
+        match self {
+            Mechanism::FallingFriction => "falling_friction",
+            Mechanism::ModeCoupling => "mode_coupling",
+        }
+    }
+}
+
+/// One predicted instability.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Instability {
+    /// Crossing frequency (Hz).
+    pub frequency: f64,
+    /// Real part of the eigenvalue at the crossing (> 1; the further above 1 the more unstable).
+    pub margin: f64,
+    pub branch: usize,
+    /// Index of the dominant wheel mode at the crossing (largest contribution to `G`).
+    pub mode: usize,
+    /// Its natural frequency (Hz).
+    pub mode_frequency: f64,
+    /// Its damping ratio including the contact's velocity feedback, `ζ − ψᵀA_vψ/(2ω)`.
+    pub effective_damping: f64,
+    pub mechanism: Mechanism,
+}
+
+/// Result of one sweep.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NyquistResult {
+    /// Every crossing beyond +1, by branch then frequency.
+    pub crossings: Vec<Crossing>,
+    /// Uncancelled downward crossings.
+    pub instabilities: Vec<Instability>,
+    /// Net count of downward minus upward crossings (number of unstable closed-loop pairs).
+    pub net_count: i64,
+    /// Number of frequencies evaluated (adaptive grid plus step halvings, not refinements).
+    pub n_frequencies: usize,
+}
+
+/// Per-thread scratch for sweeps of models of one size.
+pub struct Scratch {
+    eig: ComplexEig,
+    y: Vec<C64>,
+    g: Vec<C64>,
+    lam: Vec<C64>,
+    prev: Vec<C64>,
+    prev2: Vec<C64>,
+    cur: Vec<C64>,
+    pred: Vec<C64>,
+    taken: Vec<bool>,
+    done: Vec<bool>,
+    pairs: Vec<(f64, usize, usize)>,
+}
+
+impl Scratch {
+    pub fn new(dim: usize) -> Self {
+        let z = C64::new(0.0, 0.0);
+        Self {
+            eig: ComplexEig::new(dim),
+            y: vec![z; dim * dim],
+            g: vec![z; dim * dim],
+            lam: vec![z; dim],
+            prev: vec![z; dim],
+            prev2: vec![z; dim],
+            cur: vec![z; dim],
+            pred: vec![z; dim],
+            taken: vec![false; dim],
+            done: vec![false; dim],
+            pairs: Vec::with_capacity(dim * dim),
+        }
+    }
+
+    fn fit(&mut self, dim: usize) {
+        if self.eig.dim() != dim {
+            *self = Scratch::new(dim);
+        }
+    }
+
+    /// Eigenvalues of `G` at `f` into `self.lam`.
+    fn eval(&mut self, model: &Model, f: f64) -> Result<()> {
+        model.open_loop_into(f, &mut self.y, &mut self.g);
+        self.eig.eigenvalues(&self.g, &mut self.lam)
+    }
+}
+
+/// Assign `lam` to branches predicted at `pred`, greedily by distance; result into `out`.
+fn assign(
+    lam: &[C64],
+    pred: &[C64],
+    out: &mut [C64],
+    taken: &mut [bool],
+    done: &mut [bool],
+    pairs: &mut Vec<(f64, usize, usize)>,
+) {
+    let n = lam.len();
+    pairs.clear();
+    for (b, p) in pred.iter().enumerate() {
+        for (k, l) in lam.iter().enumerate() {
+            pairs.push(((l - p).norm_sqr(), b, k));
+        }
+    }
+    pairs.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+    taken[..n].fill(false);
+    done[..n].fill(false);
+    for &(_, b, k) in pairs.iter() {
+        if !done[b] && !taken[k] {
+            out[b] = lam[k];
+            done[b] = true;
+            taken[k] = true;
+        }
+    }
+}
+
+fn sort_by_real(v: &mut [C64]) {
+    v.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
+}
+
+/// Run the sweep.
+pub fn nyquist(model: &Model, o: &NyquistOptions, s: &mut Scratch) -> Result<NyquistResult> {
+    o.validate()?;
+    model.rail.validate(o.f_min, o.f_max)?;
+    let n = model.dim();
+    s.fit(n);
+    let grid = frequency_grid(&model.wheel, o.f_min, o.f_max, &o.grid);
+    let mut crossings = Vec::new();
+    let (mut f_prev, mut f_prev2) = (0.0, 0.0);
+    // Pending frequencies, last = next; steps that move a branch too far are halved.
+    let mut pending: Vec<f64> = grid.iter().rev().copied().collect();
+    let mut evaluated = 0usize;
+    let max_evaluations = 20 * grid.len();
+    let mut k = 0usize;
+    while let Some(f) = pending.pop() {
+        s.eval(model, f)?;
+        evaluated += 1;
+        match (o.tracking, k) {
+            (Tracking::SortedByRealPart, _) | (Tracking::Continuity, 0) => {
+                s.cur.copy_from_slice(&s.lam);
+                if o.tracking == Tracking::SortedByRealPart {
+                    sort_by_real(&mut s.cur);
+                }
+            }
+            (Tracking::Continuity, _) => {
+                // Linear extrapolation of each branch from the last two points.
+                for b in 0..n {
+                    s.pred[b] = if k >= 2 {
+                        let t = (f - f_prev) / (f_prev - f_prev2);
+                        s.prev[b] + (s.prev[b] - s.prev2[b]) * t
+                    } else {
+                        s.prev[b]
+                    };
+                }
+                assign(
+                    &s.lam,
+                    &s.pred,
+                    &mut s.cur,
+                    &mut s.taken,
+                    &mut s.done,
+                    &mut s.pairs,
+                );
+                let too_far = (0..n).any(|b| {
+                    let (a, c) = (s.prev[b], s.cur[b]);
+                    (c - a).norm() > STEP_REL * a.norm().max(c.norm()) + STEP_ABS
+                });
+                if too_far && f - f_prev > 1e-7 * f && evaluated < max_evaluations {
+                    pending.push(f);
+                    pending.push(0.5 * (f + f_prev));
+                    continue;
+                }
+            }
+        }
+        if k > 0 {
+            for b in 0..n {
+                let (a, c) = (s.prev[b], s.cur[b]);
+                let down = a.im >= 0.0 && c.im < 0.0;
+                let up = a.im < 0.0 && c.im >= 0.0;
+                if !(down || up) {
+                    continue;
+                }
+                let t = a.im / (a.im - c.im);
+                let re = a.re + t * (c.re - a.re);
+                if re <= 1.0 && a.re <= 1.0 && c.re <= 1.0 {
+                    continue;
+                }
+                let (fc, rc) = refine(model, o, s, (f_prev, a), (f, c))?;
+                if rc > 1.0 {
+                    crossings.push(Crossing {
+                        frequency: fc,
+                        real: rc,
+                        branch: b,
+                        downward: down,
+                    });
+                }
+            }
+        }
+        // Shift history: prev2 <- prev, prev <- cur.
+        std::mem::swap(&mut s.prev2, &mut s.prev);
+        s.prev.copy_from_slice(&s.cur);
+        f_prev2 = f_prev;
+        f_prev = f;
+        k += 1;
+    }
+    crossings.sort_by(|a, b| {
+        a.branch
+            .cmp(&b.branch)
+            .then(a.frequency.total_cmp(&b.frequency))
+    });
+    let net_count = crossings
+        .iter()
+        .map(|c| if c.downward { 1 } else { -1 })
+        .sum();
+    let mut instabilities = Vec::new();
+    let mut stack: Vec<Crossing> = Vec::new();
+    let mut flush = |stack: &mut Vec<Crossing>| {
+        for c in stack.drain(..) {
+            if c.downward {
+                instabilities.push(describe(model, &c));
+            }
+        }
+    };
+    for c in &crossings {
+        if stack.last().is_some_and(|t| t.branch != c.branch) {
+            flush(&mut stack);
+        }
+        match stack.last() {
+            Some(t) if t.downward != c.downward => {
+                stack.pop();
+            }
+            _ => stack.push(*c),
+        }
+    }
+    flush(&mut stack);
+    instabilities.sort_by(|a, b| a.frequency.total_cmp(&b.frequency));
+    Ok(NyquistResult {
+        crossings,
+        instabilities,
+        net_count,
+        n_frequencies: evaluated,
+    })
+}
+
+/// Bisection on the sign of Im λ of branch `b` between two grid points; returns the
+/// crossing frequency and the real part there (linear interpolation on the final interval).
+fn refine(
+    model: &Model,
+    o: &NyquistOptions,
+    s: &mut Scratch,
+    (mut fa, mut la): (f64, C64),
+    (mut fb, mut lb): (f64, C64),
+) -> Result<(f64, f64)> {
+    if o.tracking == Tracking::Continuity {
+        for _ in 0..o.refine_iterations {
+            if fb - fa <= 1e-9 * fa {
+                break;
+            }
+            let fm = 0.5 * (fa + fb);
+            s.eval(model, fm)?;
+            let guess = (la + lb) * 0.5;
+            let lm = s
+                .lam
+                .iter()
+                .copied()
+                .min_by(|x, y| (x - guess).norm_sqr().total_cmp(&(y - guess).norm_sqr()))
+                .unwrap_or(guess);
+            if (lm.im >= 0.0) == (la.im >= 0.0) {
+                fa = fm;
+                la = lm;
+            } else {
+                fb = fm;
+                lb = lm;
+            }
+        }
+    }
+    let t = la.im / (la.im - lb.im);
+    Ok((fa + t * (fb - fa), la.re + t * (lb.re - la.re)))
+}
+
+/// Dominant mode, effective damping and mechanism at a crossing.
+fn describe(model: &Model, c: &Crossing) -> Instability {
+    let w = TAU * c.frequency;
+    let wheel = &model.wheel;
+    let laws: Vec<_> = model
+        .contacts
+        .iter()
+        .map(|k| contact_law(&k.linear))
+        .collect();
+    let inv_iw = C64::new(0.0, -1.0 / w);
+    let mut best = (0usize, -1.0f64);
+    for r in 0..wheel.n_modes() {
+        let wr = TAU * wheel.frequency()[r];
+        let d = C64::new(wr * wr - w * w, 2.0 * wheel.damping()[r] * wr * w).norm();
+        let mut apsi = 0.0;
+        let mut psi2 = 0.0;
+        for (ci, (av, au)) in laws.iter().enumerate() {
+            let p = wheel.shape(r, ci);
+            for i in 0..DOF {
+                let mut acc = C64::new(0.0, 0.0);
+                for j in 0..DOF {
+                    acc += (C64::from(av[i][j]) + inv_iw * au[i][j]) * p[j];
+                }
+                apsi += acc.norm_sqr();
+                psi2 += p[i] * p[i];
+            }
+        }
+        let contribution = (apsi * psi2).sqrt() * w / d;
+        if contribution > best.1 {
+            best = (r, contribution);
+        }
+    }
+    let r = best.0;
+    let wr = TAU * wheel.frequency()[r];
+    let mut feedback = 0.0;
+    for (ci, (av, _)) in laws.iter().enumerate() {
+        let p = wheel.shape(r, ci);
+        for i in 0..DOF {
+            for j in 0..DOF {
+                feedback += p[i] * av[i][j] * p[j];
+            }
+        }
+    }
+    let effective_damping = wheel.damping()[r] - feedback / (2.0 * wr);
+    Instability {
+        frequency: c.frequency,
+        margin: c.real,
+        branch: c.branch,
+        mode: r,
+        mode_frequency: wheel.frequency()[r],
+        effective_damping,
+        mechanism: if effective_damping < 0.0 {
+            Mechanism::FallingFriction
+        } else {
+            Mechanism::ModeCoupling
+        },
+    }
+}

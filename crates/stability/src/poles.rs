@@ -1,0 +1,88 @@
+//! Exact closed-loop poles for a rigid rail: state-space matrix of the wheel modes with the
+//! linearised contact, eigenvalues with faer.
+//!
+//! With modal coordinates `q`, `u = Ψ q` at the contacts and `F = A_v u̇ + A_u u`
+//! (see [`crate::coupling::contact_law`]):
+//! `q̈ + C q̇ + K q = Ψᵀ F`, i.e. `ẋ = [[0, I], [−K + ΨᵀA_uΨ, −C + ΨᵀA_vΨ]] x`.
+
+use crate::coupling::{Model, contact_law};
+use crate::eig::RealEig;
+use crate::wheel::DOF;
+use contact::{Error, Result};
+use std::f64::consts::TAU;
+
+/// One closed-loop eigenvalue `s` (one member of each conjugate pair, Im s ≥ 0).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Pole {
+    /// `Im s / 2π` (Hz).
+    pub frequency: f64,
+    /// `Re s` (1/s); positive means unstable.
+    pub growth_rate: f64,
+}
+
+/// All closed-loop poles with `Im s ≥ 0`, sorted by frequency.
+pub fn closed_loop_poles(model: &Model) -> Result<Vec<Pole>> {
+    if !model.rail.is_rigid() {
+        return Err(Error::input(
+            "rail",
+            "exact closed-loop poles need a rigid rail (use method=\"nyquist\" otherwise)",
+        ));
+    }
+    let wheel = &model.wheel;
+    let n = wheel.n_modes();
+    if n == 0 {
+        return Ok(Vec::new());
+    }
+    let laws: Vec<_> = model
+        .contacts
+        .iter()
+        .map(|k| contact_law(&k.linear))
+        .collect();
+    let mut eig = RealEig::new(2 * n);
+    let a = eig.matrix();
+    for r in 0..n {
+        a[(r, n + r)] = 1.0;
+        let wr = TAU * wheel.frequency()[r];
+        a[(n + r, r)] = -wr * wr;
+        a[(n + r, n + r)] = -2.0 * wheel.damping()[r] * wr;
+    }
+    for (ci, (av, au)) in laws.iter().enumerate() {
+        for r in 0..n {
+            let pr = wheel.shape(r, ci);
+            for k in 0..n {
+                let pk = wheel.shape(k, ci);
+                let (mut sv, mut su) = (0.0, 0.0);
+                for i in 0..DOF {
+                    if pr[i] == 0.0 {
+                        continue;
+                    }
+                    for j in 0..DOF {
+                        sv += pr[i] * av[i][j] * pk[j];
+                        su += pr[i] * au[i][j] * pk[j];
+                    }
+                }
+                a[(n + r, k)] += su;
+                a[(n + r, n + k)] += sv;
+            }
+        }
+    }
+    let mut poles: Vec<Pole> = eig
+        .eigenvalues()?
+        .into_iter()
+        .filter(|s| s.im >= 0.0)
+        .map(|s| Pole {
+            frequency: s.im / TAU,
+            growth_rate: s.re,
+        })
+        .collect();
+    poles.sort_by(|a, b| a.frequency.total_cmp(&b.frequency));
+    Ok(poles)
+}
+
+/// The unstable ones (growth rate > 0).
+pub fn unstable_poles(model: &Model) -> Result<Vec<Pole>> {
+    Ok(closed_loop_poles(model)?
+        .into_iter()
+        .filter(|p| p.growth_rate > 0.0)
+        .collect())
+}
