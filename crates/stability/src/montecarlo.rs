@@ -1,0 +1,252 @@
+//! Monte Carlo over the paper's Table 4 inputs (Alfi et al.): uniform distributions
+//! centred on the nominal values, one linearisation and one Nyquist sweep per run.
+//!
+//! Run `i` draws its inputs from ChaCha8 seeded with `seed` on stream `i`, in a fixed order,
+//! so every run is reproducible on its own and the whole result is bit-identical for any
+//! number of threads or any chunking of the run range.
+
+use crate::coupling::{Contact, Model};
+use crate::modal::ModalTable;
+use crate::nyquist::{NyquistOptions, NyquistResult, Scratch, nyquist};
+use crate::rail::Rail;
+use crate::tread::{ContactPoint, Damping, Side};
+use crate::wheel::WheelModes;
+use contact::error::{finite, non_negative, positive};
+use contact::mechanics::LinearContact;
+use contact::{Error, Result};
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
+use std::ops::Range;
+
+/// Nominal (steady curving) inputs of the squeal model, the paper's Table 3.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Nominal {
+    /// Normal load N (N).
+    pub normal_load: f64,
+    /// Rolling speed V (m/s).
+    pub speed: f64,
+    /// κ of the falling-friction factor `1 − λ e^{−κ/γ}` (creepage at saturation).
+    pub kappa: f64,
+    /// λ of the same factor (the paper fixes 0.65).
+    pub lambda: f64,
+    /// Contact angle (rad).
+    pub contact_angle: f64,
+    /// Creepages ξ, η (–) and φ (1/m).
+    pub creepage: [f64; 3],
+    /// Lateral contact position on the wheel profile (m, `modal::TreadPoint::y` convention).
+    pub lateral_position: f64,
+}
+
+/// Half-widths of the uniform distributions (Table 4 by default).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Ranges {
+    /// Relative, ±5 %.
+    pub normal_load: f64,
+    /// Relative, ±5 %.
+    pub speed: f64,
+    /// Relative, ±5 %.
+    pub kappa: f64,
+    /// Absolute (rad), ±0.5°.
+    pub contact_angle: f64,
+    /// Relative, ±10 % each.
+    pub creepage: [f64; 3],
+    /// Absolute (m), ±5 mm.
+    pub lateral_position: f64,
+}
+
+impl Default for Ranges {
+    fn default() -> Self {
+        Self {
+            normal_load: 0.05,
+            speed: 0.05,
+            kappa: 0.05,
+            contact_angle: 0.5f64.to_radians(),
+            creepage: [0.1; 3],
+            lateral_position: 5e-3,
+        }
+    }
+}
+
+/// One run's inputs (λ is not sampled: it is carried at its nominal value).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SampledInputs {
+    pub run: usize,
+    pub normal_load: f64,
+    pub speed: f64,
+    pub kappa: f64,
+    pub lambda: f64,
+    pub contact_angle: f64,
+    pub creepage: [f64; 3],
+    pub lateral_position: f64,
+}
+
+/// Where the wheel modes of a run come from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum WheelSource {
+    /// Fixed shapes at the contact point in the contact frame (one contact); the sampled
+    /// contact angle rotates the rail only and the lateral position is not used.
+    Modes(WheelModes),
+    /// A modal table: shapes interpolated at the sampled lateral position and rotated by the
+    /// sampled contact angle.
+    Table {
+        table: ModalTable,
+        side: Side,
+        damping: Damping,
+    },
+}
+
+/// A Monte Carlo study.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MonteCarlo {
+    pub nominal: Nominal,
+    pub ranges: Ranges,
+    pub seed: u64,
+    pub wheel: WheelSource,
+    pub rail: Rail,
+    pub options: NyquistOptions,
+}
+
+/// Outcome of one run: its inputs and either its sweep or why it failed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunResult {
+    pub inputs: SampledInputs,
+    pub outcome: Result<NyquistResult>,
+}
+
+fn uniform(rng: &mut ChaCha8Rng, centre: f64, half: f64) -> f64 {
+    centre + half * (2.0 * rng.random::<f64>() - 1.0)
+}
+
+impl MonteCarlo {
+    pub fn validate(&self) -> Result<()> {
+        let n = &self.nominal;
+        positive("normal_load", n.normal_load)?;
+        positive("speed", n.speed)?;
+        positive("kappa", n.kappa)?;
+        finite("lambda", n.lambda)?;
+        finite("contact_angle", n.contact_angle)?;
+        finite("lateral_position", n.lateral_position)?;
+        for &c in &n.creepage {
+            finite("creepage", c)?;
+        }
+        let r = &self.ranges;
+        for (name, v, max) in [
+            ("ranges.normal_load", r.normal_load, 1.0),
+            ("ranges.speed", r.speed, 1.0),
+            ("ranges.kappa", r.kappa, 1.0),
+            ("ranges.contact_angle", r.contact_angle, f64::INFINITY),
+            ("ranges.lateral_position", r.lateral_position, f64::INFINITY),
+        ] {
+            non_negative(name, v)?;
+            if v >= max {
+                return Err(Error::input(
+                    name,
+                    "relative range must be < 1 (keeps the value positive)",
+                ));
+            }
+        }
+        for &c in &r.creepage {
+            non_negative("ranges.creepage", c)?;
+        }
+        if let WheelSource::Modes(w) = &self.wheel
+            && w.n_contacts() != 1
+        {
+            return Err(Error::input(
+                "wheel",
+                "Monte Carlo runs one contact per wheel",
+            ));
+        }
+        self.options.validate()?;
+        self.rail.validate(self.options.f_min, self.options.f_max)
+    }
+
+    /// Inputs of run `run` (independent of every other run).
+    pub fn sample(&self, run: usize) -> SampledInputs {
+        let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
+        rng.set_stream(run as u64);
+        let (n, r) = (&self.nominal, &self.ranges);
+        let normal_load = uniform(&mut rng, n.normal_load, r.normal_load * n.normal_load);
+        let speed = uniform(&mut rng, n.speed, r.speed * n.speed);
+        let kappa = uniform(&mut rng, n.kappa, r.kappa * n.kappa);
+        let contact_angle = uniform(&mut rng, n.contact_angle, r.contact_angle);
+        let mut creepage = [0.0; 3];
+        for k in 0..3 {
+            creepage[k] = uniform(&mut rng, n.creepage[k], r.creepage[k] * n.creepage[k].abs());
+        }
+        let lateral_position = uniform(&mut rng, n.lateral_position, r.lateral_position);
+        SampledInputs {
+            run,
+            normal_load,
+            speed,
+            kappa,
+            lambda: n.lambda,
+            contact_angle,
+            creepage,
+            lateral_position,
+        }
+    }
+
+    fn one<L>(
+        &self,
+        linearise: &L,
+        inputs: &SampledInputs,
+        s: &mut Scratch,
+    ) -> Result<NyquistResult>
+    where
+        L: Fn(&SampledInputs) -> Result<LinearContact> + Sync,
+    {
+        let linear = linearise(inputs)?;
+        let wheel = match &self.wheel {
+            WheelSource::Modes(w) => w.clone(),
+            WheelSource::Table {
+                table,
+                side,
+                damping,
+            } => WheelModes::from_table(
+                table,
+                &[ContactPoint {
+                    y: inputs.lateral_position,
+                    angle: inputs.contact_angle,
+                }],
+                *side,
+                damping,
+            )?,
+        };
+        let contact = Contact {
+            linear,
+            angle: inputs.contact_angle,
+        };
+        let model = Model::new(wheel, self.rail.clone(), vec![contact])?;
+        nyquist(&model, &self.options, s)
+    }
+
+    /// Runs `runs` on `threads` worker threads (0: rayon's default). Results in run order.
+    pub fn run<L>(
+        &self,
+        linearise: &L,
+        runs: Range<usize>,
+        threads: usize,
+    ) -> Result<Vec<RunResult>>
+    where
+        L: Fn(&SampledInputs) -> Result<LinearContact> + Sync,
+    {
+        self.validate()?;
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .map_err(|e| Error::input("threads", e.to_string()))?;
+        Ok(pool.install(|| {
+            runs.into_par_iter()
+                .map_init(
+                    || Scratch::new(4),
+                    |s, i| {
+                        let inputs = self.sample(i);
+                        let outcome = self.one(linearise, &inputs, s);
+                        RunResult { inputs, outcome }
+                    },
+                )
+                .collect()
+        }))
+    }
+}
