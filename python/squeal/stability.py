@@ -1,1 +1,479 @@
-"""squeal.stability (filled in by its issue)."""
+"""Curve-squeal stability: wheel and rail dynamics coupled through the linearised contact.
+
+Conventions (``contact::frames``): contact frame x forward, y lateral (left), z normal into
+the wheel; forces on the wheel; relative velocity wheel minus rail. Every quantity is SI,
+frequencies in Hz.
+
+* :class:`WheelModes` — mass-normalised modes at the contact point(s), contact frame.
+* :class:`RigidRail`, :class:`EulerBernoulliRail`, :class:`TimoshenkoRail`, :class:`TableRail`
+  — rail mobilities, ``.mobility(frequency, contact_angle=0.0)`` → complex ``(n, 4, 4)``.
+* :func:`analyse` — generalised Nyquist (``method="nyquist"``) or exact closed-loop poles
+  (``method="poles"``, rigid rail).
+* :func:`monte_carlo` — the paper's Table 4 Monte Carlo around a user linearisation.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import astuple, dataclass, field
+from typing import Callable, NamedTuple, Sequence
+
+import numpy as np
+import polars as pl
+
+from squeal import _squeal
+from squeal._linear import LinearContact
+from squeal.errors import InputError
+
+__all__ = [
+    "BeamParameters",
+    "EulerBernoulliRail",
+    "LinearContact",
+    "MonteCarloResult",
+    "Nominal",
+    "Ranges",
+    "RigidRail",
+    "SampledInputs",
+    "TableRail",
+    "TimoshenkoRail",
+    "WheelModes",
+    "analyse",
+    "monte_carlo",
+]
+
+MODE_TYPES = ("axial", "radial", "circumferential")
+
+
+def _bad(name: str, reason: str) -> InputError:
+    return InputError(f"invalid argument `{name}`: {reason}")
+
+
+def _finite_array(name: str, value, ndim: int | tuple[int, ...]) -> np.ndarray:
+    try:
+        a = np.array(value, dtype=float)
+    except (TypeError, ValueError) as e:
+        raise _bad(name, f"not a numeric array ({e})") from None
+    dims = (ndim,) if isinstance(ndim, int) else ndim
+    if a.ndim not in dims:
+        raise _bad(name, f"must have {' or '.join(map(str, dims))} dimensions, got shape {a.shape}")
+    if not np.all(np.isfinite(a)):
+        raise _bad(name, "must be finite (no NaN or inf)")
+    return a
+
+
+def _scalar(name: str, value, *, positive: bool = False) -> float:
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise _bad(name, f"must be a number, got {value!r}") from None
+    if not math.isfinite(v) or (positive and v <= 0):
+        raise _bad(name, f"must be finite{' and > 0' if positive else ''}, got {value!r}")
+    return v
+
+
+# --- wheel -----------------------------------------------------------------------------
+
+
+class WheelModes:
+    """Wheel modes at the contact point(s).
+
+    ``frequency`` (Hz) and ``damping`` (viscous ratio ζ, 0 ≤ ζ < 1) of shape ``(n_modes,)``;
+    ``shapes`` mass-normalised ``[u_x, u_y, u_z, θ_z]`` (1/√kg, rad/(m·√kg)) in the contact
+    frame, ``(n_modes, 4)`` for one contact or ``(n_modes, n_contacts, 4)``. Optional
+    ``nodal_diameters`` and ``mode_type`` (axial/radial/circumferential) label the results.
+    """
+
+    def __init__(self, frequency, damping, shapes, *, nodal_diameters=None, mode_type=None):
+        f = _finite_array("frequency", frequency, 1)
+        z = _finite_array("damping", damping, 1)
+        s = _finite_array("shapes", shapes, (2, 3))
+        if s.ndim == 2:
+            s = s[:, None, :]
+        if s.shape[0] != f.size or s.shape[2] != 4:
+            raise _bad("shapes", f"must be (n_modes, 4) or (n_modes, n_contacts, 4) with n_modes = {f.size}, got {np.shape(shapes)}")
+        if z.shape != f.shape:
+            raise _bad("damping", f"shape {z.shape} differs from frequency {f.shape}")
+        if np.any(f <= 0):
+            raise _bad("frequency", "natural frequencies must be > 0 Hz")
+        if np.any(z < 0) or np.any(z >= 1):
+            raise _bad("damping", "damping ratios must satisfy 0 <= ζ < 1")
+        self.frequency, self.damping, self.shapes = f, z, np.ascontiguousarray(s)
+        n = f.size
+        self.nodal_diameters = None if nodal_diameters is None else np.asarray(nodal_diameters, dtype=np.int64)
+        if self.nodal_diameters is not None and self.nodal_diameters.shape != (n,):
+            raise _bad("nodal_diameters", f"must have shape ({n},)")
+        self.mode_type = None if mode_type is None else [str(t) for t in mode_type]
+        if self.mode_type is not None:
+            if len(self.mode_type) != n or any(t not in MODE_TYPES for t in self.mode_type):
+                raise _bad("mode_type", f"one of {MODE_TYPES} per mode")
+
+    @property
+    def n_modes(self) -> int:
+        return self.frequency.size
+
+    @property
+    def n_contacts(self) -> int:
+        return self.shapes.shape[1]
+
+    def _args(self):
+        return self.frequency.tolist(), self.damping.tolist(), self.n_contacts, self.shapes.ravel().tolist()
+
+    def mobility(self, frequency) -> np.ndarray:
+        """Y(ω) = Σ iω ψψᵀ/(ω_r² − ω² + 2iζω_rω), complex ``(n, 4·n_contacts, 4·n_contacts)``."""
+        f = _finite_array("frequency", frequency, (0, 1)).reshape(-1)
+        w, wr = 2 * np.pi * f[:, None], 2 * np.pi * self.frequency[None, :]
+        h = 1j * w / (wr**2 - w**2 + 2j * self.damping * wr * w)
+        psi = self.shapes.reshape(self.n_modes, -1)
+        return np.einsum("fr,ri,rj->fij", h, psi, psi)
+
+
+# --- rail ------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class BeamParameters:
+    """Rail bending in one direction on a two-layer support (per unit length of rail)."""
+
+    young: float
+    shear: float
+    inertia: float
+    area: float
+    shear_coefficient: float
+    density: float
+    pad_stiffness: float
+    pad_loss: float
+    sleeper_mass: float
+    ballast_stiffness: float
+    ballast_loss: float
+
+    @staticmethod
+    def uic60_vertical() -> "BeamParameters":
+        """UIC60 on concrete sleepers, vertical (values and sources: docs/stability.md)."""
+        return BeamParameters(*_squeal._stability_rail_defaults()[0])
+
+    @staticmethod
+    def uic60_lateral() -> "BeamParameters":
+        return BeamParameters(*_squeal._stability_rail_defaults()[1])
+
+    def _list(self) -> list[float]:
+        return [_scalar(f"{k}", v) for k, v in zip(self.__dataclass_fields__, astuple(self))]
+
+
+class _Rail:
+    _kind = "rigid"
+
+    def _spec(self):
+        return (self._kind, [], [], [], [], [])
+
+    def mobility(self, frequency, contact_angle: float = 0.0) -> np.ndarray:
+        """Point mobility (m/(N·s)) in the contact frame, complex ``(n, 4, 4)``."""
+        f = _finite_array("frequency", frequency, (0, 1)).reshape(-1)
+        if np.any(f <= 0):
+            raise _bad("frequency", "must be > 0 Hz")
+        a = _scalar("contact_angle", contact_angle)
+        out = _squeal._stability_rail_mobility(self._spec(), np.ascontiguousarray(f), a)
+        return np.asarray(out).reshape(-1, 4, 4)
+
+
+class RigidRail(_Rail):
+    """An immobile rail."""
+
+
+@dataclass(frozen=True)
+class _BeamRail(_Rail):
+    vertical: BeamParameters = field(default_factory=BeamParameters.uic60_vertical)
+    lateral: BeamParameters = field(default_factory=BeamParameters.uic60_lateral)
+
+    def _spec(self):
+        return (self._kind, self.vertical._list(), self.lateral._list(), [], [], [])
+
+
+class EulerBernoulliRail(_BeamRail):
+    """Infinite Euler–Bernoulli rail in vertical and lateral bending (UIC60 defaults).
+
+    Set ``pad_stiffness=0`` in both directions for a free rail: Y = (1 − i)/(4 m c_B).
+    """
+
+    _kind = "euler_bernoulli"
+
+
+class TimoshenkoRail(_BeamRail):
+    """Infinite Timoshenko rail on pad / sleeper / ballast, vertical and lateral (UIC60 defaults)."""
+
+    _kind = "timoshenko"
+
+
+class TableRail(_Rail):
+    """User FRF table: ``frequency`` (n,) increasing, ``mobility`` complex (n, 4, 4) in the
+    track frame (x, y, z, spin), linearly interpolated and rotated by the contact angle."""
+
+    _kind = "table"
+
+    def __init__(self, frequency, mobility):
+        f = _finite_array("frequency", frequency, 1)
+        y = np.asarray(mobility, dtype=complex)
+        if y.shape != (f.size, 4, 4):
+            raise _bad("mobility", f"must have shape ({f.size}, 4, 4), got {y.shape}")
+        if not np.all(np.isfinite(y)):
+            raise _bad("mobility", "must be finite")
+        if f.size < 2 or np.any(np.diff(f) <= 0):
+            raise _bad("frequency", "need >= 2 strictly increasing frequencies")
+        self.frequency, self.values = f, y
+
+    def _spec(self):
+        v = self.values.ravel()
+        return (self._kind, [], [], self.frequency.tolist(), v.real.tolist(), v.imag.tolist())
+
+
+def _rail(rail) -> _Rail:
+    if rail is None:
+        return RigidRail()
+    if not isinstance(rail, _Rail):
+        raise _bad("rail", f"must be a rail model (RigidRail, TimoshenkoRail, ...), got {type(rail).__name__}")
+    return rail
+
+
+# --- analysis --------------------------------------------------------------------------
+
+
+def _contact_spec(c, angle: float):
+    if not isinstance(c, LinearContact):
+        raise _bad("contact", f"must be a LinearContact, got {type(c).__name__}")
+    return (c.normal_load, c.speed, c.normal_stiffness, c.jacobian.ravel().tolist(), c.steady_force.tolist(), angle)
+
+
+def _contacts(contact, contact_angle, n_contacts: int):
+    cs = list(contact) if isinstance(contact, (list, tuple)) else [contact]
+    angles = list(contact_angle) if isinstance(contact_angle, (list, tuple, np.ndarray)) else [contact_angle] * len(cs)
+    if len(cs) != n_contacts:
+        raise _bad("contact", f"{len(cs)} contact(s) given, the wheel shapes are for {n_contacts}")
+    if len(angles) != len(cs):
+        raise _bad("contact_angle", "one angle per contact")
+    return [_contact_spec(c, _scalar("contact_angle", a)) for c, a in zip(cs, angles)]
+
+
+def _band(f_min, f_max):
+    a, b = _scalar("f_min", f_min, positive=True), _scalar("f_max", f_max, positive=True)
+    if a >= b:
+        raise _bad("f_min", f"must be < f_max, got {a} >= {b}")
+    return a, b
+
+
+def _label_modes(df: pl.DataFrame, wheel: WheelModes) -> pl.DataFrame:
+    idx = df["mode"].to_numpy()
+    nd = [None] * idx.size if wheel.nodal_diameters is None else wheel.nodal_diameters[idx]
+    mt = [None] * idx.size if wheel.mode_type is None else [wheel.mode_type[i] for i in idx]
+    return df.with_columns(
+        pl.Series("nodal_diameters", nd, dtype=pl.Int64),
+        pl.Series("mode_type", mt, dtype=pl.Utf8),
+    )
+
+
+def analyse(
+    wheel: WheelModes,
+    contact: LinearContact | Sequence[LinearContact],
+    *,
+    rail=None,
+    f_min: float = 50.0,
+    f_max: float = 10000.0,
+    method: str = "nyquist",
+    contact_angle: float | Sequence[float] = 0.0,
+    base_points: int = 400,
+) -> pl.DataFrame:
+    """Stability of the wheel/rail/contact loop.
+
+    ``method="nyquist"``: one row per predicted instability — ``frequency`` (Hz, crossing of
+    the real axis beyond +1), ``margin`` (real part of the eigenvalue there, > 1), ``mode``
+    (index of the dominant wheel mode), ``mode_frequency``, ``nodal_diameters``,
+    ``mode_type``, ``effective_damping`` (ζ − ψᵀA_vψ/2ω of that mode) and ``mechanism``
+    (``falling_friction`` if that mode alone is negatively damped, else ``mode_coupling``).
+    ``method="poles"`` (rigid rail only): unstable closed-loop eigenvalues as ``frequency``
+    (Hz) and ``growth_rate`` (1/s). ``contact`` may be a list (two contacts on one wheel).
+    """
+    if not isinstance(wheel, WheelModes):
+        raise _bad("wheel", f"must be WheelModes, got {type(wheel).__name__}")
+    rail = _rail(rail)
+    a, b = _band(f_min, f_max)
+    cs = _contacts(contact, contact_angle, wheel.n_contacts)
+    if method == "poles":
+        f, g = _squeal._stability_poles(*wheel._args(), cs, rail._spec())
+        keep = (np.asarray(g) > 0) & (np.asarray(f) >= 0)
+        return pl.DataFrame({"frequency": np.asarray(f)[keep], "growth_rate": np.asarray(g)[keep]})
+    if method != "nyquist":
+        raise _bad("method", f'must be "nyquist" or "poles", got {method!r}')
+    if not isinstance(base_points, int) or base_points < 2:
+        raise _bad("base_points", "must be an integer >= 2")
+    d = _squeal._stability_nyquist(*wheel._args(), cs, rail._spec(), a, b, base_points)
+    df = pl.DataFrame(
+        {k: d[k] for k in ("frequency", "margin", "mode", "mode_frequency", "effective_damping", "mechanism", "branch")},
+        schema={"frequency": pl.Float64, "margin": pl.Float64, "mode": pl.Int64, "mode_frequency": pl.Float64,
+                "effective_damping": pl.Float64, "mechanism": pl.Utf8, "branch": pl.Int64},
+    )
+    return _label_modes(df, wheel)
+
+
+def crossings(wheel: WheelModes, contact, *, rail=None, f_min=50.0, f_max=10000.0, contact_angle=0.0,
+              base_points: int = 400) -> pl.DataFrame:
+    """Every crossing of the real axis beyond +1 by a tracked eigenvalue branch
+    (``downward`` destabilising, upward stabilising); their net count is the number of
+    unstable closed-loop pairs."""
+    rail = _rail(rail)
+    a, b = _band(f_min, f_max)
+    cs = _contacts(contact, contact_angle, wheel.n_contacts)
+    d = _squeal._stability_nyquist(*wheel._args(), cs, rail._spec(), a, b, base_points)
+    return pl.DataFrame(
+        {"frequency": d["crossing_frequency"], "real": d["crossing_real"], "branch": d["crossing_branch"],
+         "downward": d["crossing_downward"]},
+        schema={"frequency": pl.Float64, "real": pl.Float64, "branch": pl.Int64, "downward": pl.Boolean},
+    )
+
+
+# --- Monte Carlo -----------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Nominal:
+    """Nominal inputs (the paper's Table 3): N (N), V (m/s), κ and λ of the falling factor
+    ``1 − λ e^{−κ/γ}``, contact angle (rad), creepages (ξ, η, φ [1/m]), lateral position (m)."""
+
+    normal_load: float
+    speed: float
+    kappa: float
+    contact_angle: float
+    creepage: tuple[float, float, float]
+    lambda_: float = 0.65
+    lateral_position: float = 0.0
+
+    def _list(self) -> list[float]:
+        c = _finite_array("creepage", self.creepage, 1)
+        if c.shape != (3,):
+            raise _bad("creepage", "must be (xi, eta, phi)")
+        return [_scalar("normal_load", self.normal_load, positive=True), _scalar("speed", self.speed, positive=True),
+                _scalar("kappa", self.kappa, positive=True), _scalar("lambda_", self.lambda_),
+                _scalar("contact_angle", self.contact_angle), *c.tolist(),
+                _scalar("lateral_position", self.lateral_position)]
+
+
+@dataclass(frozen=True)
+class Ranges:
+    """Half-widths of the uniform distributions, the paper's Table 4 by default: relative for
+    N, V, κ and the creepages; absolute for the contact angle (rad) and lateral position (m)."""
+
+    normal_load: float = 0.05
+    speed: float = 0.05
+    kappa: float = 0.05
+    contact_angle: float = math.radians(0.5)
+    creepage: tuple[float, float, float] = (0.1, 0.1, 0.1)
+    lateral_position: float = 0.005
+
+    def _list(self) -> list[float]:
+        c = _finite_array("ranges.creepage", self.creepage, 1)
+        return [self.normal_load, self.speed, self.kappa, self.contact_angle, *c.tolist(), self.lateral_position]
+
+
+@dataclass(frozen=True)
+class SampledInputs:
+    """One run's inputs, passed to the user's linearisation."""
+
+    run: int
+    normal_load: float
+    speed: float
+    kappa: float
+    lambda_: float
+    contact_angle: float
+    creepage: tuple[float, float, float]
+    lateral_position: float
+
+
+class MonteCarloResult(NamedTuple):
+    runs: pl.DataFrame
+    """One row per run: sampled inputs, ``n_unstable`` (−1 if failed) and ``error``."""
+    instabilities: pl.DataFrame
+    """One row per instability: ``run``, ``frequency``, ``margin``, mode, mechanism."""
+
+
+def _adapter(linearise: Callable[[SampledInputs], LinearContact]):
+    def call(d: dict):
+        i = SampledInputs(d["run"], d["normal_load"], d["speed"], d["kappa"], d["lambda"], d["contact_angle"],
+                          tuple(d["creepage"]), d["lateral_position"])
+        c = linearise(i)
+        if not isinstance(c, LinearContact):
+            raise TypeError(f"linearise must return a LinearContact, got {type(c).__name__}")
+        return (c.normal_load, c.speed, c.normal_stiffness, c.jacobian.ravel().tolist(), c.steady_force.tolist())
+
+    return call
+
+
+def monte_carlo(
+    wheel: WheelModes,
+    linearise: Callable[[SampledInputs], LinearContact],
+    nominal: Nominal,
+    *,
+    rail=None,
+    runs: int = 50,
+    seed: int = 0,
+    threads: int = 0,
+    ranges: Ranges | None = None,
+    f_min: float = 50.0,
+    f_max: float = 10000.0,
+    base_points: int = 400,
+    progress: bool = True,
+    chunk: int | None = None,
+) -> MonteCarloResult:
+    """Monte Carlo of the Nyquist analysis over the Table 4 inputs.
+
+    ``linearise(inputs: SampledInputs) -> LinearContact`` is called once per run (from worker
+    threads, with the GIL); an exception fails that run only (recorded in ``runs.error``).
+    Run ``i`` uses ChaCha stream ``i`` of ``seed``: results are identical for any ``threads``
+    (0 = all cores). Runs go in chunks with a tqdm progress bar; Ctrl-C stops after the
+    current chunk and raises KeyboardInterrupt.
+    """
+    if not isinstance(wheel, WheelModes) or wheel.n_contacts != 1:
+        raise _bad("wheel", "must be WheelModes with one contact")
+    if not callable(linearise):
+        raise _bad("linearise", "must be callable")
+    if not isinstance(nominal, Nominal):
+        raise _bad("nominal", "must be a Nominal")
+    for name, v in (("runs", runs), ("threads", threads), ("seed", seed)):
+        if not isinstance(v, int) or v < 0:
+            raise _bad(name, f"must be a non-negative integer, got {v!r}")
+    rail = _rail(rail)
+    a, b = _band(f_min, f_max)
+    nom, rng = nominal._list(), (ranges or Ranges())._list()
+    chunk = chunk or max(4, 2 * (threads or 2))
+    fn = _adapter(linearise)
+    parts = []
+    bar = None
+    if progress:
+        from tqdm.auto import tqdm
+
+        bar = tqdm(total=runs, desc="squeal Monte Carlo", unit="run")
+    try:
+        for start in range(0, runs, chunk):
+            stop = min(runs, start + chunk)
+            parts.append(_squeal._stability_monte_carlo(
+                wheel.frequency.tolist(), wheel.damping.tolist(), wheel.shapes.ravel().tolist(), fn, nom, rng,
+                rail._spec(), a, b, base_points, seed, start, stop, threads))
+            if bar is not None:
+                bar.update(stop - start)
+    finally:
+        if bar is not None:
+            bar.close()
+    return _collect(parts, wheel)
+
+
+def _collect(parts: list[dict], wheel: WheelModes) -> MonteCarloResult:
+    cols = ("run", "normal_load", "speed", "kappa", "lambda", "contact_angle", "xi", "eta", "phi",
+            "lateral_position", "n_unstable")
+    runs = pl.DataFrame(
+        {**{c: np.concatenate([p[c] for p in parts]) if parts else [] for c in cols},
+         "error": [e for p in parts for e in p["error"]]},
+        schema={**{c: pl.Int64 if c in ("run", "n_unstable") else pl.Float64 for c in cols}, "error": pl.Utf8},
+    )
+    icols = ("run", "frequency", "margin", "mode", "mode_frequency", "effective_damping")
+    inst = pl.DataFrame(
+        {**{c: np.concatenate([p["instabilities"][c] for p in parts]) if parts else [] for c in icols},
+         "mechanism": [m for p in parts for m in p["instabilities"]["mechanism"]]},
+        schema={**{c: pl.Int64 if c in ("run", "mode") else pl.Float64 for c in icols}, "mechanism": pl.Utf8},
+    )
+    return MonteCarloResult(runs, _label_modes(inst, wheel))

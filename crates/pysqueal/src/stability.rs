@@ -1,7 +1,471 @@
-//! Bindings of the stability link (filled in by its issue).
+//! Bindings of the stability link: flat numpy arrays in and out, shapes checked in
+//! `python/squeal/stability.py` and again by the core constructors.
 
+use crate::error::{BindError, BindResult, detached};
+use contact::Error;
+use contact::mechanics::LinearContact;
+use num_complex::Complex64 as C64;
+use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use stability::beam::{BeamSupport, BeamTheory};
+use stability::coupling::{Contact, Model};
+use stability::montecarlo::{MonteCarlo, Nominal, Ranges, RunResult, SampledInputs, WheelSource};
+use stability::nyquist::{NyquistOptions, Scratch, nyquist};
+use stability::poles::closed_loop_poles;
+use stability::rail::{FrfTable, M4, Rail, uic60_concrete};
+use stability::wheel::WheelModes;
 
-pub fn register(_m: &Bound<'_, PyModule>) -> PyResult<()> {
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(_stability_rail_defaults, m)?)?;
+    m.add_function(wrap_pyfunction!(_stability_rail_mobility, m)?)?;
+    m.add_function(wrap_pyfunction!(_stability_nyquist, m)?)?;
+    m.add_function(wrap_pyfunction!(_stability_poles, m)?)?;
+    m.add_function(wrap_pyfunction!(_stability_monte_carlo, m)?)?;
     Ok(())
+}
+
+/// Rail spec from Python: `(kind, vertical[11], lateral[11], table_frequency,
+/// table_values.real, table_values.imag)` (tables flat `(n, 4, 4)`).
+type RailSpec = (String, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>);
+/// Contact spec: `(N, V, k_N, jacobian[9] row-major, steady_force[3], contact_angle)`.
+type ContactSpec = (f64, f64, f64, Vec<f64>, Vec<f64>, f64);
+
+const SUPPORT_FIELDS: usize = 11;
+
+fn support(v: &[f64], what: &str) -> BindResult<BeamSupport> {
+    if v.len() != SUPPORT_FIELDS {
+        return Err(Error::input(what, format!("expected {SUPPORT_FIELDS} parameters")).into());
+    }
+    Ok(BeamSupport {
+        young: v[0],
+        shear: v[1],
+        inertia: v[2],
+        area: v[3],
+        shear_coefficient: v[4],
+        density: v[5],
+        pad_stiffness: v[6],
+        pad_loss: v[7],
+        sleeper_mass: v[8],
+        ballast_stiffness: v[9],
+        ballast_loss: v[10],
+    })
+}
+
+fn fields(b: &BeamSupport) -> Vec<f64> {
+    vec![
+        b.young,
+        b.shear,
+        b.inertia,
+        b.area,
+        b.shear_coefficient,
+        b.density,
+        b.pad_stiffness,
+        b.pad_loss,
+        b.sleeper_mass,
+        b.ballast_stiffness,
+        b.ballast_loss,
+    ]
+}
+
+fn rail(spec: &RailSpec) -> BindResult<Rail> {
+    let (kind, vertical, lateral, tf, re, im) = spec;
+    Ok(match kind.as_str() {
+        "rigid" => Rail::Rigid,
+        "euler_bernoulli" | "timoshenko" => {
+            let r = Rail::Beam {
+                theory: if kind == "timoshenko" {
+                    BeamTheory::Timoshenko
+                } else {
+                    BeamTheory::EulerBernoulli
+                },
+                vertical: support(vertical, "vertical")?,
+                lateral: support(lateral, "lateral")?,
+            };
+            r.validate(1.0, 2.0)?;
+            r
+        }
+        "table" => {
+            if re.len() != 16 * tf.len() || im.len() != re.len() {
+                return Err(Error::input("values", "shape must be (n_frequencies, 4, 4)").into());
+            }
+            let values: Vec<M4> = (0..tf.len())
+                .map(|k| {
+                    std::array::from_fn(|i| {
+                        std::array::from_fn(|j| {
+                            let o = 16 * k + 4 * i + j;
+                            C64::new(re[o], im[o])
+                        })
+                    })
+                })
+                .collect();
+            Rail::Table(FrfTable::new(tf.clone(), values)?)
+        }
+        other => return Err(Error::input("rail", format!("unknown rail kind {other:?}")).into()),
+    })
+}
+
+fn linear(c: &ContactSpec) -> BindResult<Contact> {
+    let (n, v, kn, j, f0, angle) = c;
+    if j.len() != 9 || f0.len() != 3 {
+        return Err(Error::input("contact", "jacobian must be 3x3 and steady_force 3").into());
+    }
+    let jac = std::array::from_fn(|a| std::array::from_fn(|b| j[3 * a + b]));
+    let f = [f0[0], f0[1], f0[2]];
+    Ok(Contact {
+        linear: LinearContact::new(*n, *v, *kn, jac, f)?,
+        angle: *angle,
+    })
+}
+
+fn wheel(
+    freq: &[f64],
+    damping: &[f64],
+    n_contacts: usize,
+    shapes: &[f64],
+) -> BindResult<WheelModes> {
+    Ok(WheelModes::new(
+        freq.to_vec(),
+        damping.to_vec(),
+        n_contacts,
+        shapes.to_vec(),
+    )?)
+}
+
+fn options(f_min: f64, f_max: f64, base_points: usize) -> NyquistOptions {
+    let mut o = NyquistOptions {
+        f_min,
+        f_max,
+        ..Default::default()
+    };
+    o.grid.base_points = base_points;
+    o
+}
+
+/// UIC60-on-concrete parameters `(vertical[11], lateral[11])` in the field order of the
+/// Python rail classes.
+#[pyfunction]
+fn _stability_rail_defaults() -> (Vec<f64>, Vec<f64>) {
+    let (v, l) = uic60_concrete();
+    (fields(&v), fields(&l))
+}
+
+/// Rail mobility in the contact frame, flat `(n, 4, 4)` complex.
+#[pyfunction]
+fn _stability_rail_mobility<'py>(
+    py: Python<'py>,
+    spec: RailSpec,
+    frequency: PyReadonlyArray1<'py, f64>,
+    contact_angle: f64,
+) -> PyResult<Bound<'py, PyArray1<C64>>> {
+    let f = frequency.as_slice()?.to_vec();
+    let out = detached(py, move || {
+        let r = rail(&spec)?;
+        contact::error::finite("contact_angle", contact_angle)?;
+        let mut out = Vec::with_capacity(16 * f.len());
+        for &x in &f {
+            if !(x.is_finite() && x > 0.0) {
+                return Err(
+                    Error::input("frequency", format!("must be finite and > 0, got {x}")).into(),
+                );
+            }
+            r.validate(x, x)?;
+            let m = r.contact_mobility(x, contact_angle, contact_angle);
+            out.extend(m.iter().flatten());
+        }
+        Ok(out)
+    })?;
+    Ok(PyArray1::from_vec(py, out))
+}
+
+fn model(
+    freq: &[f64],
+    damping: &[f64],
+    n_contacts: usize,
+    shapes: &[f64],
+    contacts: &[ContactSpec],
+    rail_spec: &RailSpec,
+) -> BindResult<Model> {
+    let w = wheel(freq, damping, n_contacts, shapes)?;
+    let cs = contacts
+        .iter()
+        .map(linear)
+        .collect::<BindResult<Vec<_>>>()?;
+    Ok(Model::new(w, rail(rail_spec)?, cs)?)
+}
+
+/// Nyquist sweep: dict of arrays (instabilities and all crossings) plus counts.
+#[allow(clippy::too_many_arguments)]
+#[pyfunction]
+fn _stability_nyquist<'py>(
+    py: Python<'py>,
+    frequency: Vec<f64>,
+    damping: Vec<f64>,
+    n_contacts: usize,
+    shapes: Vec<f64>,
+    contacts: Vec<ContactSpec>,
+    rail_spec: RailSpec,
+    f_min: f64,
+    f_max: f64,
+    base_points: usize,
+) -> PyResult<Bound<'py, PyDict>> {
+    let r = detached(py, move || {
+        let m = model(
+            &frequency, &damping, n_contacts, &shapes, &contacts, &rail_spec,
+        )?;
+        Ok(nyquist(
+            &m,
+            &options(f_min, f_max, base_points),
+            &mut Scratch::new(m.dim()),
+        )?)
+    })?;
+    let d = PyDict::new(py);
+    let inst = &r.instabilities;
+    d.set_item(
+        "frequency",
+        PyArray1::from_iter(py, inst.iter().map(|i| i.frequency)),
+    )?;
+    d.set_item(
+        "margin",
+        PyArray1::from_iter(py, inst.iter().map(|i| i.margin)),
+    )?;
+    d.set_item(
+        "branch",
+        PyArray1::from_iter(py, inst.iter().map(|i| i.branch as i64)),
+    )?;
+    d.set_item(
+        "mode",
+        PyArray1::from_iter(py, inst.iter().map(|i| i.mode as i64)),
+    )?;
+    d.set_item(
+        "mode_frequency",
+        PyArray1::from_iter(py, inst.iter().map(|i| i.mode_frequency)),
+    )?;
+    d.set_item(
+        "effective_damping",
+        PyArray1::from_iter(py, inst.iter().map(|i| i.effective_damping)),
+    )?;
+    d.set_item(
+        "mechanism",
+        inst.iter().map(|i| i.mechanism.name()).collect::<Vec<_>>(),
+    )?;
+    let c = &r.crossings;
+    d.set_item(
+        "crossing_frequency",
+        PyArray1::from_iter(py, c.iter().map(|x| x.frequency)),
+    )?;
+    d.set_item(
+        "crossing_real",
+        PyArray1::from_iter(py, c.iter().map(|x| x.real)),
+    )?;
+    d.set_item(
+        "crossing_branch",
+        PyArray1::from_iter(py, c.iter().map(|x| x.branch as i64)),
+    )?;
+    d.set_item(
+        "crossing_downward",
+        c.iter().map(|x| x.downward).collect::<Vec<_>>(),
+    )?;
+    d.set_item("net_count", r.net_count)?;
+    d.set_item("n_frequencies", r.n_frequencies)?;
+    Ok(d)
+}
+
+/// All closed-loop poles with Im ≥ 0 (rigid rail): `(frequency, growth_rate)`.
+#[pyfunction]
+fn _stability_poles<'py>(
+    py: Python<'py>,
+    frequency: Vec<f64>,
+    damping: Vec<f64>,
+    n_contacts: usize,
+    shapes: Vec<f64>,
+    contacts: Vec<ContactSpec>,
+    rail_spec: RailSpec,
+) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>)> {
+    let p = detached(py, move || {
+        let m = model(
+            &frequency, &damping, n_contacts, &shapes, &contacts, &rail_spec,
+        )?;
+        Ok(closed_loop_poles(&m)?)
+    })?;
+    Ok((
+        PyArray1::from_iter(py, p.iter().map(|x| x.frequency)),
+        PyArray1::from_iter(py, p.iter().map(|x| x.growth_rate)),
+    ))
+}
+
+fn inputs_dict<'py>(py: Python<'py>, i: &SampledInputs) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("run", i.run)?;
+    d.set_item("normal_load", i.normal_load)?;
+    d.set_item("speed", i.speed)?;
+    d.set_item("kappa", i.kappa)?;
+    d.set_item("lambda", i.lambda)?;
+    d.set_item("contact_angle", i.contact_angle)?;
+    d.set_item("creepage", i.creepage.to_vec())?;
+    d.set_item("lateral_position", i.lateral_position)?;
+    Ok(d)
+}
+
+/// Calls the Python linearisation `f(inputs: dict) -> (N, V, k_N, J[9], f0[3])` with the GIL.
+fn py_linearise(f: &Py<PyAny>, i: &SampledInputs) -> contact::Result<LinearContact> {
+    Python::attach(|py| {
+        let r = inputs_dict(py, i)
+            .and_then(|d| f.call1(py, (d,)))
+            .and_then(|out| out.extract::<(f64, f64, f64, Vec<f64>, Vec<f64>)>(py));
+        match r {
+            Ok((n, v, kn, j, f0)) if j.len() == 9 && f0.len() == 3 => LinearContact::new(
+                n,
+                v,
+                kn,
+                std::array::from_fn(|a| std::array::from_fn(|b| j[3 * a + b])),
+                [f0[0], f0[1], f0[2]],
+            ),
+            Ok(_) => Err(Error::input(
+                "linearise",
+                "must return jacobian 3x3 and steady_force 3",
+            )),
+            Err(e) => Err(Error::input("linearise", format!("raised {}", e))),
+        }
+    })
+}
+
+/// Monte Carlo runs `[start, stop)`; returns per-run inputs and errors, and the instabilities.
+#[allow(clippy::too_many_arguments)]
+#[pyfunction]
+fn _stability_monte_carlo<'py>(
+    py: Python<'py>,
+    frequency: Vec<f64>,
+    damping: Vec<f64>,
+    shapes: Vec<f64>,
+    linearise: Py<PyAny>,
+    nominal: Vec<f64>,
+    ranges: Vec<f64>,
+    rail_spec: RailSpec,
+    f_min: f64,
+    f_max: f64,
+    base_points: usize,
+    seed: u64,
+    start: usize,
+    stop: usize,
+    threads: usize,
+) -> PyResult<Bound<'py, PyDict>> {
+    if nominal.len() != 9 || ranges.len() != 8 {
+        return Err(BindError::from(Error::input(
+            "nominal",
+            "internal: 9 nominal and 8 ranges values",
+        ))
+        .into());
+    }
+    let res: Vec<RunResult> = detached(py, move || {
+        let mc = MonteCarlo {
+            nominal: Nominal {
+                normal_load: nominal[0],
+                speed: nominal[1],
+                kappa: nominal[2],
+                lambda: nominal[3],
+                contact_angle: nominal[4],
+                creepage: [nominal[5], nominal[6], nominal[7]],
+                lateral_position: nominal[8],
+            },
+            ranges: Ranges {
+                normal_load: ranges[0],
+                speed: ranges[1],
+                kappa: ranges[2],
+                contact_angle: ranges[3],
+                creepage: [ranges[4], ranges[5], ranges[6]],
+                lateral_position: ranges[7],
+            },
+            seed,
+            wheel: WheelSource::Modes(wheel(&frequency, &damping, 1, &shapes)?),
+            rail: rail(&rail_spec)?,
+            options: options(f_min, f_max, base_points),
+        };
+        Ok(mc.run(
+            &|i: &SampledInputs| py_linearise(&linearise, i),
+            start..stop,
+            threads,
+        )?)
+    })?;
+    let d = PyDict::new(py);
+    let inp: Vec<&SampledInputs> = res.iter().map(|r| &r.inputs).collect();
+    d.set_item(
+        "run",
+        PyArray1::from_iter(py, inp.iter().map(|i| i.run as i64)),
+    )?;
+    d.set_item(
+        "normal_load",
+        PyArray1::from_iter(py, inp.iter().map(|i| i.normal_load)),
+    )?;
+    d.set_item(
+        "speed",
+        PyArray1::from_iter(py, inp.iter().map(|i| i.speed)),
+    )?;
+    d.set_item(
+        "kappa",
+        PyArray1::from_iter(py, inp.iter().map(|i| i.kappa)),
+    )?;
+    d.set_item(
+        "lambda",
+        PyArray1::from_iter(py, inp.iter().map(|i| i.lambda)),
+    )?;
+    d.set_item(
+        "contact_angle",
+        PyArray1::from_iter(py, inp.iter().map(|i| i.contact_angle)),
+    )?;
+    for (k, name) in ["xi", "eta", "phi"].iter().enumerate() {
+        d.set_item(
+            *name,
+            PyArray1::from_iter(py, inp.iter().map(|i| i.creepage[k])),
+        )?;
+    }
+    d.set_item(
+        "lateral_position",
+        PyArray1::from_iter(py, inp.iter().map(|i| i.lateral_position)),
+    )?;
+    d.set_item(
+        "error",
+        res.iter()
+            .map(|r| r.outcome.as_ref().err().map(|e| e.to_string()))
+            .collect::<Vec<_>>(),
+    )?;
+    d.set_item(
+        "n_unstable",
+        PyArray1::from_iter(
+            py,
+            res.iter().map(|r| {
+                r.outcome
+                    .as_ref()
+                    .map_or(-1, |o| o.instabilities.len() as i64)
+            }),
+        ),
+    )?;
+    let mut run = Vec::new();
+    let mut cols: [Vec<f64>; 4] = Default::default();
+    let mut mode = Vec::new();
+    let mut mech = Vec::new();
+    for r in &res {
+        if let Ok(o) = &r.outcome {
+            for i in &o.instabilities {
+                run.push(r.inputs.run as i64);
+                cols[0].push(i.frequency);
+                cols[1].push(i.margin);
+                cols[2].push(i.mode_frequency);
+                cols[3].push(i.effective_damping);
+                mode.push(i.mode as i64);
+                mech.push(i.mechanism.name());
+            }
+        }
+    }
+    let inst = PyDict::new(py);
+    inst.set_item("run", PyArray1::from_vec(py, run))?;
+    let [f, m, mf, ed] = cols;
+    inst.set_item("frequency", PyArray1::from_vec(py, f))?;
+    inst.set_item("margin", PyArray1::from_vec(py, m))?;
+    inst.set_item("mode", PyArray1::from_vec(py, mode))?;
+    inst.set_item("mode_frequency", PyArray1::from_vec(py, mf))?;
+    inst.set_item("effective_damping", PyArray1::from_vec(py, ed))?;
+    inst.set_item("mechanism", mech)?;
+    d.set_item("instabilities", inst)?;
+    Ok(d)
 }

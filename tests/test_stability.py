@@ -1,0 +1,217 @@
+"""squeal.stability: closed forms through the Python API, input validation, Monte Carlo."""
+
+import math
+
+import numpy as np
+import polars as pl
+import pytest
+
+import squeal
+from squeal import stability as st
+
+TAU = 2 * math.pi
+
+
+def lateral_contact(slope, n=7e4, v=16.7, kn=1.2e9, f0y=0.35):
+    j = np.zeros((3, 3))
+    j[1, 1] = slope
+    return st.LinearContact(n, v, kn, j, [0.0, f0y, 0.0])
+
+
+# --- rail ------------------------------------------------------------------------------
+
+
+def free(p: st.BeamParameters) -> st.BeamParameters:
+    from dataclasses import replace
+
+    return replace(p, pad_stiffness=0.0, sleeper_mass=0.0, ballast_stiffness=0.0)
+
+
+def test_free_euler_bernoulli_rail_closed_form():
+    """Y = (1 − i)/(4 m c_B), c_B = (EI/m)^{1/4} √ω: exact, round-off tolerance 1e-12."""
+    v, l = free(st.BeamParameters.uic60_vertical()), free(st.BeamParameters.uic60_lateral())
+    rail = st.EulerBernoulliRail(v, l)
+    f = np.array([100.0, 1000.0, 8000.0])
+    y = rail.mobility(f)
+    assert y.shape == (3, 4, 4) and y.dtype == complex
+    for p, k in ((v, 2), (l, 1)):
+        m = p.density * p.area
+        cb = (p.young * p.inertia / m) ** 0.25 * np.sqrt(TAU * f)
+        np.testing.assert_allclose(y[:, k, k], (1 - 1j) / (4 * m * cb), rtol=1e-12)
+    assert np.all(y[:, 0, 0] == 0) and np.all(y[:, 3, 3] == 0)
+
+
+def test_timoshenko_track_resonance():
+    """Vertical receptance peaks at the root of ρAω² = s(ω) (rail on pads against the sleeper
+    mass) — within 0.5 % on a 0.5 Hz grid with loss factors reduced to 1 %."""
+    from dataclasses import replace
+
+    v = replace(st.BeamParameters.uic60_vertical(), pad_loss=0.01, ballast_loss=0.01)
+    rail = st.TimoshenkoRail(v, st.BeamParameters.uic60_lateral())
+    f = np.arange(300.0, 1000.0, 0.5)
+    peak = f[np.argmax(np.abs(rail.mobility(f)[:, 2, 2]))]
+    w = TAU * f
+    q = v.density * v.area * w**2 - v.pad_stiffness * (v.ballast_stiffness - v.sleeper_mass * w**2) / (
+        v.pad_stiffness + v.ballast_stiffness - v.sleeper_mass * w**2)
+    root = f[np.argmin(np.abs(q))]
+    assert abs(peak - root) < 5e-3 * root
+
+
+def test_table_rail_and_contact_angle():
+    """A table rail interpolates linearly; the contact angle mixes y and z as cos²/sin²."""
+    f = np.array([10.0, 20000.0])
+    vals = np.zeros((2, 4, 4), complex)
+    vals[:, 1, 1] = [1e-6, 3e-6]
+    vals[:, 2, 2] = [2e-6j, 2e-6j]
+    t = st.TableRail(f, vals)
+    d = 0.2
+    y = t.mobility([10005.0], contact_angle=d)[0]
+    yl = 1e-6 + 2e-6 * (10005.0 - 10.0) / (20000.0 - 10.0)
+    assert y[2, 2] == pytest.approx(math.sin(d) ** 2 * yl + math.cos(d) ** 2 * 2e-6j, rel=1e-12)
+
+
+# --- analysis --------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("factor", [0.95, 1.05])
+def test_single_mode_falling_friction_threshold(factor):
+    """Unstable exactly when N·|∂μ/∂γ|·ψ²/V > 2ζω (derivation: crates/stability/tests/
+    nyquist_poles.rs); Nyquist and exact poles agree, crossing at ω_r with margin = ratio."""
+    fr, zeta, psi, n, v = 3000.0, 1e-4, 0.15, 7e4, 16.7
+    s = factor * 2 * zeta * TAU * fr * v / (n * psi**2)
+    w = st.WheelModes([fr], [zeta], [[0.0, psi, 0.0, 0.0]], nodal_diameters=[4], mode_type=["axial"])
+    c = lateral_contact(s)
+    ny = st.analyse(w, c)
+    po = st.analyse(w, c, method="poles")
+    assert set(["frequency", "margin", "mechanism", "mode"]) <= set(ny.columns)
+    assert set(["frequency", "growth_rate"]) <= set(po.columns)
+    if factor > 1:
+        assert ny.height == 1 and po.height == 1
+        r = ny.row(0, named=True)
+        assert r["frequency"] == pytest.approx(fr, rel=1e-6)
+        assert r["margin"] == pytest.approx(factor, rel=1e-6)
+        assert r["mechanism"] == "falling_friction" and r["nodal_diameters"] == 4 and r["mode_type"] == "axial"
+        assert po["frequency"][0] == pytest.approx(fr, rel=1e-6)
+    else:
+        assert ny.height == 0 and po.height == 0
+
+
+def test_two_contacts_match_exact_poles():
+    """Two contacts on one wheel (8×8 open loop, cross mobilities through the shared modes):
+    onset found by bisection on the exact poles, then Nyquist stable at 0.97× and finding the
+    unstable pole (frequency within 2 %) at 1.03× the critical friction slope."""
+    rng = np.random.default_rng(3)
+    fr = np.array([900.0, 1700.0, 2600.0])
+    w = st.WheelModes(fr, [1e-4] * 3, rng.uniform(-0.3, 0.3, (3, 2, 4)))
+
+    def contacts(alpha):
+        return [lateral_contact(20.0 * alpha, kn=5e8), lateral_contact(-5.0 * alpha, n=2e4, kn=2e8, f0y=-0.3)]
+
+    def n_poles(alpha):
+        return st.analyse(w, contacts(alpha), method="poles").height
+
+    assert n_poles(0.0) == 0 and n_poles(1.0) > 0
+    lo, hi = 0.0, 1.0
+    for _ in range(40):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if n_poles(mid) else (mid, hi)
+    assert st.analyse(w, contacts(0.97 * hi), contact_angle=[0.0, 0.6]).height == 0
+    ny = st.analyse(w, contacts(1.03 * hi), contact_angle=[0.0, 0.6])
+    po = st.analyse(w, contacts(1.03 * hi), method="poles")
+    assert ny.height == po.height > 0
+    for f in ny["frequency"]:
+        assert np.min(np.abs(po["frequency"].to_numpy() - f) / f) < 0.02
+    # One contact given for a two-contact wheel is an input error.
+    with pytest.raises(squeal.InputError, match="contact"):
+        st.analyse(w, contacts(1.0)[0])
+
+
+def test_no_friction_stable_on_timoshenko_rail():
+    rng = np.random.default_rng(5)
+    w = st.WheelModes(rng.uniform(100, 9000, 30), [1e-4] * 30, rng.uniform(-0.3, 0.3, (30, 4)))
+    c = st.LinearContact(7e4, 16.7, 1.2e9, np.zeros((3, 3)), np.zeros(3))
+    assert st.analyse(w, c, rail=st.TimoshenkoRail()).height == 0
+    assert st.crossings(w, c, rail=st.TimoshenkoRail()).filter(pl.col("downward")).height == \
+        st.crossings(w, c, rail=st.TimoshenkoRail()).filter(~pl.col("downward")).height
+
+
+def test_bad_input():
+    good = dict(frequency=[1000.0], damping=[1e-4], shapes=[[0, 0.1, 0, 0]])
+    for bad, name in (
+        (dict(shapes=[[0, 0.1, 0]]), "shapes"),
+        (dict(damping=[-1e-4]), "damping"),
+        (dict(damping=[1e-4, 1e-4]), "damping"),
+        (dict(frequency=[float("nan")]), "frequency"),
+        (dict(shapes=[[0, float("nan"), 0, 0]]), "shapes"),
+    ):
+        with pytest.raises(squeal.InputError, match=name):
+            st.WheelModes(**{**good, **bad})
+    w = st.WheelModes(**good)
+    c = lateral_contact(1.0)
+    with pytest.raises(squeal.InputError, match="f_min"):
+        st.analyse(w, c, f_min=5000.0, f_max=100.0)
+    with pytest.raises(squeal.InputError, match="speed"):
+        st.LinearContact(7e4, 0.0, 1e9, np.zeros((3, 3)), np.zeros(3))
+    with pytest.raises(squeal.InputError, match="method"):
+        st.analyse(w, c, method="bode")
+    with pytest.raises(squeal.InputError, match="rail"):
+        st.analyse(w, c, rail=st.TimoshenkoRail(), method="poles")
+    with pytest.raises(squeal.InputError):
+        st.TimoshenkoRail().mobility([-1.0])
+    assert issubclass(squeal.InputError, ValueError)
+
+
+# --- Monte Carlo -----------------------------------------------------------------------
+
+MU0, ETA_S = 0.35, 0.002
+
+
+def falling_law(inputs: st.SampledInputs) -> st.LinearContact:
+    """f(η) = −μ0 tanh(η/η_s)(1 − λ e^{−κ/η}) and its exact slope (lateral only)."""
+    eta, k, lam = inputs.creepage[1], inputs.kappa, inputs.lambda_
+    t, e = math.tanh(eta / ETA_S), math.exp(-k / eta)
+    g, dg = 1 - lam * e, -lam * e * k / eta**2
+    slope = -MU0 * ((1 - t * t) / ETA_S * g + t * dg)
+    j = np.zeros((3, 3))
+    j[1, 1] = slope
+    return st.LinearContact(inputs.normal_load, inputs.speed, 1.2e9, j, [0.0, -MU0 * t * g, 0.0])
+
+
+CASE1 = st.Nominal(69.7e3, 60 / 3.6, 0.007, math.radians(-1.0), (0.0045, 0.0087, -0.0355))
+
+
+def mc_wheel():
+    fr = np.array([450.0, 1200.0, 2500.0, 4900.0])
+    return st.WheelModes(fr, [2e-3, 1e-3, 3e-4, 1e-4], np.tile([0.0, 0.02, 0.01, 0.0], (4, 1)))
+
+
+def test_monte_carlo_reproducible_and_tabular():
+    a = st.monte_carlo(mc_wheel(), falling_law, CASE1, runs=10, seed=11, threads=1, progress=False)
+    b = st.monte_carlo(mc_wheel(), falling_law, CASE1, runs=10, seed=11, threads=2, progress=False, chunk=3)
+    assert a.runs.equals(b.runs) and a.instabilities.equals(b.instabilities)
+    assert a.runs.height == 10 and a.runs["error"].null_count() == 10
+    assert {"run", "frequency", "margin", "mode", "mechanism"} <= set(a.instabilities.columns)
+    # Sampled within Table 4.
+    assert a.runs["normal_load"].is_between(0.95 * 69.7e3, 1.05 * 69.7e3).all()
+    assert (a.runs["lambda"] == 0.65).all()
+    assert a.instabilities.height > 0
+
+
+def test_monte_carlo_records_failed_runs():
+    def picky(i):
+        if i.run % 3 == 0:
+            raise RuntimeError("no convergence")
+        return falling_law(i)
+
+    r = st.monte_carlo(mc_wheel(), picky, CASE1, runs=9, threads=2, progress=False)
+    err = r.runs["error"].to_list()
+    assert [e is not None for e in err] == [k % 3 == 0 for k in range(9)]
+    assert "no convergence" in err[0]
+    assert (r.runs.filter(pl.col("error").is_not_null())["n_unstable"] == -1).all()
+
+
+def test_monte_carlo_bad_input():
+    with pytest.raises(squeal.InputError, match="speed"):
+        st.monte_carlo(mc_wheel(), falling_law, st.Nominal(7e4, -1.0, 0.007, 0.0, (0, 0.01, 0)), progress=False)
+    with pytest.raises(squeal.InputError, match="runs"):
+        st.monte_carlo(mc_wheel(), falling_law, CASE1, runs=-1, progress=False)
