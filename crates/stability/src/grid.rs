@@ -6,9 +6,8 @@
 use crate::wheel::WheelModes;
 
 /// Offsets from a resonance in half-bandwidths (one side; mirrored).
-const OFFSETS: [f64; 16] = [
-    0.0, 0.2, 0.4, 0.6, 0.8, 1.0, 1.3, 1.7, 2.2, 3.0, 4.2, 6.0, 9.0, 14.0, 22.0, 35.0,
-];
+/// Beyond the last offset, the sweep's step halving adds points where branches move fast.
+const OFFSETS: [f64; 11] = [0.0, 0.25, 0.5, 0.75, 1.0, 1.5, 2.2, 3.3, 5.0, 8.0, 13.0];
 
 /// Grid options.
 #[derive(Debug, Clone, Copy, PartialEq)]

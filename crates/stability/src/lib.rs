@@ -19,3 +19,4 @@ pub mod wheel;
 
 pub use contact::mechanics::LinearContact;
 pub use contact::{Error, Result};
+pub use num_complex::Complex64 as C64;

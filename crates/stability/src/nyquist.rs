@@ -18,7 +18,7 @@ use std::f64::consts::TAU;
 
 /// A step is halved when a branch moves by more than `STEP_REL·|λ| + STEP_ABS` (the absolute
 /// part ignores the round-off branches near 0, irrelevant for crossings beyond +1).
-const STEP_REL: f64 = 0.3;
+const STEP_REL: f64 = 0.5;
 const STEP_ABS: f64 = 0.05;
 
 /// How eigenvalues are connected from one frequency to the next.
@@ -37,7 +37,7 @@ pub struct NyquistOptions {
     pub f_max: f64,
     pub grid: GridOptions,
     pub tracking: Tracking,
-    /// Bisection steps locating each crossing beyond +1 (0: linear interpolation only).
+    /// False-position steps locating each crossing beyond +1 (0: linear interpolation only).
     pub refine_iterations: usize,
 }
 
@@ -48,7 +48,7 @@ impl Default for NyquistOptions {
             f_max: 10_000.0,
             grid: GridOptions::default(),
             tracking: Tracking::Continuity,
-            refine_iterations: 30,
+            refine_iterations: 8,
         }
     }
 }
@@ -340,8 +340,9 @@ pub fn nyquist(model: &Model, o: &NyquistOptions, s: &mut Scratch) -> Result<Nyq
     })
 }
 
-/// Bisection on the sign of Im λ of branch `b` between two grid points; returns the
-/// crossing frequency and the real part there (linear interpolation on the final interval).
+/// Locate the zero of Im λ of one branch between two grid points by the Illinois variant
+/// of false position (the branch at a trial frequency is the eigenvalue nearest the chord);
+/// returns the crossing frequency and the real part there.
 fn refine(
     model: &Model,
     o: &NyquistOptions,
@@ -349,31 +350,53 @@ fn refine(
     (mut fa, mut la): (f64, C64),
     (mut fb, mut lb): (f64, C64),
 ) -> Result<(f64, f64)> {
-    if o.tracking == Tracking::Continuity {
-        for _ in 0..o.refine_iterations {
-            if fb - fa <= 1e-9 * fa {
-                break;
+    let chord = |fa: f64, la: C64, fb: f64, lb: C64| {
+        let t = la.im / (la.im - lb.im);
+        (fa + t * (fb - fa), la.re + t * (lb.re - la.re))
+    };
+    if o.tracking != Tracking::Continuity {
+        return Ok(chord(fa, la, fb, lb));
+    }
+    // Illinois weights: halve the retained end's Im when the same end is kept twice.
+    let (mut wa, mut wb) = (1.0, 1.0);
+    let mut side = 0i8;
+    for _ in 0..o.refine_iterations {
+        if fb - fa <= 1e-10 * fa {
+            break;
+        }
+        let (ia, ib) = (la.im * wa, lb.im * wb);
+        let t = (ia / (ia - ib)).clamp(1e-9, 1.0 - 1e-9);
+        let fm = fa + t * (fb - fa);
+        s.eval(model, fm)?;
+        let guess = la + (lb - la) * t;
+        let lm = s
+            .lam
+            .iter()
+            .copied()
+            .min_by(|x, y| (x - guess).norm_sqr().total_cmp(&(y - guess).norm_sqr()))
+            .unwrap_or(guess);
+        if lm.im == 0.0 {
+            return Ok((fm, lm.re));
+        }
+        if (lm.im > 0.0) == (la.im > 0.0) {
+            fa = fm;
+            la = lm;
+            wa = 1.0;
+            if side == 1 {
+                wb *= 0.5;
             }
-            let fm = 0.5 * (fa + fb);
-            s.eval(model, fm)?;
-            let guess = (la + lb) * 0.5;
-            let lm = s
-                .lam
-                .iter()
-                .copied()
-                .min_by(|x, y| (x - guess).norm_sqr().total_cmp(&(y - guess).norm_sqr()))
-                .unwrap_or(guess);
-            if (lm.im >= 0.0) == (la.im >= 0.0) {
-                fa = fm;
-                la = lm;
-            } else {
-                fb = fm;
-                lb = lm;
+            side = 1;
+        } else {
+            fb = fm;
+            lb = lm;
+            wb = 1.0;
+            if side == -1 {
+                wa *= 0.5;
             }
+            side = -1;
         }
     }
-    let t = la.im / (la.im - lb.im);
-    Ok((fa + t * (fb - fa), la.re + t * (lb.re - la.re)))
+    Ok(chord(fa, la, fb, lb))
 }
 
 /// Dominant mode, effective damping and mechanism at a crossing.

@@ -23,6 +23,21 @@ pub struct WheelModes {
     shapes: Vec<f64>,
     /// Table metadata of each mode when built from a [`crate::modal::ModalTable`].
     info: Vec<Option<Mode>>,
+    /// Packed upper triangles of `ψ_r ψ_rᵀ` (`m(m+1)/2` per mode), for the mobility loop.
+    outer: Vec<f64>,
+}
+
+fn packed_outer(shapes: &[f64], n_modes: usize, m: usize) -> Vec<f64> {
+    let mut out = Vec::with_capacity(n_modes * m * (m + 1) / 2);
+    for r in 0..n_modes {
+        let p = &shapes[r * m..(r + 1) * m];
+        for i in 0..m {
+            for j in i..m {
+                out.push(p[i] * p[j]);
+            }
+        }
+    }
+    out
 }
 
 impl WheelModes {
@@ -74,6 +89,7 @@ impl WheelModes {
         }
         Ok(Self {
             info: vec![None; n],
+            outer: packed_outer(&shapes, n, n_contacts * DOF),
             frequency,
             damping,
             n_contacts,
@@ -118,29 +134,61 @@ impl WheelModes {
     }
 
     /// Write the mobility at `frequency` (Hz) into `out`, an `m × m` row-major buffer
-    /// with `m = 4 n_contacts` (symmetric, so only the upper triangle is summed).
+    /// with `m = 4 n_contacts` (symmetric: the packed upper triangle is summed, then mirrored).
     pub fn mobility_into(&self, frequency: f64, out: &mut [C64]) {
         let m = self.n_contacts * DOF;
-        out[..m * m].fill(C64::new(0.0, 0.0));
+        let len = m * (m + 1) / 2;
         let w = TAU * frequency;
-        for r in 0..self.n_modes() {
+        // Accumulate real and imaginary parts separately (vectorisable).
+        let mut re = [0.0f64; 36];
+        let mut im = [0.0f64; 36];
+        let (re, im) = if len <= 36 {
+            (&mut re[..len], &mut im[..len])
+        } else {
+            return self.mobility_into_large(frequency, out);
+        };
+        for (r, o) in self.outer.chunks_exact(len).enumerate() {
             let wr = TAU * self.frequency[r];
-            let d = C64::new(wr * wr - w * w, 2.0 * self.damping[r] * wr * w);
-            let h = C64::new(0.0, w) / d;
-            let psi = self.stacked_shape(r);
-            for i in 0..m {
-                if psi[i] == 0.0 {
-                    continue;
-                }
-                let hi = h * psi[i];
-                for j in i..m {
-                    out[i * m + j] += hi * psi[j];
-                }
+            // h = iω / (a + ib) = ω (b + ia) / (a² + b²)
+            let a = wr * wr - w * w;
+            let b = 2.0 * self.damping[r] * wr * w;
+            let k = w / (a * a + b * b);
+            let (hr, hi) = (k * b, k * a);
+            for q in 0..len {
+                re[q] += hr * o[q];
+                im[q] += hi * o[q];
             }
         }
+        let mut q = 0;
         for i in 0..m {
-            for j in 0..i {
-                out[i * m + j] = out[j * m + i];
+            for j in i..m {
+                let v = C64::new(re[q], im[q]);
+                out[i * m + j] = v;
+                out[j * m + i] = v;
+                q += 1;
+            }
+        }
+    }
+
+    /// Same for more than two contacts (heap accumulator).
+    fn mobility_into_large(&self, frequency: f64, out: &mut [C64]) {
+        let m = self.n_contacts * DOF;
+        let len = m * (m + 1) / 2;
+        let w = TAU * frequency;
+        let mut acc = vec![C64::new(0.0, 0.0); len];
+        for (r, o) in self.outer.chunks_exact(len).enumerate() {
+            let wr = TAU * self.frequency[r];
+            let h = C64::new(0.0, w) / C64::new(wr * wr - w * w, 2.0 * self.damping[r] * wr * w);
+            for q in 0..len {
+                acc[q] += h * o[q];
+            }
+        }
+        let mut q = 0;
+        for i in 0..m {
+            for j in i..m {
+                out[i * m + j] = acc[q];
+                out[j * m + i] = acc[q];
+                q += 1;
             }
         }
     }
