@@ -215,3 +215,25 @@ def test_monte_carlo_bad_input():
         st.monte_carlo(mc_wheel(), falling_law, st.Nominal(7e4, -1.0, 0.007, 0.0, (0, 0.01, 0)), progress=False)
     with pytest.raises(squeal.InputError, match="runs"):
         st.monte_carlo(mc_wheel(), falling_law, CASE1, runs=-1, progress=False)
+
+
+def test_monte_carlo_ctrl_c_stops_cleanly():
+    """SIGINT during the runs raises KeyboardInterrupt after the current chunk (the GIL is
+    released during each chunk, so the main thread sees the signal between chunks)."""
+    import os
+    import signal
+    import threading
+    import time
+
+    def slow(i):
+        time.sleep(0.01)
+        return falling_law(i)
+
+    timer = threading.Timer(0.2, lambda: os.kill(os.getpid(), signal.SIGINT))
+    t0 = time.perf_counter()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        st.monte_carlo(mc_wheel(), slow, CASE1, runs=400, threads=2, progress=False, chunk=4)
+    timer.cancel()
+    # 400 runs would take >= 2 s; stopping after a chunk of 4 takes well under that.
+    assert time.perf_counter() - t0 < 1.5

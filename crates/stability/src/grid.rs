@@ -7,7 +7,7 @@ use crate::wheel::WheelModes;
 
 /// Offsets from a resonance in half-bandwidths (one side; mirrored).
 /// Beyond the last offset, the sweep's step halving adds points where branches move fast.
-const OFFSETS: [f64; 11] = [0.0, 0.25, 0.5, 0.75, 1.0, 1.5, 2.2, 3.3, 5.0, 8.0, 13.0];
+const OFFSETS: [f64; 9] = [0.0, 0.3, 0.6, 1.0, 1.6, 2.5, 4.0, 7.0, 12.0];
 
 /// Grid options.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -20,6 +20,10 @@ use std::f64::consts::TAU;
 /// part ignores the round-off branches near 0, irrelevant for crossings beyond +1).
 const STEP_REL: f64 = 0.5;
 const STEP_ABS: f64 = 0.05;
+/// Within `NEAR_ONE` of +1 a step is also halved when it exceeds `STEP_SEPARATION` times the
+/// distance to another branch.
+const NEAR_ONE: f64 = 0.5;
+const STEP_SEPARATION: f64 = 0.5;
 
 /// How eigenvalues are connected from one frequency to the next.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -261,7 +265,17 @@ pub fn nyquist(model: &Model, o: &NyquistOptions, s: &mut Scratch) -> Result<Nyq
                 );
                 let too_far = (0..n).any(|b| {
                     let (a, c) = (s.prev[b], s.cur[b]);
-                    (c - a).norm() > STEP_REL * a.norm().max(c.norm()) + STEP_ABS
+                    let step = (c - a).norm();
+                    if step > STEP_REL * a.norm().max(c.norm()) + STEP_ABS {
+                        return true;
+                    }
+                    // Near +1, the assignment must also be unambiguous: the step small
+                    // against the distance to the nearest other branch (near-coalescing
+                    // branches exchange identity within a fraction of a grid step).
+                    (a - 1.0).norm() < NEAR_ONE
+                        && (0..n)
+                            .filter(|&o| o != b)
+                            .any(|o| step > STEP_SEPARATION * (s.prev[o] - a).norm())
                 });
                 if too_far && f - f_prev > 1e-7 * f && evaluated < max_evaluations {
                     pending.push(f);
