@@ -237,3 +237,34 @@ def test_monte_carlo_ctrl_c_stops_cleanly():
     timer.cancel()
     # 400 runs would take >= 2 s; stopping after a chunk of 4 takes well under that.
     assert time.perf_counter() - t0 < 1.5
+
+
+def test_wheel_modes_from_table_csv(tmp_path):
+    """A hand-built modal table (rigid rocking of the rim section + lateral translation) read
+    from CSV: the shape at a contact point between nodes equals the rigid-body field there,
+    rotated by the contact angle (exact up to round-off, 1e-12)."""
+    theta, u0 = 0.3, 0.1  # rotation about x (rad/(m√kg)) and lateral translation (1/√kg)
+    pts = [(-0.02, 0.46), (0.0, 0.46), (0.03, 0.457)]
+    rows = []
+    for mode, (fam, scale) in enumerate((("cos", 1.0), ("sin", 0.0))):
+        for k, (y, r) in enumerate(pts):
+            uy, uz = scale * (u0 + theta * r), scale * theta * y  # u = u0 + θ × X, X = (0, y, −r)
+            rows.append(f"{mode},2000.0,0.0005,2,0,{fam},axial,{k},{y},{r},0,{uy},{uz},{scale * theta},0,0")
+    path = tmp_path / "wheel.csv"
+    path.write_text("# test\n" + "mode,frequency,damping,nodal_diameters,nodal_circles,family,type,point,y,r,"
+                    "u_x,u_y,u_z,rot_x,rot_y,rot_z\n" + "\n".join(rows) + "\n")
+    yc, d = 0.012, math.radians(-1.0)
+    w = st.WheelModes.from_table(path, yc, d)
+    rc = 0.46 + (0.457 - 0.46) * (yc - 0.0) / 0.03
+    uy, uz = u0 + theta * rc, theta * yc
+    expect = [0.0, math.cos(d) * uy + math.sin(d) * uz, -math.sin(d) * uy + math.cos(d) * uz, 0.0]
+    np.testing.assert_allclose(w.shapes[0, 0], expect, rtol=1e-12, atol=1e-15)
+    assert w.damping.tolist() == [1e-4, 1e-4]  # the paper's rule for n >= 2
+    assert w.nodal_diameters.tolist() == [2, 2] and w.mode_type == ["axial", "axial"]
+    # Two contacts, table damping.
+    w2 = st.WheelModes.from_table(path, [0.0, -0.015], [0.0, 0.5], damping="table")
+    assert w2.shapes.shape == (2, 2, 4) and w2.damping.tolist() == [5e-4, 5e-4]
+    # A broken file names the line.
+    path.write_text(path.read_text().replace("2000.0", "abc", 1))
+    with pytest.raises(squeal.InputError, match="line 3"):
+        st.WheelModes.from_table(path, 0.0)

@@ -41,5 +41,9 @@ def _stability_monte_carlo(
     nominal: list[float], ranges: list[float], rail_spec: _RailSpec, f_min: float, f_max: float,
     base_points: int, seed: int, start: int, stop: int, threads: int,
 ) -> dict[str, _Any]: ...
+def _stability_modes_from_table(
+    path: str, y: list[float], angle: list[float], side: str, damping: str, low_damping: float,
+    per_mode: list[float],
+) -> tuple[list[float], list[float], list[float], list[int], list[str]]: ...
 
 # --- curving --------------------------------------------------------------------------

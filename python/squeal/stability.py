@@ -107,6 +107,25 @@ class WheelModes:
             if len(self.mode_type) != n or any(t not in MODE_TYPES for t in self.mode_type):
                 raise _bad("mode_type", f"one of {MODE_TYPES} per mode")
 
+    @classmethod
+    def from_table(cls, path, y, contact_angle=0.0, *, side: str = "left", damping="paper",
+                   low_damping: float = 1e-3) -> "WheelModes":
+        """Modes at contact point(s) from a modal-table CSV file (format: docs/stability.md).
+
+        ``y``: lateral position(s) on the wheel profile (m); ``contact_angle`` (rad) per
+        contact. Shapes are interpolated across the tread, carried rigidly to the contact
+        point and rotated into the contact frame. ``damping``: ``"table"``, ``"paper"``
+        (ζ = 1e-4 for n ≥ 2, ``low_damping`` below) or one ratio per mode.
+        """
+        ys = np.atleast_1d(_finite_array("y", y, (0, 1))).tolist()
+        angles = np.broadcast_to(_finite_array("contact_angle", contact_angle, (0, 1)), (len(ys),)).tolist()
+        per_mode: list[float] = []
+        if not isinstance(damping, str):
+            per_mode, damping = _finite_array("damping", damping, 1).tolist(), "per_mode"
+        f, z, s, nd, kind = _squeal._stability_modes_from_table(
+            str(path), ys, angles, side, damping, _scalar("low_damping", low_damping), per_mode)
+        return cls(f, z, np.asarray(s).reshape(len(f), len(ys), 4), nodal_diameters=nd, mode_type=kind)
+
     @property
     def n_modes(self) -> int:
         return self.frequency.size

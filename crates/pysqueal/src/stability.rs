@@ -22,6 +22,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(_stability_nyquist, m)?)?;
     m.add_function(wrap_pyfunction!(_stability_poles, m)?)?;
     m.add_function(wrap_pyfunction!(_stability_monte_carlo, m)?)?;
+    m.add_function(wrap_pyfunction!(_stability_modes_from_table, m)?)?;
     Ok(())
 }
 
@@ -468,4 +469,79 @@ fn _stability_monte_carlo<'py>(
     inst.set_item("mechanism", mech)?;
     d.set_item("instabilities", inst)?;
     Ok(d)
+}
+
+/// Wheel modes at contact points from a modal-table CSV file:
+/// `(frequency, damping, shapes flat (n_modes, n_contacts, 4), nodal_diameters, mode_type)`.
+#[allow(clippy::type_complexity)]
+#[pyfunction]
+fn _stability_modes_from_table(
+    py: Python<'_>,
+    path: std::path::PathBuf,
+    y: Vec<f64>,
+    angle: Vec<f64>,
+    side: String,
+    damping: String,
+    low_damping: f64,
+    per_mode: Vec<f64>,
+) -> PyResult<(Vec<f64>, Vec<f64>, Vec<f64>, Vec<i64>, Vec<String>)> {
+    use stability::modal::ModeType;
+    use stability::tread::{ContactPoint, Damping, Side};
+    detached(py, move || {
+        let table = stability::modal_io::read_csv(&path)?;
+        if y.len() != angle.len() {
+            return Err(Error::input("contact_angle", "one angle per contact position").into());
+        }
+        let points: Vec<ContactPoint> = y
+            .iter()
+            .zip(&angle)
+            .map(|(&y, &angle)| ContactPoint { y, angle })
+            .collect();
+        let side = match side.as_str() {
+            "left" => Side::Left,
+            "right" => Side::Right,
+            o => {
+                return Err(Error::input(
+                    "side",
+                    format!("must be \"left\" or \"right\", got {o:?}"),
+                )
+                .into());
+            }
+        };
+        let damping = match damping.as_str() {
+            "table" => Damping::Table,
+            "paper" => Damping::Paper { low: low_damping },
+            "per_mode" => Damping::PerMode(per_mode),
+            o => return Err(Error::input("damping", format!("unknown rule {o:?}")).into()),
+        };
+        let w = WheelModes::from_table(&table, &points, side, &damping)?;
+        let mut shapes = Vec::with_capacity(w.n_modes() * w.n_contacts() * 4);
+        for r in 0..w.n_modes() {
+            shapes.extend_from_slice(w.stacked_shape(r));
+        }
+        let nd = table
+            .modes
+            .iter()
+            .map(|m| m.nodal_diameters as i64)
+            .collect();
+        let kind = table
+            .modes
+            .iter()
+            .map(|m| {
+                match m.kind {
+                    ModeType::Axial => "axial",
+                    ModeType::Radial => "radial",
+                    ModeType::Circumferential => "circumferential",
+                }
+                .to_string()
+            })
+            .collect();
+        Ok((
+            w.frequency().to_vec(),
+            w.damping().to_vec(),
+            shapes,
+            nd,
+            kind,
+        ))
+    })
 }

@@ -10,6 +10,7 @@ pub mod coupling;
 pub mod eig;
 pub mod grid;
 pub mod modal;
+pub mod modal_io;
 pub mod montecarlo;
 pub mod nyquist;
 pub mod poles;

@@ -1,0 +1,248 @@
+//! The modal table as a CSV file (documented in docs/stability.md).
+//!
+//! One row per (mode, tread point), header
+//! `mode,frequency,damping,nodal_diameters,nodal_circles,family,type,point,y,r,u_x,u_y,u_z,rot_x,rot_y,rot_z`;
+//! `#` lines are comments. `family` is `axisymmetric`, `cos` or `sin`; `type` is `axial`,
+//! `radial` or `circumferential`. Modes are numbered 0.., points 0.. in the same order with
+//! the same `(y, r)` for every mode. Numbers are written in shortest round-trip form, so
+//! write → read is exact.
+
+use crate::modal::{ModalTable, Mode, ModeFamily, ModeType, TreadPoint};
+use crate::tread::validate_table;
+use contact::{Error, Result};
+use std::fmt::Write as _;
+use std::path::Path;
+
+pub const HEADER: &str = "mode,frequency,damping,nodal_diameters,nodal_circles,family,type,point,y,r,u_x,u_y,u_z,rot_x,rot_y,rot_z";
+
+fn family_name(f: ModeFamily) -> &'static str {
+    match f {
+        ModeFamily::Axisymmetric => "axisymmetric",
+        ModeFamily::Cos => "cos",
+        ModeFamily::Sin => "sin",
+    }
+}
+
+fn type_name(t: ModeType) -> &'static str {
+    match t {
+        ModeType::Axial => "axial",
+        ModeType::Radial => "radial",
+        ModeType::Circumferential => "circumferential",
+    }
+}
+
+/// The table as CSV text.
+pub fn to_csv(t: &ModalTable) -> Result<String> {
+    validate_table(t)?;
+    let mut s = String::from("# squeal modal table (docs/stability.md)\n");
+    s.push_str(HEADER);
+    s.push('\n');
+    for (r, m) in t.modes.iter().enumerate() {
+        for (k, p) in t.points.iter().enumerate() {
+            let v = &t.shapes[r][k];
+            let _ = writeln!(
+                s,
+                "{r},{},{},{},{},{},{},{k},{},{},{},{},{},{},{},{}",
+                m.frequency,
+                m.damping,
+                m.nodal_diameters,
+                m.nodal_circles,
+                family_name(m.family),
+                type_name(m.kind),
+                p.y,
+                p.r,
+                v[0],
+                v[1],
+                v[2],
+                v[3],
+                v[4],
+                v[5]
+            );
+        }
+    }
+    Ok(s)
+}
+
+pub fn write_csv(t: &ModalTable, path: &Path) -> Result<()> {
+    let text = to_csv(t)?;
+    std::fs::write(path, text).map_err(|e| Error::Parse {
+        file: path.to_path_buf(),
+        line: 0,
+        reason: format!("cannot write: {e}"),
+    })
+}
+
+pub fn read_csv(path: &Path) -> Result<ModalTable> {
+    let text = std::fs::read_to_string(path).map_err(|e| Error::Parse {
+        file: path.to_path_buf(),
+        line: 0,
+        reason: format!("cannot read: {e}"),
+    })?;
+    parse_csv(&text, path)
+}
+
+/// Parse CSV text; errors name `file` and the line.
+pub fn parse_csv(text: &str, file: &Path) -> Result<ModalTable> {
+    let err = |line: usize, reason: String| Error::Parse {
+        file: file.to_path_buf(),
+        line,
+        reason,
+    };
+    let mut header_seen = false;
+    let mut modes: Vec<Mode> = Vec::new();
+    let mut points: Vec<TreadPoint> = Vec::new();
+    let mut shapes: Vec<Vec<[f64; 6]>> = Vec::new();
+    for (i, raw) in text.lines().enumerate() {
+        let ln = i + 1;
+        let line = raw.trim();
+        if line.is_empty() || line.starts_with('#') {
+            continue;
+        }
+        if !header_seen {
+            if line.replace(' ', "") != HEADER {
+                return Err(err(ln, format!("header must be `{HEADER}`")));
+            }
+            header_seen = true;
+            continue;
+        }
+        let f: Vec<&str> = line.split(',').map(str::trim).collect();
+        if f.len() != 16 {
+            return Err(err(ln, format!("expected 16 fields, got {}", f.len())));
+        }
+        let num = |k: usize| -> Result<f64> {
+            f[k].parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| {
+                    err(
+                        ln,
+                        format!("field {} = {:?} is not a finite number", k + 1, f[k]),
+                    )
+                })
+        };
+        let int = |k: usize| -> Result<usize> {
+            f[k].parse::<usize>().map_err(|_| {
+                err(
+                    ln,
+                    format!("field {} = {:?} is not a non-negative integer", k + 1, f[k]),
+                )
+            })
+        };
+        let (r, k) = (int(0)?, int(7)?);
+        let family = match f[5] {
+            "axisymmetric" => ModeFamily::Axisymmetric,
+            "cos" => ModeFamily::Cos,
+            "sin" => ModeFamily::Sin,
+            o => return Err(err(ln, format!("unknown family {o:?}"))),
+        };
+        let kind = match f[6] {
+            "axial" => ModeType::Axial,
+            "radial" => ModeType::Radial,
+            "circumferential" => ModeType::Circumferential,
+            o => return Err(err(ln, format!("unknown type {o:?}"))),
+        };
+        let mode = Mode {
+            frequency: num(1)?,
+            damping: num(2)?,
+            nodal_diameters: int(3)? as u32,
+            nodal_circles: int(4)? as u32,
+            family,
+            kind,
+        };
+        let point = TreadPoint {
+            y: num(8)?,
+            r: num(9)?,
+        };
+        let shape = [num(10)?, num(11)?, num(12)?, num(13)?, num(14)?, num(15)?];
+        if k == 0 {
+            if r != modes.len() {
+                return Err(err(
+                    ln,
+                    format!("mode {r} out of order (expected {})", modes.len()),
+                ));
+            }
+            modes.push(mode);
+            shapes.push(Vec::new());
+        } else if r + 1 != modes.len() || modes[r] != mode {
+            return Err(err(
+                ln,
+                format!("mode {r}: rows must be contiguous with identical mode data"),
+            ));
+        }
+        if r == 0 {
+            if k != points.len() {
+                return Err(err(ln, format!("point {k} out of order")));
+            }
+            points.push(point);
+        } else if k >= points.len() || points[k] != point {
+            return Err(err(ln, format!("point {k} differs from mode 0's points")));
+        }
+        if k != shapes[r].len() {
+            return Err(err(ln, format!("point {k} out of order")));
+        }
+        shapes[r].push(shape);
+    }
+    if !header_seen {
+        return Err(err(0, "empty file (no header)".into()));
+    }
+    let t = ModalTable {
+        modes,
+        points,
+        shapes,
+    };
+    validate_table(&t).map_err(|e| err(0, e.to_string()))?;
+    Ok(t)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn table() -> ModalTable {
+        let m = |f: f64, family| Mode {
+            frequency: f,
+            damping: 1e-4,
+            nodal_diameters: 3,
+            nodal_circles: 0,
+            family,
+            kind: ModeType::Axial,
+        };
+        ModalTable {
+            modes: vec![m(1234.5, ModeFamily::Cos), m(1234.5, ModeFamily::Sin)],
+            points: vec![
+                TreadPoint { y: -0.01, r: 0.46 },
+                TreadPoint { y: 0.02, r: 0.459 },
+            ],
+            shapes: vec![
+                vec![
+                    [0.1, 0.2, 0.3, 0.4, 0.5, 0.6],
+                    [1.0 / 3.0, 0.0, -1e-9, 0.0, 0.0, 7.0],
+                ],
+                vec![[0.0; 6], [1.0; 6]],
+            ],
+        }
+    }
+
+    #[test]
+    fn round_trip_is_exact() {
+        let t = table();
+        let s = to_csv(&t).unwrap();
+        assert_eq!(parse_csv(&s, Path::new("t.csv")).unwrap(), t);
+    }
+
+    #[test]
+    fn errors_name_file_and_line() {
+        let s = to_csv(&table()).unwrap().replace("0.3,", "x,");
+        match parse_csv(&s, Path::new("t.csv")) {
+            Err(Error::Parse { file, line, .. }) => {
+                assert_eq!(file, Path::new("t.csv"));
+                assert_eq!(line, 3);
+            }
+            other => panic!("{other:?}"),
+        }
+        assert!(matches!(
+            parse_csv("a,b\n", Path::new("x")),
+            Err(Error::Parse { line: 1, .. })
+        ));
+    }
+}
