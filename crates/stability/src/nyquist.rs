@@ -389,7 +389,8 @@ fn refine(
             .copied()
             .min_by(|x, y| (x - guess).norm_sqr().total_cmp(&(y - guess).norm_sqr()))
             .unwrap_or(guess);
-        if lm.im == 0.0 {
+        // Converged when Im λ is at round-off level relative to |λ|.
+        if lm.im.abs() <= 1e-12 * lm.norm() {
             return Ok((fm, lm.re));
         }
         if (lm.im > 0.0) == (la.im > 0.0) {
