@@ -1,0 +1,195 @@
+//! Wheel dynamics by modal superposition at the contact point(s), in the contact frame.
+//!
+//! Mobility (velocity per force, e^{iωt}): `Y(ω) = Σ_r iω ψ_r ψ_rᵀ / (ω_r² − ω² + 2iζ_r ω_r ω)`
+//! with mass-normalised shapes `ψ_r = [u_x, u_y, u_z, θ_z]` per contact (contact frame:
+//! x forward, y lateral left, z normal into the wheel, θ_z the spin rotation about z).
+
+use crate::modal::Mode;
+use contact::error::finite;
+use contact::{Error, Result};
+use num_complex::Complex64 as C64;
+use std::f64::consts::TAU;
+
+/// Number of degrees of freedom per contact: longitudinal, lateral, normal, spin.
+pub const DOF: usize = 4;
+
+/// Wheel modes seen at `n_contacts` contact points.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WheelModes {
+    frequency: Vec<f64>,
+    damping: Vec<f64>,
+    n_contacts: usize,
+    /// `shapes[(r * n_contacts + c) * 4 + i]`.
+    shapes: Vec<f64>,
+    /// Table metadata of each mode when built from a [`crate::modal::ModalTable`].
+    info: Vec<Option<Mode>>,
+    /// Packed upper triangles of `ψ_r ψ_rᵀ` (`m(m+1)/2` per mode), for the mobility loop.
+    outer: Vec<f64>,
+}
+
+fn packed_outer(shapes: &[f64], n_modes: usize, m: usize) -> Vec<f64> {
+    let mut out = Vec::with_capacity(n_modes * m * (m + 1) / 2);
+    for r in 0..n_modes {
+        let p = &shapes[r * m..(r + 1) * m];
+        for i in 0..m {
+            for j in i..m {
+                out.push(p[i] * p[j]);
+            }
+        }
+    }
+    out
+}
+
+impl WheelModes {
+    /// Validate and build. `shapes` is flat `(n_modes, n_contacts, 4)` row-major.
+    pub fn new(
+        frequency: Vec<f64>,
+        damping: Vec<f64>,
+        n_contacts: usize,
+        shapes: Vec<f64>,
+    ) -> Result<Self> {
+        let n = frequency.len();
+        if n_contacts == 0 {
+            return Err(Error::input("shapes", "need at least one contact point"));
+        }
+        if damping.len() != n {
+            return Err(Error::input(
+                "damping",
+                format!("length {} differs from frequency length {n}", damping.len()),
+            ));
+        }
+        if shapes.len() != n * n_contacts * DOF {
+            return Err(Error::input(
+                "shapes",
+                format!(
+                    "expected {n} modes x {n_contacts} contacts x 4 = {} values, got {}",
+                    n * n_contacts * DOF,
+                    shapes.len()
+                ),
+            ));
+        }
+        for &f in &frequency {
+            if !(f.is_finite() && f > 0.0) {
+                return Err(Error::input(
+                    "frequency",
+                    format!("natural frequencies must be finite and > 0 Hz, got {f}"),
+                ));
+            }
+        }
+        for &z in &damping {
+            if !(z.is_finite() && (0.0..1.0).contains(&z)) {
+                return Err(Error::input(
+                    "damping",
+                    format!("damping ratios must be finite, >= 0 and < 1, got {z}"),
+                ));
+            }
+        }
+        for &s in &shapes {
+            finite("shapes", s)?;
+        }
+        Ok(Self {
+            info: vec![None; n],
+            outer: packed_outer(&shapes, n, n_contacts * DOF),
+            frequency,
+            damping,
+            n_contacts,
+            shapes,
+        })
+    }
+
+    /// Attach table metadata (nodal diameters, type, family) to each mode.
+    pub fn with_info(mut self, info: Vec<Mode>) -> Result<Self> {
+        if info.len() != self.n_modes() {
+            return Err(Error::input("info", "one entry per mode required"));
+        }
+        self.info = info.into_iter().map(Some).collect();
+        Ok(self)
+    }
+
+    pub fn n_modes(&self) -> usize {
+        self.frequency.len()
+    }
+    pub fn n_contacts(&self) -> usize {
+        self.n_contacts
+    }
+    /// Natural frequencies (Hz).
+    pub fn frequency(&self) -> &[f64] {
+        &self.frequency
+    }
+    pub fn damping(&self) -> &[f64] {
+        &self.damping
+    }
+    pub fn info(&self, mode: usize) -> Option<&Mode> {
+        self.info[mode].as_ref()
+    }
+    /// Shape of `mode` at `contact`: `[u_x, u_y, u_z, θ_z]`.
+    pub fn shape(&self, mode: usize, contact: usize) -> &[f64] {
+        let o = (mode * self.n_contacts + contact) * DOF;
+        &self.shapes[o..o + DOF]
+    }
+    /// The whole stacked shape of `mode` (length `4 n_contacts`).
+    pub fn stacked_shape(&self, mode: usize) -> &[f64] {
+        let m = self.n_contacts * DOF;
+        &self.shapes[mode * m..(mode + 1) * m]
+    }
+
+    /// Write the mobility at `frequency` (Hz) into `out`, an `m × m` row-major buffer
+    /// with `m = 4 n_contacts` (symmetric: the packed upper triangle is summed, then mirrored).
+    pub fn mobility_into(&self, frequency: f64, out: &mut [C64]) {
+        let m = self.n_contacts * DOF;
+        let len = m * (m + 1) / 2;
+        let w = TAU * frequency;
+        // Accumulate real and imaginary parts separately (vectorisable).
+        let mut re = [0.0f64; 36];
+        let mut im = [0.0f64; 36];
+        let (re, im) = if len <= 36 {
+            (&mut re[..len], &mut im[..len])
+        } else {
+            return self.mobility_into_large(frequency, out);
+        };
+        for (r, o) in self.outer.chunks_exact(len).enumerate() {
+            let wr = TAU * self.frequency[r];
+            // h = iω / (a + ib) = ω (b + ia) / (a² + b²)
+            let a = wr * wr - w * w;
+            let b = 2.0 * self.damping[r] * wr * w;
+            let k = w / (a * a + b * b);
+            let (hr, hi) = (k * b, k * a);
+            for q in 0..len {
+                re[q] += hr * o[q];
+                im[q] += hi * o[q];
+            }
+        }
+        let mut q = 0;
+        for i in 0..m {
+            for j in i..m {
+                let v = C64::new(re[q], im[q]);
+                out[i * m + j] = v;
+                out[j * m + i] = v;
+                q += 1;
+            }
+        }
+    }
+
+    /// Same for more than two contacts (heap accumulator).
+    fn mobility_into_large(&self, frequency: f64, out: &mut [C64]) {
+        let m = self.n_contacts * DOF;
+        let len = m * (m + 1) / 2;
+        let w = TAU * frequency;
+        let mut acc = vec![C64::new(0.0, 0.0); len];
+        for (r, o) in self.outer.chunks_exact(len).enumerate() {
+            let wr = TAU * self.frequency[r];
+            let h = C64::new(0.0, w) / C64::new(wr * wr - w * w, 2.0 * self.damping[r] * wr * w);
+            for q in 0..len {
+                acc[q] += h * o[q];
+            }
+        }
+        let mut q = 0;
+        for i in 0..m {
+            for j in i..m {
+                out[i * m + j] = acc[q];
+                out[j * m + i] = acc[q];
+                q += 1;
+            }
+        }
+    }
+}
