@@ -1,6 +1,17 @@
-//! `wheelfe`: axisymmetric Fourier finite elements for wheel modes (filled in by its issue).
-
+//! `wheelfe`: railway wheel modes by axisymmetric Fourier finite elements.
+//!
+//! A cross-section `(r, z)` (a closed [`outline::Outline`], or a parametric
+//! [`wheel::WheelGeometry`]) is meshed with quadratic triangles ([`mesh::Mesh`]); for each
+//! number of nodal diameters `n` the harmonic stiffness and mass ([`element`]) give a
+//! sparse symmetric eigenproblem solved by shift-invert Lanczos ([`eigen`]). The modes are
+//! identified ((n, m), (n, R), (n, C)) and sampled across the tread into a
+//! [`stability::modal::ModalTable`].
 //!
 //! Errors are [`contact::Error`], shared by the whole chain.
+
+pub mod delaunay;
+pub mod element;
+pub mod mesh;
+pub mod outline;
 
 pub use contact::{Error, Result};
