@@ -15,3 +15,5 @@ pub mod mesh;
 pub mod outline;
 
 pub use contact::{Error, Result};
+pub mod assembly;
+pub mod eigen;
