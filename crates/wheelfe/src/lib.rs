@@ -17,3 +17,4 @@ pub mod outline;
 pub use contact::{Error, Result};
 pub mod assembly;
 pub mod eigen;
+pub mod modes;

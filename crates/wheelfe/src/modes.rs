@@ -1,0 +1,210 @@
+//! Modes of every requested harmonic, solved in parallel, with their identification.
+
+use crate::assembly::{Boundary, FIXED, Harmonic};
+use crate::eigen::{self, Method};
+use crate::element::{Material, physical};
+use crate::mesh::Mesh;
+use crate::{Error, Result};
+use rayon::prelude::*;
+use stability::modal::ModeType;
+use std::f64::consts::PI;
+
+/// What to solve for.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Options {
+    /// Numbers of nodal diameters n.
+    pub harmonics: Vec<u32>,
+    /// All modes below this frequency (Hz).
+    pub f_max: f64,
+    pub boundary: Boundary,
+    pub method: Method,
+    /// Nodes with `r ≥ rim_radius` form the rim whose motion names the mode type;
+    /// `None`: the outer 15 % of the radial extent.
+    pub rim_radius: Option<f64>,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            harmonics: (0..=12).collect(),
+            f_max: 12_000.0,
+            boundary: Boundary::free(),
+            method: Method::Auto,
+            rim_radius: None,
+        }
+    }
+}
+
+/// One mode of one harmonic (the `Cos` member for n ≥ 1).
+#[derive(Debug, Clone, PartialEq)]
+pub struct HarmonicMode {
+    /// Natural frequency (Hz; 0 for a rigid-body mode).
+    pub frequency: f64,
+    pub kind: ModeType,
+    pub nodal_circles: u32,
+    /// Nodal amplitudes `(U_r, U_θ, U_z)` per node (zeros at fixed DOFs), normalised to
+    /// unit per-radian mass `∫ ρ |U|² r dA = 1` (divide by √π, or √(2π) at n = 0, for the
+    /// 3-D normalisation).
+    pub shape: Vec<[f64; 3]>,
+}
+
+/// The modes of one number of nodal diameters.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HarmonicModes {
+    pub n: u32,
+    pub modes: Vec<HarmonicMode>,
+    /// Free DOFs of the eigenproblem.
+    pub ndof: usize,
+}
+
+/// All harmonics of one cross-section.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Solution {
+    pub mesh: Mesh,
+    pub material: Material,
+    pub harmonics: Vec<HarmonicModes>,
+}
+
+/// Solve every harmonic of `options` (in parallel, one rayon task per harmonic).
+pub fn solve(mesh: &Mesh, material: &Material, options: &Options) -> Result<Solution> {
+    let material = material.validated()?;
+    contact::error::positive("f_max", options.f_max)?;
+    if options.harmonics.is_empty() {
+        return Err(Error::input("harmonics", "is empty"));
+    }
+    if let Some(&n) = options.harmonics.iter().find(|&&n| n > 1000) {
+        return Err(Error::input(
+            "harmonics",
+            format!("n = {n} is unreasonably large"),
+        ));
+    }
+    let mut sorted = options.harmonics.clone();
+    sorted.sort_unstable();
+    sorted.dedup();
+    if sorted.len() != options.harmonics.len() {
+        return Err(Error::input("harmonics", "contains duplicates"));
+    }
+    let (lo, hi) = mesh_bounds(mesh);
+    let rim = match options.rim_radius {
+        Some(r) => contact::error::finite("rim_radius", r)?,
+        None => hi - 0.15 * (hi - lo),
+    };
+    let lambda_max = (2.0 * PI * options.f_max).powi(2);
+    let harmonics = options
+        .harmonics
+        .par_iter()
+        .map(|&n| {
+            let h = Harmonic::assemble(mesh, &material, &options.boundary, n)?;
+            let pairs = eigen::solve(&h, lambda_max, options.method)?;
+            let modes = pairs
+                .lambda
+                .iter()
+                .zip(&pairs.vectors)
+                .map(|(&lam, v)| {
+                    let shape = expand(&h, v);
+                    let (kind, nodal_circles) = identify(mesh, &material, &shape, rim, lo, hi);
+                    HarmonicMode {
+                        frequency: lam.max(0.0).sqrt() / (2.0 * PI),
+                        kind,
+                        nodal_circles,
+                        shape,
+                    }
+                })
+                .collect();
+            Ok(HarmonicModes {
+                n,
+                modes,
+                ndof: h.dofs.ndof,
+            })
+        })
+        .collect::<Result<Vec<_>>>()?;
+    Ok(Solution {
+        mesh: mesh.clone(),
+        material,
+        harmonics,
+    })
+}
+
+fn mesh_bounds(mesh: &Mesh) -> (f64, f64) {
+    mesh.nodes
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+            (a.min(p[0]), b.max(p[0]))
+        })
+}
+
+/// Reduced eigenvector to nodal `(U_r, U_θ, U_z)`.
+fn expand(h: &Harmonic, v: &[f64]) -> Vec<[f64; 3]> {
+    let nn = h.dofs.reduced.len() / 3;
+    (0..nn)
+        .map(|i| {
+            let mut u = [0.0; 3];
+            for d in 0..3 {
+                let g = h.dofs.reduced[3 * i + d];
+                if g != FIXED {
+                    u[d] = v[g];
+                }
+            }
+            u
+        })
+        .collect()
+}
+
+/// Mode type from the kinetic energy of the rim split by direction, and nodal circles as
+/// sign changes along the radius of the dominant component (axial for axial modes),
+/// averaged in radial bands and ignoring bands below 10 % of the peak.
+fn identify(
+    mesh: &Mesh,
+    mat: &Material,
+    shape: &[[f64; 3]],
+    rim: f64,
+    lo: f64,
+    hi: f64,
+) -> (ModeType, u32) {
+    const BANDS: usize = 40;
+    let mut energy = [0.0f64; 3];
+    let mut bands = vec![[0.0f64; 3]; BANDS];
+    let mut weight = vec![0.0f64; BANDS];
+    for (e, nodes) in mesh.elements.iter().enumerate() {
+        let x = mesh.element_coords(e);
+        let (nn, _, _, r, det) = physical(&x, 1.0 / 3.0, 1.0 / 3.0);
+        let mut u = [0.0; 3];
+        for a in 0..6 {
+            for d in 0..3 {
+                u[d] += nn[a] * shape[nodes[a]][d];
+            }
+        }
+        let w = 0.5 * det * r * mat.density;
+        if r >= rim {
+            for d in 0..3 {
+                energy[d] += w * u[d] * u[d];
+            }
+        }
+        let b = (((r - lo) / (hi - lo) * BANDS as f64) as usize).min(BANDS - 1);
+        for d in 0..3 {
+            bands[b][d] += w * u[d];
+        }
+        weight[b] += w;
+    }
+    let (kind, d) = if energy[2] >= energy[0] && energy[2] >= energy[1] {
+        (ModeType::Axial, 2)
+    } else if energy[0] >= energy[1] {
+        (ModeType::Radial, 0)
+    } else {
+        (ModeType::Circumferential, 1)
+    };
+    let mean: Vec<f64> = (0..BANDS)
+        .filter(|&b| weight[b] > 0.0)
+        .map(|b| bands[b][d] / weight[b])
+        .collect();
+    let peak = mean.iter().fold(0.0f64, |s, v| s.max(v.abs()));
+    let mut circles = 0;
+    let mut last = 0.0f64;
+    for &v in mean.iter().filter(|v| v.abs() >= 0.1 * peak) {
+        if last != 0.0 && v.signum() != last.signum() {
+            circles += 1;
+        }
+        last = v;
+    }
+    (kind, circles)
+}
