@@ -123,14 +123,12 @@ impl Triangulation {
         for (a, b) in edges {
             self.push([a, b, id]);
         }
-        if self.tris.len() > 4 * self.alive_count() + 64 {
-            self.tris.retain(|t| t.alive);
-        }
         id
     }
 
-    fn alive_count(&self) -> usize {
-        self.tris.iter().filter(|t| t.alive).count()
+    /// Drop dead triangles (invalidates triangle indices, so only between passes).
+    fn compact(&mut self) {
+        self.tris.retain(|t| t.alive);
     }
 }
 
@@ -192,6 +190,7 @@ pub fn triangulate(outline: &Outline, h: f64) -> Result<(Vec<[f64; 2]>, Vec<[usi
             }
         }
         // 2. Refine bad interior triangles.
+        tr.compact();
         let bad: Vec<usize> = (0..tr.tris.len())
             .filter(|&i| {
                 let t = &tr.tris[i];

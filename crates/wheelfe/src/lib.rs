@@ -15,6 +15,9 @@ pub mod mesh;
 pub mod outline;
 
 pub use contact::{Error, Result};
+pub mod analysis;
 pub mod assembly;
 pub mod eigen;
 pub mod modes;
+pub mod table;
+pub mod wheel;

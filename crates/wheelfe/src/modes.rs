@@ -150,9 +150,11 @@ fn expand(h: &Harmonic, v: &[f64]) -> Vec<[f64; 3]> {
         .collect()
 }
 
-/// Mode type from the kinetic energy of the rim split by direction, and nodal circles as
-/// sign changes along the radius of the dominant component (axial for axial modes),
-/// averaged in radial bands and ignoring bands below 10 % of the peak.
+/// Mode type from the rim's motion as a rigid section (as for a ring): out-of-plane
+/// (axial translation + twist about the circumferential axis) → axial; in-plane radial or
+/// circumferential translation otherwise, whichever carries more kinetic energy.
+/// Nodal circles: sign changes along the radius of the dominant component (axial for
+/// axial modes), averaged in radial bands and ignoring bands below 10 % of the peak.
 fn identify(
     mesh: &Mesh,
     mat: &Material,
@@ -162,12 +164,14 @@ fn identify(
     hi: f64,
 ) -> (ModeType, u32) {
     const BANDS: usize = 40;
-    let mut energy = [0.0f64; 3];
     let mut bands = vec![[0.0f64; 3]; BANDS];
     let mut weight = vec![0.0f64; BANDS];
+    // Rim samples (weight, r, z, u) at element centroids.
+    let mut rim_pts: Vec<(f64, f64, f64, [f64; 3])> = Vec::new();
     for (e, nodes) in mesh.elements.iter().enumerate() {
         let x = mesh.element_coords(e);
         let (nn, _, _, r, det) = physical(&x, 1.0 / 3.0, 1.0 / 3.0);
+        let z: f64 = (0..6).map(|a| nn[a] * x[a][1]).sum();
         let mut u = [0.0; 3];
         for a in 0..6 {
             for d in 0..3 {
@@ -176,9 +180,7 @@ fn identify(
         }
         let w = 0.5 * det * r * mat.density;
         if r >= rim {
-            for d in 0..3 {
-                energy[d] += w * u[d] * u[d];
-            }
+            rim_pts.push((w, r, z, u));
         }
         let b = (((r - lo) / (hi - lo) * BANDS as f64) as usize).min(BANDS - 1);
         for d in 0..3 {
@@ -186,9 +188,27 @@ fn identify(
         }
         weight[b] += w;
     }
-    let (kind, d) = if energy[2] >= energy[0] && energy[2] >= energy[1] {
+    let mass: f64 = rim_pts.iter().map(|p| p.0).sum();
+    let (mut rc, mut zc, mut um) = (0.0, 0.0, [0.0f64; 3]);
+    for &(w, r, z, u) in &rim_pts {
+        rc += w * r / mass;
+        zc += w * z / mass;
+        for d in 0..3 {
+            um[d] += w * u[d] / mass;
+        }
+    }
+    let (mut num, mut inertia) = (0.0, 0.0);
+    for &(w, r, z, u) in &rim_pts {
+        let (dr, dz) = (r - rc, z - zc);
+        num += w * ((u[2] - um[2]) * dr - (u[0] - um[0]) * dz);
+        inertia += w * (dr * dr + dz * dz);
+    }
+    let psi = if inertia > 0.0 { num / inertia } else { 0.0 };
+    let out_of_plane = mass * um[2] * um[2] + inertia * psi * psi;
+    let (radial, circ) = (mass * um[0] * um[0], mass * um[1] * um[1]);
+    let (kind, d) = if out_of_plane >= radial && out_of_plane >= circ {
         (ModeType::Axial, 2)
-    } else if energy[0] >= energy[1] {
+    } else if radial >= circ {
         (ModeType::Radial, 0)
     } else {
         (ModeType::Circumferential, 1)
