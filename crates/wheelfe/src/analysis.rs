@@ -22,9 +22,9 @@ pub fn default_mesh_size(outline: &Outline) -> f64 {
     (outline.area() / 400.0).sqrt()
 }
 
-/// Default element size of a wheel: 7 mm (converged to < 0.3 % below 10 kHz, see the
-/// mesh-convergence test).
-pub const WHEEL_MESH_SIZE: f64 = 0.007;
+/// Default element size of a wheel: 8 mm (within 0.1 % of a 5.5 mm mesh for the Table 1
+/// modes, see the mesh-convergence test in tests/x60.rs).
+pub const WHEEL_MESH_SIZE: f64 = 0.008;
 
 /// Modes of a closed cross-section. `points`: profile positions `y` (= the outline's `z`)
 /// for the shapes, on the outer surface; `None`: the vertex of largest radius.

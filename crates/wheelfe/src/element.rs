@@ -46,7 +46,7 @@ impl Material {
 
 /// Degree-5, 7-point rule on the reference triangle (Dunavant 1985): `(L2, L3, weight)`,
 /// weights summing to the reference area 1/2.
-const GAUSS7: [(f64, f64, f64); 7] = {
+pub const GAUSS7: [(f64, f64, f64); 7] = {
     const A1: f64 = 0.059_715_871_789_770;
     const B1: f64 = 0.470_142_064_105_115;
     const W1: f64 = 0.5 * 0.132_394_152_788_506;
