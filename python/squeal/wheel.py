@@ -1,1 +1,346 @@
-"""squeal.wheel (filled in by its issue)."""
+"""Wheel modes by axisymmetric Fourier finite elements (the paper's ANSYS step).
+
+A cross-section ``(r, z)`` — ``z`` axial, positive towards the field side, zero at the
+tread datum, so that the profile coordinate is ``y = z`` — is meshed with quadratic
+triangles; for every number of nodal diameters ``n`` a sparse eigenproblem gives all modes
+below ``f_max``. The result is a :class:`ModalTable` in the format of ``stability::modal``:
+mass-normalised 3-D shapes ``[u_x, u_y, u_z, rot_x, rot_y, rot_z]`` (1/√kg, rad/(m·√kg))
+in the left-wheel contact frame at θ = 0, at points across the tread, both members of each
+pair (``cos``/``sin``) for n ≥ 1.
+
+    >>> from squeal import wheel
+    >>> table = wheel.wheel_modes(wheel.default_wheel("x60"), f_max=8000.0)
+    >>> table.frequencies.filter(pl.col("n") == 7)
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Sequence
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+import polars as pl
+
+from squeal import _squeal
+from squeal.errors import InputError
+
+__all__ = [
+    "ModalTable",
+    "WheelGeometry",
+    "axisymmetric_modes",
+    "default_wheel",
+    "mesh",
+    "plot_mobility",
+    "point_mobility",
+    "read_modal_table",
+    "wheel_modes",
+]
+
+DAMPING = 1e-4
+"""Damping ratio of the modes with n ≥ 2 (the paper's value)."""
+DAMPING_LOW_ORDER = 1e-3
+"""Damping ratio of the modes with n = 0, 1: they couple to the axle (bending, torsion),
+which adds damping the free-wheel FE model does not have; 1e-3 is a conservative guess."""
+
+_SHAPE_COLUMNS = ("u_x", "u_y", "u_z", "rot_x", "rot_y", "rot_z")
+
+
+def _bad(name: str, reason: str) -> InputError:
+    return InputError(f"invalid argument `{name}`: {reason}")
+
+
+def _positive(name: str, v: object) -> float:
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
+        raise _bad(name, f"must be finite and > 0, got {v!r}")
+    return float(v)
+
+
+def _optional_positive(name: str, v: object) -> float | None:
+    return None if v is None else _positive(name, v)
+
+
+def _harmonics(h: Iterable[int]) -> list[int]:
+    try:
+        out = [int(n) for n in h]
+    except (TypeError, ValueError) as e:
+        raise _bad("harmonics", f"must be an iterable of integers ({e})") from None
+    if not out:
+        raise _bad("harmonics", "is empty")
+    if any(n < 0 for n in out):
+        raise _bad("harmonics", f"must be >= 0, got {out}")
+    return out
+
+
+def _outline(outline: object) -> np.ndarray:
+    try:
+        a = np.ascontiguousarray(outline, dtype=float)
+    except (TypeError, ValueError) as e:
+        raise _bad("outline", f"must be a (k, 2) array of (r, z) in m ({e})") from None
+    if a.ndim != 2 or a.shape[1] != 2:
+        raise _bad("outline", f"must be a (k, 2) array of (r, z) in m, got shape {a.shape}")
+    return a
+
+
+@dataclass(frozen=True)
+class WheelGeometry:
+    """Dimensions of a wheel cross-section (m); ``z`` from the tread datum, positive towards
+    the field side. The tread and flange follow S1002 (a polygonal approximation for now)."""
+
+    nominal_diameter: float
+    rim_width: float
+    rim_thickness: float
+    web_thickness_rim: float
+    web_thickness_hub: float
+    web_offset_rim: float
+    web_offset_hub: float
+    bore_radius: float
+    hub_radius: float
+    hub_z_min: float
+    hub_z_max: float
+    fillet: float
+
+    def outline(self) -> np.ndarray:
+        """The closed ``(r, z)`` outline (first point repeated at the end)."""
+        return np.asarray(_squeal.wheel_geometry_outline(asdict(self)))
+
+    def replace(self, **changes: float) -> WheelGeometry:
+        """A copy with some dimensions changed."""
+        d = asdict(self)
+        unknown = set(changes) - set(d)
+        if unknown:
+            raise _bad("changes", f"unknown dimensions {sorted(unknown)}")
+        d.update({k: float(v) for k, v in changes.items()})
+        return WheelGeometry(**d)
+
+
+def default_wheel(name: str = "x60") -> WheelGeometry:
+    """A built-in wheel: ``"x60"``, a new 860 mm EMU wheel (see docs/wheelfe.md)."""
+    if not isinstance(name, str):
+        raise _bad("name", f"must be a string, got {name!r}")
+    return WheelGeometry(**_squeal.wheel_default_geometry(name))
+
+
+class ModalTable:
+    """Wheel modes and mass-normalised shapes at points across the tread.
+
+    ``frequencies``: one row per mode (``mode, n, family, type, nodal_circles, frequency,
+    damping``); ``points``: ``(y, r)`` of the shape points; ``shapes``: array
+    ``[mode, point, 6]`` of ``[u_x, u_y, u_z, rot_x, rot_y, rot_z]``.
+    """
+
+    def __init__(self, raw: dict) -> None:
+        self._raw = raw
+        self.shapes: np.ndarray = np.asarray(raw["shapes"], dtype=float)
+        self.frequencies = pl.DataFrame(
+            {
+                "mode": np.arange(len(raw["frequency"]), dtype=np.int64),
+                "n": np.asarray(raw["n"], dtype=np.int64),
+                "family": list(raw["family"]),
+                "type": list(raw["type"]),
+                "nodal_circles": np.asarray(raw["nodal_circles"], dtype=np.int64),
+                "frequency": np.asarray(raw["frequency"], dtype=float),
+                "damping": np.asarray(raw["damping"], dtype=float),
+            }
+        )
+        self.points = pl.DataFrame(
+            {"y": np.asarray(raw["points_y"], dtype=float), "r": np.asarray(raw["points_r"], dtype=float)}
+        )
+        self.mesh_elements: int | None = raw.get("mesh_elements")
+        self.mesh_min_angle_deg: float | None = raw.get("mesh_min_angle_deg")
+
+    def __len__(self) -> int:
+        return self.shapes.shape[0]
+
+    def __repr__(self) -> str:
+        return f"ModalTable({len(self)} modes, {self.shapes.shape[1]} points)"
+
+    def label(self, mode: int) -> str:
+        """The paper's name of a mode: ``(n,m)`` axial, ``(n,R)`` radial, ``(n,C)``."""
+        row = self.frequencies.row(mode, named=True)
+        tag = {"axial": str(row["nodal_circles"]), "radial": "R", "circumferential": "C"}[row["type"]]
+        return f"({row['n']},{tag})"
+
+    def shape_frame(self, point: int) -> pl.DataFrame:
+        """Shapes of every mode at one point, one column per component."""
+        s = self.shapes[:, point, :]
+        return self.frequencies.with_columns(
+            *(pl.Series(c, s[:, k]) for k, c in enumerate(_SHAPE_COLUMNS))
+        )
+
+    def nearest_point(self, y: float) -> int:
+        """Index of the shape point closest to profile position ``y`` (m)."""
+        return int(np.argmin(np.abs(self.points["y"].to_numpy() - float(y))))
+
+    def write(self, path: str | Path) -> Path:
+        """Cache the table as CSV (format in docs/wheelfe.md); returns the path."""
+        p = Path(path)
+        r = self._raw
+        _squeal.wheel_write_table(
+            p,
+            [int(v) for v in r["n"]],
+            list(r["family"]),
+            list(r["type"]),
+            [int(v) for v in r["nodal_circles"]],
+            np.asarray(r["frequency"], dtype=float),
+            np.asarray(r["damping"], dtype=float),
+            np.asarray(r["points_y"], dtype=float),
+            np.asarray(r["points_r"], dtype=float),
+            np.ascontiguousarray(self.shapes),
+        )
+        return p
+
+
+def read_modal_table(path: str | Path) -> ModalTable:
+    """Read a table written by :meth:`ModalTable.write`."""
+    return ModalTable(_squeal.wheel_read_table(Path(path)))
+
+
+def axisymmetric_modes(
+    outline: object,
+    *,
+    youngs_modulus: float = 2.1e11,
+    poisson: float = 0.3,
+    density: float = 7850.0,
+    harmonics: Iterable[int] = range(0, 13),
+    f_max: float = 12000.0,
+    fixed_radius: float | None = None,
+    mesh_size: float | None = None,
+    points: Sequence[float] | None = None,
+    damping: float = DAMPING,
+    damping_low_order: float = DAMPING_LOW_ORDER,
+    rim_radius: float | None = None,
+) -> ModalTable:
+    """All modes below ``f_max`` (Hz) of the solid of revolution of ``outline``.
+
+    ``outline``: closed polygon of ``(r, z)`` points (m), the last point repeating the first.
+    ``fixed_radius=b`` fixes every node with ``r ≤ b`` (``None``: free body, with its six
+    rigid-body modes at 0 Hz). ``mesh_size``: element edge (m), default √(area/400).
+    ``points``: profile positions ``y`` (= ``z``) on the outer surface for the shapes
+    (default: the vertex of largest radius). ``rim_radius``: material outside it names the
+    mode type (default: the outer 15 % of the radial extent). The GIL is released.
+    """
+    a = _outline(outline)
+    raw = _squeal.wheel_axisymmetric_modes(
+        a,
+        _positive("youngs_modulus", youngs_modulus),
+        float(poisson),
+        _positive("density", density),
+        _harmonics(harmonics),
+        _positive("f_max", f_max),
+        None if fixed_radius is None else float(fixed_radius),
+        _optional_positive("mesh_size", mesh_size),
+        None if points is None else [float(y) for y in points],
+        float(damping),
+        float(damping_low_order),
+        None if rim_radius is None else float(rim_radius),
+    )
+    return ModalTable(raw)
+
+
+def wheel_modes(
+    geometry: WheelGeometry,
+    *,
+    youngs_modulus: float = 2.1e11,
+    poisson: float = 0.3,
+    density: float = 7850.0,
+    harmonics: Iterable[int] = range(0, 13),
+    f_max: float = 12000.0,
+    mesh_size: float | None = None,
+    damping: float = DAMPING,
+    damping_low_order: float = DAMPING_LOW_ORDER,
+) -> ModalTable:
+    """Modes of a parametric wheel with the hub bore fixed (axle fit); shapes at
+    y = −40 … +40 mm in 5 mm steps (the nominal contact point y = 0 is point 8).
+    Default mesh 8 mm. The GIL is released."""
+    if not isinstance(geometry, WheelGeometry):
+        raise _bad("geometry", f"must be a WheelGeometry, got {type(geometry).__name__}")
+    raw = _squeal.wheel_geometry_modes(
+        asdict(geometry),
+        _positive("youngs_modulus", youngs_modulus),
+        float(poisson),
+        _positive("density", density),
+        _harmonics(harmonics),
+        _positive("f_max", f_max),
+        _optional_positive("mesh_size", mesh_size),
+        float(damping),
+        float(damping_low_order),
+    )
+    return ModalTable(raw)
+
+
+def mesh(outline: object, mesh_size: float | None = None) -> tuple[np.ndarray, np.ndarray, float]:
+    """The FE mesh of an outline: nodes ``(k, 2)`` of ``(r, z)``, 6-node elements
+    ``(e, 6)`` (corners then mid-edge nodes) and the smallest element angle (degrees)."""
+    nodes, elements, min_angle = _squeal.wheel_mesh(_outline(outline), _optional_positive("mesh_size", mesh_size))
+    return np.asarray(nodes), np.asarray(elements, dtype=np.int64), float(min_angle)
+
+
+def point_mobility(table: ModalTable, frequency: object, *, point: int | None = None) -> pl.DataFrame:
+    """Point mobility (m/(s·N)) at a shape point by modal superposition:
+    ``Y(ω) = Σ iω ψ² / (ω_k² − ω² + 2iζ_k ω_k ω)`` for the axial (``u_y``) and radial
+    (``u_z``) directions. Default point: the nominal contact point (y = 0, or nearest)."""
+    if not isinstance(table, ModalTable):
+        raise _bad("table", f"must be a ModalTable, got {type(table).__name__}")
+    f = np.atleast_1d(np.asarray(frequency, dtype=float))
+    if f.ndim != 1 or not np.all(np.isfinite(f)) or np.any(f <= 0):
+        raise _bad("frequency", "must be finite frequencies > 0 (Hz)")
+    j = table.nearest_point(0.0) if point is None else int(point)
+    if not 0 <= j < table.shapes.shape[1]:
+        raise _bad("point", f"must be in 0..{table.shapes.shape[1] - 1}, got {point}")
+    wk = 2 * np.pi * table.frequencies["frequency"].to_numpy()
+    zeta = table.frequencies["damping"].to_numpy()
+    w = 2 * np.pi * f[:, None]
+    den = wk**2 - w**2 + 2j * zeta * wk * w
+    out = {"frequency": f}
+    for name, c in (("axial", 1), ("radial", 2)):
+        psi2 = table.shapes[:, j, c] ** 2
+        out[name] = (1j * w * psi2 / den).sum(axis=1)
+    return pl.DataFrame(out)
+
+
+def plot_mobility(
+    table: ModalTable,
+    path: str | Path,
+    *,
+    f_min: float = 10.0,
+    f_max: float | None = None,
+    points: int = 4000,
+    title: str | None = None,
+) -> Path:
+    """Plot the axial and radial point mobility at the nominal contact point (as the
+    paper's Figure 2) to a PNG; modes with n ≥ 2 labelled at their peaks."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    top = float(table.frequencies["frequency"].max()) if f_max is None else _positive("f_max", f_max)
+    f = np.linspace(_positive("f_min", f_min), top, int(points))
+    f = np.union1d(f, table.frequencies["frequency"].filter(table.frequencies["frequency"] > f_min).to_numpy())
+    mob = point_mobility(table, f)
+    fig, ax = plt.subplots(figsize=(10, 5.5))
+    for name, style in (("axial", "-"), ("radial", "--")):
+        ax.semilogy(f, np.abs(mob[name].to_numpy()), style, lw=0.9, label=name)
+    j = table.nearest_point(0.0)
+    for i, row in enumerate(table.frequencies.iter_rows(named=True)):
+        if row["n"] < 2 or row["family"] == "sin" or not f_min < row["frequency"] < top:
+            continue
+        c = 1 if row["type"] == "axial" else 2
+        if abs(table.shapes[i, j, c]) < 0.02:
+            continue  # weakly driven at this point: no visible peak
+        k = int(np.argmin(np.abs(f - row["frequency"])))
+        y = abs(mob["axial" if c == 1 else "radial"][k])
+        ax.annotate(table.label(i), (row["frequency"], y), fontsize=6, ha="center", va="bottom")
+    ax.set_xlabel("frequency (Hz)")
+    ax.set_ylabel("point mobility |Y| (m/(s·N))")
+    ax.set_xlim(0, top)
+    ax.grid(True, which="both", lw=0.3)
+    ax.legend()
+    ax.set_title(title or f"wheel point mobility at y = {table.points['y'][j] * 1e3:.0f} mm")
+    fig.tight_layout()
+    p = Path(path)
+    fig.savefig(p, dpi=150)
+    plt.close(fig)
+    return p

@@ -1,0 +1,156 @@
+"""squeal.wheel: axisymmetric FE wheel modes through the Python API.
+
+References: the paper's Table 1 (Alfi et al., X60 wheel, ANSYS) within 5 % for the built-in
+``x60`` wheel (its cross-section is not published; ours is a plausible one, docs/wheelfe.md);
+the classical thin-ring in-plane bending formula (Blevins 1979, Table 9-2) within 1 %. The
+full validation (plate, ring out-of-plane, normalisation, convergence) is in the Rust tests
+of crates/wheelfe.
+"""
+
+import math
+import threading
+import time
+
+import numpy as np
+import polars as pl
+import pytest
+
+from squeal import InputError, wheel
+
+TABLE1 = [((5, "radial"), 4708.0), ((7, "axial"), 5013.0), ((6, "radial"), 5468.0),
+          ((8, "axial"), 6063.0), ((7, "radial"), 6293.0), ((9, "axial"), 7114.0)]
+
+
+@pytest.fixture(scope="module")
+def x60_table() -> wheel.ModalTable:
+    return wheel.wheel_modes(wheel.default_wheel("x60"), harmonics=range(0, 10), f_max=7500.0)
+
+
+def ring(n_sides: int = 48, big_r: float = 0.4, a: float = 0.01) -> np.ndarray:
+    t = np.linspace(0.0, 2 * np.pi, n_sides + 1)
+    pts = np.column_stack([big_r + a * np.cos(t), a * np.sin(t)])
+    pts[-1] = pts[0]
+    return pts
+
+
+def test_x60_matches_paper_table_1(x60_table: wheel.ModalTable) -> None:
+    fr = x60_table.frequencies
+    for (n, kind), paper in TABLE1:
+        sel = fr.filter((pl.col("n") == n) & (pl.col("type") == kind) & (pl.col("family") == "cos"))
+        if kind == "axial":
+            sel = sel.filter(pl.col("nodal_circles") == 0)
+        f = sel["frequency"][0]
+        assert abs(f / paper - 1) < 0.05, (n, kind, f, paper)
+
+
+def test_frequencies_frame_and_families(x60_table: wheel.ModalTable) -> None:
+    fr = x60_table.frequencies
+    for col in ("n", "frequency", "type", "nodal_circles", "family", "damping"):
+        assert col in fr.columns
+    assert fr["frequency"].is_sorted()
+    assert (fr["frequency"] < 7500.0).all()
+    # n = 0 axisymmetric only; for n >= 1 each frequency appears once per family.
+    assert set(fr.filter(pl.col("n") == 0)["family"]) == {"axisymmetric"}
+    for n in range(1, 10):
+        sub = fr.filter(pl.col("n") == n)
+        assert sub.filter(pl.col("family") == "cos").height == sub.filter(pl.col("family") == "sin").height
+    # Damping: the paper's 1e-4 for n >= 2, the stated default for n = 0, 1.
+    assert (fr.filter(pl.col("n") >= 2)["damping"] == 1e-4).all()
+    assert (fr.filter(pl.col("n") <= 1)["damping"] == wheel.DAMPING_LOW_ORDER).all()
+    # At θ = 0 a cos mode has no circumferential motion (u_x) and turns only about x; a sin
+    # mode moves only circumferentially and turns about y and z.
+    s = x60_table.shapes
+    cos = (fr["family"] == "cos").to_numpy()
+    sin = (fr["family"] == "sin").to_numpy()
+    assert np.all(s[cos][:, :, [0, 4, 5]] == 0.0)
+    assert np.all(s[sin][:, :, [1, 2, 3]] == 0.0)
+    assert x60_table.points.height == 17 and x60_table.nearest_point(0.0) == 8
+
+
+def test_table_cache_round_trip(x60_table: wheel.ModalTable, tmp_path) -> None:
+    p = x60_table.write(tmp_path / "x60.csv")
+    back = wheel.read_modal_table(p)
+    assert back.frequencies.equals(x60_table.frequencies)
+    assert np.array_equal(back.shapes, x60_table.shapes)
+    assert back.points.equals(x60_table.points)
+    text = p.read_text().splitlines()
+    text[5] = text[5].replace("cos", "tan", 1) if "cos" in text[5] else text[5].replace(",", ";", 1)
+    bad = tmp_path / "bad.csv"
+    bad.write_text("\n".join(text) + "\n")
+    with pytest.raises(InputError, match="bad.csv, line 6"):
+        wheel.read_modal_table(bad)
+
+
+def test_free_ring_in_plane_bending() -> None:
+    # Blevins Table 9-2: ω² = (EI/ρAR⁴) n²(n²−1)²/(n²+1); R/a = 40 so thin-ring theory holds
+    # to ~0.3 % for n ≤ 4 (see crates/wheelfe/tests/ring.rs); tolerance 1 %.
+    big_r, a, e, rho = 0.4, 0.01, 2.1e11, 7850.0
+    t = wheel.axisymmetric_modes(ring(), harmonics=[2, 3, 4], f_max=400.0, mesh_size=0.005, rim_radius=0.0)
+    base = e * (math.pi * a**4 / 4) / (rho * math.pi * a * a * big_r**4)
+    fr = t.frequencies
+    for n in (2, 3, 4):
+        ref = math.sqrt(base * n * n * (n * n - 1) ** 2 / (n * n + 1)) / (2 * math.pi)
+        f = fr.filter((pl.col("n") == n) & (pl.col("type") == "radial"))["frequency"][0]
+        assert abs(f / ref - 1) < 0.01, (n, f, ref)
+
+
+def test_mesh_is_checked() -> None:
+    nodes, elements, min_angle = wheel.mesh(wheel.default_wheel("x60").outline(), 0.01)
+    assert elements.shape[1] == 6 and nodes.shape[1] == 2
+    assert min_angle >= 19.5
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "name"),
+    [
+        ({"outline": [[0.1, 0.0], [0.2, 0.1], [0.2, 0.0], [0.1, 0.1], [0.1, 0.0]]}, "outline"),  # bow-tie
+        ({"outline": [[0.1, 0.0], [0.2, 0.0], [0.2, 0.1], [0.1, 0.1]]}, "outline"),  # open
+        ({"outline": [[-0.1, 0.0], [0.2, 0.0], [0.2, 0.1], [-0.1, 0.0]]}, "outline"),  # r < 0
+        ({"outline": [[0.1, 0.0], [0.2]]}, "outline"),
+        ({"youngs_modulus": -1.0}, "youngs_modulus"),
+        ({"density": 0.0}, "density"),
+        ({"poisson": 0.5}, "poisson"),
+        ({"harmonics": [-1]}, "harmonics"),
+        ({"f_max": float("nan")}, "f_max"),
+        ({"fixed_radius": 0.05}, "fixed_radius"),
+        ({"mesh_size": 0.0}, "mesh_size"),
+    ],
+)
+def test_bad_input_raises_input_error(kwargs: dict, name: str) -> None:
+    args = {"outline": [[0.1, 0.0], [0.2, 0.0], [0.2, 0.02], [0.1, 0.02], [0.1, 0.0]], "harmonics": [2]}
+    args.update(kwargs)
+    outline = args.pop("outline")
+    with pytest.raises(InputError, match=f"`{name}`"):
+        wheel.axisymmetric_modes(outline, **args)
+
+
+def test_bad_geometry_and_names() -> None:
+    with pytest.raises(InputError, match="`name`"):
+        wheel.default_wheel("x2000")
+    g = wheel.default_wheel("x60").replace(hub_radius=0.05)
+    with pytest.raises(InputError, match="`hub_radius`"):
+        wheel.wheel_modes(g)
+
+
+def test_mobility_plot(x60_table: wheel.ModalTable, tmp_path) -> None:
+    mob = wheel.point_mobility(x60_table, [1000.0, 5013.0])
+    assert mob.columns == ["frequency", "axial", "radial"]
+    p = wheel.plot_mobility(x60_table, tmp_path / "mobility.png", f_max=7500.0)
+    assert p.stat().st_size > 20_000
+
+
+def test_gil_is_released() -> None:
+    ticks = 0
+    done = threading.Event()
+
+    def solve() -> None:
+        wheel.wheel_modes(wheel.default_wheel("x60"), harmonics=[6, 7], f_max=7000.0)
+        done.set()
+
+    th = threading.Thread(target=solve)
+    th.start()
+    while not done.is_set():
+        ticks += 1
+        time.sleep(0.001)
+    th.join()
+    assert ticks > 20  # the main thread kept running during the solve
