@@ -409,7 +409,7 @@ mod tests {
     fn disc() -> Mesh {
         let o =
             Outline::new(&[[0.1, 0.0], [0.4, 0.0], [0.4, 0.03], [0.1, 0.03], [0.1, 0.0]]).unwrap();
-        Mesh::new(&o, 0.015).unwrap()
+        Mesh::new(&o, 0.025).unwrap()
     }
 
     /// Lanczos and the dense solver agree, free body (rigid modes at n = 0, 1) and clamped.

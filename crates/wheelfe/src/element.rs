@@ -245,6 +245,46 @@ mod tests {
         assert!(energy(&k, &u) > 1e3 * scale);
     }
 
+    #[test]
+    fn bad_material_constants_are_input_errors() {
+        let bad = [
+            (
+                Material {
+                    youngs_modulus: 0.0,
+                    ..Material::STEEL
+                },
+                "youngs_modulus",
+            ),
+            (
+                Material {
+                    density: -1.0,
+                    ..Material::STEEL
+                },
+                "density",
+            ),
+            (
+                Material {
+                    poisson: 0.5,
+                    ..Material::STEEL
+                },
+                "poisson",
+            ),
+            (
+                Material {
+                    poisson: f64::NAN,
+                    ..Material::STEEL
+                },
+                "poisson",
+            ),
+        ];
+        for (m, name) in bad {
+            match m.validated() {
+                Err(crate::Error::Input { name: got, .. }) => assert_eq!(got, name),
+                other => panic!("{other:?}"),
+            }
+        }
+    }
+
     /// The consistent mass integrates ρ r over the element exactly: uᵀ M u for a unit
     /// translation is ρ ∫ r dA = ρ A r̄ (Pappus).
     #[test]

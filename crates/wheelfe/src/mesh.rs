@@ -60,7 +60,7 @@ impl Mesh {
         }
         let mesh = Mesh { nodes, elements };
         let q = mesh.quality();
-        if !(q.min_angle_deg >= REJECT_ANGLE_DEG) {
+        if q.min_angle_deg.is_nan() || q.min_angle_deg < REJECT_ANGLE_DEG {
             return Err(Error::input(
                 "outline",
                 format!(
