@@ -308,9 +308,13 @@ def plot_mobility(
     f_max: float | None = None,
     points: int = 4000,
     title: str | None = None,
+    dpi: int = 150,
 ) -> Path:
     """Plot the axial and radial point mobility at the nominal contact point (as the
     paper's Figure 2) to a PNG; modes with n ≥ 2 labelled at their peaks."""
+    p = Path(path)
+    if not p.parent.is_dir():
+        raise _bad("path", f"directory {p.parent} does not exist")
     import matplotlib
 
     matplotlib.use("Agg")
@@ -340,7 +344,6 @@ def plot_mobility(
     ax.legend()
     ax.set_title(title or f"wheel point mobility at y = {table.points['y'][j] * 1e3:.0f} mm")
     fig.tight_layout()
-    p = Path(path)
-    fig.savefig(p, dpi=150)
+    fig.savefig(p, dpi=int(dpi))
     plt.close(fig)
     return p
