@@ -1,6 +1,26 @@
-//! `curving`: quasi-static steady-state curving of whole trains (filled in by its issue).
-
+//! `curving`: quasi-static steady-state curving of whole trains.
+//!
+//! A vehicle is data ([`spec`], [`Vehicle`]; built-ins in [`builtin`]); a [`Track`] gives the
+//! curve and rails; [`solve`] finds the steady state in the curve-following frame by
+//! Newton–Raphson with continuation from tangent track. Wheel/rail contact enters through
+//! the [`wheelrail::WheelRailContact`] boundary (geometry, normal law, creep law pluggable).
 //!
 //! Errors are [`contact::Error`], shared by the whole chain.
 
+pub mod builtin;
+pub mod cone;
+pub mod creep;
+pub mod hertz;
+pub mod model;
+pub mod newton;
+pub mod pose;
+pub mod solve;
+pub mod spec;
+pub mod track;
+pub mod vehicle;
+pub mod wheelrail;
+
 pub use contact::{Error, Result};
+pub use solve::{CreepModel, GeometryModel, GeometryProvider, Solution, SolveOptions, solve};
+pub use track::{Direction, Track};
+pub use vehicle::Vehicle;

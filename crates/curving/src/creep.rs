@@ -1,0 +1,179 @@
+//! Creep laws written locally until `contact::mechanics` provides them.
+//!
+//! TODO(mechanics): plug SHE, FASTSIM and Polach from `contact::mechanics` in through a
+//! [`CreepLaw`] adapter.
+//!
+//! * [`KalkerLinear`]: Kalker's linear theory, `Fx = -f11 ξ`, `Fy = -f22 η - f23 φ`,
+//!   `Mz = f23 η - f33 φ` with `f11 = G ab C11`, `f22 = G ab C22`, `f23 = G (ab)^1.5 C23`,
+//!   `f33 = G (ab)² C33`.
+//! * [`FixedLinear`]: given `f11, f22, f23, f33` (N, N m, N m²), for closed-form checks.
+//! * [`She`]: Shen, Hedrick & Elkins (1983): the linear forces scaled by `ε = F/F_lin`,
+//!   `F = μN (u - u²/3 + u³/27)` for `u = F_lin/(μN) < 3`, `F = μN` beyond.
+
+use crate::wheelrail::{CreepInput, CreepLaw};
+
+/// `a/b` nodes 0.1..1.0 then `b/a` 0.9..0.1 (i.e. `a/b` 1.11..10).
+const NODES: usize = 19;
+
+fn ratio_node(i: usize) -> f64 {
+    if i < 10 { 0.1 * (i + 1) as f64 } else { 1.0 / (0.1 * (19 - i) as f64) }
+}
+
+/// Kalker's coefficients (Kalker 1967; Table E3 of Kalker, *Three-dimensional elastic bodies
+/// in rolling contact*, 1990) for ν = 0, 0.25, 0.5, at the nodes of [`ratio_node`].
+/// C11, C22, C23 agree with the tables in CONTACT's source (Vollebregt). C33 is transcribed
+/// from the same table and has not been cross-checked here.
+const C11: [[f64; NODES]; 3] = [
+    [2.51, 2.59, 2.68, 2.78, 2.88, 2.98, 3.09, 3.19, 3.29, 3.40, 3.51, 3.65, 3.82, 4.06, 4.37, 4.84, 5.57, 6.96, 10.7],
+    [3.31, 3.37, 3.44, 3.53, 3.62, 3.72, 3.81, 3.91, 4.01, 4.12, 4.22, 4.36, 4.54, 4.78, 5.10, 5.57, 6.34, 7.78, 11.7],
+    [4.85, 4.81, 4.80, 4.82, 4.83, 4.91, 4.97, 5.05, 5.12, 5.20, 5.30, 5.42, 5.58, 5.80, 6.11, 6.57, 7.34, 8.82, 12.9],
+];
+const C22: [[f64; NODES]; 3] = [
+    [2.51, 2.59, 2.68, 2.78, 2.88, 2.98, 3.09, 3.19, 3.29, 3.40, 3.51, 3.65, 3.82, 4.06, 4.37, 4.84, 5.57, 6.96, 10.7],
+    [2.52, 2.63, 2.75, 2.88, 3.01, 3.14, 3.28, 3.41, 3.54, 3.67, 3.81, 3.99, 4.21, 4.50, 4.90, 5.48, 6.40, 8.14, 12.8],
+    [2.53, 2.66, 2.81, 2.98, 3.14, 3.31, 3.48, 3.65, 3.82, 3.98, 4.16, 4.39, 4.67, 5.04, 5.56, 6.31, 7.51, 9.79, 16.0],
+];
+const C23: [[f64; NODES]; 3] = [
+    [0.334, 0.483, 0.607, 0.720, 0.827, 0.930, 1.03, 1.13, 1.23, 1.33, 1.44, 1.58, 1.76, 2.01, 2.35, 2.88, 3.79, 5.72, 12.2],
+    [0.473, 0.603, 0.715, 0.823, 0.929, 1.03, 1.14, 1.25, 1.36, 1.47, 1.59, 1.75, 1.95, 2.23, 2.62, 3.24, 4.32, 6.63, 14.6],
+    [0.731, 0.809, 0.889, 0.977, 1.07, 1.18, 1.29, 1.40, 1.51, 1.63, 1.77, 1.94, 2.18, 2.50, 2.96, 3.70, 5.01, 7.89, 18.0],
+];
+const C33: [[f64; NODES]; 3] = [
+    [6.42, 3.46, 2.49, 2.02, 1.74, 1.56, 1.43, 1.34, 1.27, 1.21, 1.16, 1.10, 1.05, 1.01, 0.958, 0.912, 0.868, 0.828, 0.795],
+    [8.28, 4.27, 2.96, 2.32, 1.93, 1.68, 1.50, 1.37, 1.27, 1.19, 1.11, 1.04, 0.965, 0.892, 0.819, 0.747, 0.674, 0.601, 0.526],
+    [11.7, 5.66, 3.72, 2.77, 2.22, 1.86, 1.60, 1.42, 1.27, 1.16, 1.06, 0.954, 0.852, 0.751, 0.650, 0.549, 0.446, 0.341, 0.228],
+];
+
+/// Kalker's `[C11, C22, C23, C33]` at semi-axis ratio `a/b` (clamped to 0.1..10) and
+/// Poisson ratio `ν` (quadratic Lagrange interpolation through 0, 0.25, 0.5; linear in
+/// the table's ratio column).
+pub fn kalker_coefficients(a_over_b: f64, nu: f64) -> [f64; 4] {
+    let g = a_over_b.clamp(0.1, 10.0);
+    let mut i = 0;
+    while i + 2 < NODES && ratio_node(i + 1) < g {
+        i += 1;
+    }
+    let (g0, g1) = (ratio_node(i), ratio_node(i + 1));
+    let t = ((g - g0) / (g1 - g0)).clamp(0.0, 1.0);
+    let w = [
+        (nu - 0.25) * (nu - 0.5) / (0.25 * 0.5),
+        nu * (nu - 0.5) / (0.25 * -0.25),
+        nu * (nu - 0.25) / (0.5 * 0.25),
+    ];
+    let at = |table: &[[f64; NODES]; 3]| {
+        (0..3)
+            .map(|n| w[n] * (table[n][i] + t * (table[n][i + 1] - table[n][i])))
+            .sum::<f64>()
+    };
+    [at(&C11), at(&C22), at(&C23), at(&C33)]
+}
+
+/// Kalker's linear creep law with coefficients from the patch.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct KalkerLinear {
+    /// Shear modulus (Pa).
+    pub shear_modulus: f64,
+    pub poisson: f64,
+}
+
+impl Default for KalkerLinear {
+    fn default() -> Self {
+        KalkerLinear {
+            shear_modulus: 8.2e10,
+            poisson: 0.28,
+        }
+    }
+}
+
+impl KalkerLinear {
+    /// `[f11, f22, f23, f33]` of a patch.
+    pub fn coefficients(&self, a: f64, b: f64) -> [f64; 4] {
+        let [c11, c22, c23, c33] = kalker_coefficients(a / b, self.poisson);
+        let ab = a * b;
+        let g = self.shear_modulus;
+        [g * ab * c11, g * ab * c22, g * ab.powf(1.5) * c23, g * ab * ab * c33]
+    }
+}
+
+fn linear(f: [f64; 4], c: &CreepInput) -> [f64; 3] {
+    [
+        -f[0] * c.xi,
+        -f[1] * c.eta - f[2] * c.phi,
+        f[2] * c.eta - f[3] * c.phi,
+    ]
+}
+
+impl CreepLaw for KalkerLinear {
+    fn forces(&self, c: &CreepInput) -> [f64; 3] {
+        linear(self.coefficients(c.a, c.b), c)
+    }
+}
+
+/// Linear creep with fixed coefficients `[f11, f22, f23, f33]`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FixedLinear(pub [f64; 4]);
+
+impl CreepLaw for FixedLinear {
+    fn forces(&self, c: &CreepInput) -> [f64; 3] {
+        linear(self.0, c)
+    }
+}
+
+/// Shen–Hedrick–Elkins saturation of Kalker's linear law (spin moment scaled alike).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct She {
+    pub kalker: KalkerLinear,
+}
+
+impl CreepLaw for She {
+    fn forces(&self, c: &CreepInput) -> [f64; 3] {
+        let f = linear(self.kalker.coefficients(c.a, c.b), c);
+        let lin = f[0].hypot(f[1]);
+        let limit = c.friction * c.normal_force;
+        if lin <= 0.0 || limit <= 0.0 {
+            return if limit <= 0.0 { [0.0; 3] } else { f };
+        }
+        let u = lin / limit;
+        let sat = if u < 3.0 { limit * (u - u * u / 3.0 + u * u * u / 27.0) } else { limit };
+        let eps = sat / lin;
+        [eps * f[0], eps * f[1], eps * f[2]]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Table nodes are returned exactly (ν = 0.25: a/b = 0.5 → 3.62, 3.01, 0.929, 1.93).
+    #[test]
+    fn nodes_and_symmetry() {
+        let c = kalker_coefficients(0.5, 0.25);
+        for (x, y) in c.iter().zip([3.62, 3.01, 0.929, 1.93]) {
+            assert!((x - y).abs() < 1e-12);
+        }
+        // At ν = 0 the longitudinal and lateral problems coincide: C11 = C22.
+        for g in [0.15, 0.7, 1.0, 2.3, 7.0] {
+            let c = kalker_coefficients(g, 0.0);
+            assert!((c[0] - c[1]).abs() < 1e-12);
+        }
+        // Circle: a/b = 1 from both table halves (b/a = 1 row repeats the a/b = 1 row).
+        let lo = kalker_coefficients(1.0 - 1e-12, 0.28);
+        let hi = kalker_coefficients(1.0 + 1e-12, 0.28);
+        for i in 0..4 {
+            assert!((lo[i] - hi[i]).abs() < 1e-9);
+        }
+    }
+
+    /// SHE saturates at μN and is linear for small creepage.
+    #[test]
+    fn she_limits() {
+        let she = She::default();
+        let mut c = CreepInput { normal_force: 7e4, a: 6e-3, b: 5e-3, friction: 0.35, xi: 0.0, eta: 1e-7, phi: 0.0 };
+        let lin = KalkerLinear::default().forces(&c);
+        let s = she.forces(&c);
+        assert!((s[1] / lin[1] - 1.0).abs() < 1e-5);
+        c.eta = 0.5;
+        let s = she.forces(&c);
+        assert!((s[1].abs() - 0.35 * 7e4).abs() < 1e-6);
+    }
+}

@@ -1,0 +1,162 @@
+//! Damped Newton–Raphson with a backtracking line search, and continuation in the curve.
+
+use crate::model::{Model, Scratch};
+use crate::pose::Curve;
+use contact::{Error, Result};
+use faer::Mat;
+use faer::linalg::solvers::Solve;
+
+/// Newton settings.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NewtonOptions {
+    /// Convergence when every equation is below `tolerance` × its scale (the mean wheel
+    /// load for forces, wheel load × 1 m for moments).
+    pub tolerance: f64,
+    pub max_iterations: usize,
+    /// Largest translation (m) and rotation (rad) of one Newton step.
+    pub max_step: f64,
+    /// Smallest continuation step in the curve parameter.
+    pub min_continuation_step: f64,
+}
+
+impl Default for NewtonOptions {
+    fn default() -> Self {
+        NewtonOptions {
+            tolerance: 1e-9,
+            max_iterations: 60,
+            max_step: 2e-3,
+            min_continuation_step: 1.0 / 64.0,
+        }
+    }
+}
+
+/// Counters of a solve.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Stats {
+    pub iterations: usize,
+    pub continuation_steps: usize,
+    /// Largest scaled equation residual at the end.
+    pub residual: f64,
+}
+
+fn scaled_norm(model: &Model, r: &[f64]) -> (f64, usize, f64) {
+    let mut worst = 0.0;
+    let mut at = 0;
+    let mut merit = 0.0;
+    for (i, &x) in r.iter().enumerate() {
+        let v = x / model.scale(i);
+        merit += v * v;
+        if !(v.abs() <= worst) {
+            worst = v.abs();
+            at = i;
+        }
+    }
+    (worst, at, merit)
+}
+
+fn fail(model: &Model, iterations: usize, r: &[f64], why: &str) -> Error {
+    let (worst, at, _) = scaled_norm(model, r);
+    Error::Convergence {
+        what: "quasi-static curving".into(),
+        iterations,
+        residual: worst,
+        detail: format!("{why}; worst equation: {} ({:.3e} N or N m)", model.equation_name(at), r[at]),
+    }
+}
+
+/// Newton on one curve; `q` is the start and, on success, the solution.
+pub fn newton(model: &Model, curve: &Curve, q: &mut [f64], opt: &NewtonOptions, s: &mut Scratch, stats: &mut Stats) -> Result<()> {
+    let n = model.size();
+    let mut r = vec![0.0; n];
+    let mut jac = Mat::<f64>::zeros(n, n);
+    let mut trial = vec![0.0; n];
+    let mut rt = vec![0.0; n];
+    model.fill_states(q, curve, s);
+    model.residual(curve, s, &mut r)?;
+    for it in 0..opt.max_iterations {
+        let (worst, _, merit) = scaled_norm(model, &r);
+        stats.residual = worst;
+        if !worst.is_finite() {
+            return Err(fail(model, stats.iterations, &r, "non-finite residual"));
+        }
+        if worst < opt.tolerance {
+            return Ok(());
+        }
+        stats.iterations += 1;
+        model.jacobian(curve, s, &mut jac)?;
+        let lu = jac.partial_piv_lu();
+        let mut dx = Mat::<f64>::from_fn(n, 1, |i, _| -r[i]);
+        lu.solve_in_place(dx.as_mut());
+        let mut cap: f64 = 1.0;
+        for i in 0..n {
+            let v = dx[(i, 0)];
+            if !v.is_finite() {
+                return Err(fail(model, stats.iterations, &r, "singular Jacobian (a body without stiffness or a wheel off the rail)"));
+            }
+            let limit = match model.unknowns[i].1 {
+                crate::vehicle::Dof::Spin => 1e-2,
+                _ => opt.max_step,
+            };
+            if v.abs() > limit {
+                cap = cap.min(limit / v.abs());
+            }
+        }
+        let mut alpha = cap;
+        let mut accepted = false;
+        for _ in 0..30 {
+            for i in 0..n {
+                trial[i] = q[i] + alpha * dx[(i, 0)];
+            }
+            model.fill_states(&trial, curve, s);
+            model.residual(curve, s, &mut rt)?;
+            let (_, _, m) = scaled_norm(model, &rt);
+            if m.is_finite() && m <= (1.0 - 1e-4 * alpha) * merit {
+                accepted = true;
+                break;
+            }
+            alpha *= 0.5;
+        }
+        if !accepted {
+            model.fill_states(q, curve, s);
+            return Err(fail(model, stats.iterations, &r, "line search failed"));
+        }
+        q.copy_from_slice(&trial);
+        std::mem::swap(&mut r, &mut rt);
+        let _ = it;
+    }
+    Err(fail(model, stats.iterations, &r, "iteration limit reached"))
+}
+
+/// Continuation from tangent track (`t = 0`) to the curve (`t = 1`): curvature and cant
+/// angle grow together, so the cant deficiency grows with them. Steps are halved on
+/// failure and doubled after success.
+pub fn continuation(model: &Model, target: &Curve, q: &mut Vec<f64>, opt: &NewtonOptions, s: &mut Scratch, stats: &mut Stats) -> Result<()> {
+    let at = |t: f64| Curve { curvature: t * target.curvature, cant_angle: t * target.cant_angle, speed: target.speed };
+    newton(model, &at(0.0), q, opt, s, stats)?;
+    stats.continuation_steps = 1;
+    if target.curvature == 0.0 && target.cant_angle == 0.0 {
+        return Ok(());
+    }
+    let mut done = 0.0;
+    let mut dt: f64 = 1.0;
+    let mut trial = q.clone();
+    while done < 1.0 {
+        let t = (done + dt).min(1.0);
+        trial.copy_from_slice(q);
+        match newton(model, &at(t), &mut trial, opt, s, stats) {
+            Ok(()) => {
+                q.copy_from_slice(&trial);
+                done = t;
+                stats.continuation_steps += 1;
+                dt = (2.0 * dt).min(1.0);
+            }
+            Err(e) => {
+                dt *= 0.5;
+                if dt < opt.min_continuation_step {
+                    return Err(e);
+                }
+            }
+        }
+    }
+    Ok(())
+}

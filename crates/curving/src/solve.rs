@@ -1,0 +1,304 @@
+//! The public steady-curving solve and its results.
+
+use crate::cone::{TwoCone, TwoConeParams};
+use crate::creep::{FixedLinear, KalkerLinear, She};
+use crate::hertz::Hertz;
+use crate::model::{Model, Scratch};
+use crate::newton::{NewtonOptions, Stats, continuation};
+use crate::pose::{Curve, State};
+use crate::track::Track;
+use crate::vehicle::{Vehicle, WheelsetData};
+use crate::wheelrail::{ContactGeometry, CreepLaw, NormalLaw, Patch, ProfileContact, WheelRailContact, WheelsetContact, WheelsetPose};
+use contact::error::positive;
+use contact::{Error, Result};
+use std::sync::Arc;
+
+/// Tangential contact model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum CreepModel {
+    /// Kalker's linear theory, coefficients from each patch.
+    Linear,
+    /// Kalker linear with Shen–Hedrick–Elkins saturation.
+    She,
+    /// Fixed `[f11, f22, f23, f33]`.
+    Fixed([f64; 4]),
+}
+
+impl CreepModel {
+    pub fn parse(name: &str) -> Result<CreepModel> {
+        match name {
+            "linear" | "kalker" => Ok(CreepModel::Linear),
+            "she" => Ok(CreepModel::She),
+            other => Err(Error::input("creep_model", format!("unknown creep model {other:?} (known: \"she\", \"linear\")"))),
+        }
+    }
+
+    fn law(&self, hertz: &Hertz) -> Arc<dyn CreepLaw> {
+        let kalker = KalkerLinear { shear_modulus: hertz.young / (2.0 * (1.0 + hertz.poisson)), poisson: hertz.poisson };
+        match *self {
+            CreepModel::Linear => Arc::new(kalker),
+            CreepModel::She => Arc::new(She { kalker }),
+            CreepModel::Fixed(f) => Arc::new(FixedLinear(f)),
+        }
+    }
+}
+
+/// Builds the rigid contact geometry of a wheelset from its profile names.
+pub trait GeometryProvider: Send + Sync {
+    fn geometry(&self, wheelset: &WheelsetData, track: &Track) -> Result<Arc<dyn ContactGeometry>>;
+}
+
+/// Which contact geometry to use.
+#[derive(Clone)]
+pub enum GeometryModel {
+    /// Two-cone wheels on knife-edge rails for every wheelset, whatever its profile name.
+    TwoCone(TwoConeParams),
+    /// A provider resolving the profile names (the S1002/60E1 adapter goes here).
+    Provider(Arc<dyn GeometryProvider>),
+}
+
+/// Options of [`solve`].
+#[derive(Clone)]
+pub struct SolveOptions {
+    pub creep: CreepModel,
+    pub geometry: GeometryModel,
+    pub hertz: Hertz,
+    /// Replace the normal law (default: [`Hertz`] with `hertz`).
+    pub normal: Option<Arc<dyn NormalLaw>>,
+    pub newton: NewtonOptions,
+}
+
+impl Default for SolveOptions {
+    fn default() -> Self {
+        SolveOptions {
+            creep: CreepModel::She,
+            geometry: GeometryModel::TwoCone(TwoConeParams::default()),
+            hertz: Hertz::default(),
+            normal: None,
+            newton: NewtonOptions::default(),
+        }
+    }
+}
+
+/// Per wheelset.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WheelsetResult {
+    /// 1-based from the front.
+    pub axle: usize,
+    pub name: String,
+    /// Lateral shift from the track centreline (m, + left).
+    pub lateral: f64,
+    pub vertical: f64,
+    pub roll: f64,
+    /// Yaw relative to the local track tangent (rad, + nose left).
+    pub yaw: f64,
+    /// Yaw towards the outer rail (rad): `-yaw` in a left-hand curve.
+    pub angle_of_attack: f64,
+    /// Rotation speed (rad/s).
+    pub spin: f64,
+}
+
+/// Per contact patch.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PatchResult {
+    pub axle: usize,
+    /// 0 left, 1 right.
+    pub side: usize,
+    /// On the inner rail of the curve.
+    pub inner: bool,
+    /// Index of the patch on its wheel (0 = first in geometry order, tread before flange).
+    pub contact: usize,
+    pub angle_of_attack: f64,
+    pub patch: Patch,
+    /// Frictional work per distance `-(Fx ξ + Fy η)` (N).
+    pub t_gamma: f64,
+}
+
+/// Per wheel.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WheelResult {
+    pub axle: usize,
+    pub side: usize,
+    pub inner: bool,
+    /// Lateral force of the rail on the wheel, track axes (N, + left).
+    pub y_force: f64,
+    /// Vertical force of the rail on the wheel (N).
+    pub q_force: f64,
+    /// `Y/Q` with `Y` positive when the rail pushes the wheel towards the track centre
+    /// (flange loading).
+    pub y_over_q: f64,
+}
+
+/// Per body: `[x, y, z, roll, pitch, yaw]` displacements in its local track frame.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BodyResult {
+    pub name: String,
+    pub wheelset: bool,
+    pub displacement: [f64; 6],
+}
+
+/// The steady state.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Solution {
+    pub wheelsets: Vec<WheelsetResult>,
+    pub patches: Vec<PatchResult>,
+    pub wheels: Vec<WheelResult>,
+    pub bodies: Vec<BodyResult>,
+    pub iterations: usize,
+    pub continuation_steps: usize,
+    /// Largest equation residual, relative to the mean wheel load (per metre for moments).
+    pub residual: f64,
+    pub unknowns: usize,
+    /// Sum over bodies of gravity + centrifugal force along each body's local `y` (N).
+    pub lateral_inertial_force: f64,
+    /// Sum over wheelsets of the contact force along the local `y` (N).
+    pub lateral_contact_force: f64,
+}
+
+struct TwoConeProvider(TwoConeParams);
+
+impl GeometryProvider for TwoConeProvider {
+    fn geometry(&self, ws: &WheelsetData, _track: &Track) -> Result<Arc<dyn ContactGeometry>> {
+        Ok(Arc::new(TwoCone::new(self.0, ws.nominal_radius)?))
+    }
+}
+
+/// Solve the steady curving of `vehicle` on `track` at `speed` (m/s).
+pub fn solve(vehicle: &Vehicle, track: &Track, speed: f64, options: &SolveOptions) -> Result<Solution> {
+    positive("speed", speed)?;
+    track.validate()?;
+    let provider: Arc<dyn GeometryProvider> = match &options.geometry {
+        GeometryModel::TwoCone(p) => Arc::new(TwoConeProvider(*p)),
+        GeometryModel::Provider(p) => p.clone(),
+    };
+    let normal: Arc<dyn NormalLaw> = match &options.normal {
+        Some(n) => n.clone(),
+        None => Arc::new(options.hertz),
+    };
+    let creep = options.creep.law(&options.hertz);
+    let mut contacts: Vec<Arc<dyn WheelRailContact>> = Vec::new();
+    for body in &vehicle.bodies[vehicle.first_wheelset..] {
+        let ws = body.wheelset.as_ref().expect("wheelset");
+        contacts.push(Arc::new(ProfileContact { geometry: provider.geometry(ws, track)?, normal: normal.clone(), creep: creep.clone() }));
+    }
+    let model = Model::new(vehicle, track, contacts);
+    let mut q = initial_guess(&model, normal.as_ref(), &*provider, track)?;
+    let target = Curve { curvature: track.curvature(), cant_angle: track.cant_angle(), speed };
+    let mut scratch = Scratch::default();
+    let mut stats = Stats::default();
+    continuation(&model, &target, &mut q, &options.newton, &mut scratch, &mut stats)?;
+    Ok(collect(&model, &target, &q, &mut scratch, &stats))
+}
+
+/// Wheelsets pressed in by the static penetration of the mean wheel load.
+fn initial_guess(model: &Model, normal: &dyn NormalLaw, provider: &dyn GeometryProvider, track: &Track) -> Result<Vec<f64>> {
+    let v = model.vehicle;
+    let mut q = vec![0.0; model.size()];
+    let w = model.wheel_load;
+    let mut pts = Vec::new();
+    for b in v.first_wheelset..v.bodies.len() {
+        let ws = v.bodies[b].wheelset.as_ref().expect("wheelset");
+        let g = provider.geometry(ws, track)?;
+        pts.clear();
+        g.points(&WheelsetPose::default(), &mut pts)?;
+        let p = pts
+            .iter()
+            .min_by(|a, b| a.gap.total_cmp(&b.gap))
+            .ok_or_else(|| Error::input("geometry", "no contact point on the wheelset"))?;
+        let mut pen = 1e-4;
+        for _ in 0..8 {
+            let n = normal.patch(pen, &p.curvatures)?.force;
+            pen *= (w / n).powf(2.0 / 3.0);
+        }
+        if let Some(i) = model.index[b][2] {
+            q[i] = -(pen / p.contact_angle.cos() - p.gap);
+        }
+    }
+    Ok(q)
+}
+
+fn collect(model: &Model, curve: &Curve, q: &[f64], s: &mut Scratch, stats: &Stats) -> Solution {
+    let v = model.vehicle;
+    model.fill_states(q, curve, s);
+    let sign = model.track.direction.sign();
+    let inner_side = if sign > 0.0 { 0 } else { 1 };
+    let mut wheelsets = Vec::new();
+    let mut patches = Vec::new();
+    let mut wheels = Vec::new();
+    let mut lateral_contact = 0.0;
+    let mut contact = WheelsetContact::default();
+    for b in v.first_wheelset..v.bodies.len() {
+        let axle = b - v.first_wheelset + 1;
+        let st: State = s.states[b];
+        let ws = v.bodies[b].wheelset.as_ref().expect("wheelset");
+        let aoa = -sign * st[5];
+        wheelsets.push(WheelsetResult {
+            axle,
+            name: v.bodies[b].name.clone(),
+            lateral: st[1],
+            vertical: st[2],
+            roll: st[3],
+            yaw: st[5],
+            angle_of_attack: aoa,
+            spin: (1.0 + st[6]) * curve.speed / ws.nominal_radius,
+        });
+        // Converged states: the contact evaluates without error.
+        if model.evaluate_contact(b, curve, &st, &mut contact).is_err() {
+            continue;
+        }
+        lateral_contact += contact.force[1];
+        let mut yq = [[0.0; 2]; 2];
+        let mut count = [0usize; 2];
+        for p in &contact.patches {
+            let side = p.point.side;
+            let (sd, cd) = p.point.contact_angle.sin_cos();
+            yq[side][0] += p.fy * cd - p.normal_force * sd;
+            yq[side][1] += p.fy * sd + p.normal_force * cd;
+            patches.push(PatchResult {
+                axle,
+                side,
+                inner: side == inner_side,
+                contact: count[side],
+                angle_of_attack: aoa,
+                patch: *p,
+                t_gamma: -(p.fx * p.xi + p.fy * p.eta),
+            });
+            count[side] += 1;
+        }
+        for side in 0..2 {
+            let toward_centre = if side == 0 { -1.0 } else { 1.0 };
+            let (y, qf) = (yq[side][0], yq[side][1]);
+            wheels.push(WheelResult {
+                axle,
+                side,
+                inner: side == inner_side,
+                y_force: y,
+                q_force: qf,
+                y_over_q: if qf > 0.0 { toward_centre * y / qf } else { f64::NAN },
+            });
+        }
+    }
+    let mut lateral_inertial = 0.0;
+    let k = curve.curvature;
+    let v2 = curve.speed * curve.speed;
+    let mut bodies = Vec::new();
+    for (b, body) in v.bodies.iter().enumerate() {
+        let p = s.poses[b].position;
+        let f = body.mass * nalgebra::Vector3::new(k * k * v2 * p.x, k * k * v2 * p.y - k * v2, -contact::frames::GRAVITY);
+        lateral_inertial += (curve.frame(body.x).transpose() * f).y;
+        let st = s.states[b];
+        bodies.push(BodyResult { name: body.name.clone(), wheelset: body.wheelset.is_some(), displacement: [st[0], st[1], st[2], st[3], st[4], st[5]] });
+    }
+    Solution {
+        wheelsets,
+        patches,
+        wheels,
+        bodies,
+        iterations: stats.iterations,
+        continuation_steps: stats.continuation_steps,
+        residual: stats.residual,
+        unknowns: model.size(),
+        lateral_inertial_force: lateral_inertial,
+        lateral_contact_force: lateral_contact,
+    }
+}
