@@ -21,7 +21,15 @@ pub fn text(name: &str) -> Result<&'static str> {
         .iter()
         .find(|(n, _)| *n == name)
         .map(|(_, t)| *t)
-        .ok_or_else(|| Error::input("name", format!("unknown built-in vehicle {name:?} (known: {})", names().join(", "))))
+        .ok_or_else(|| {
+            Error::input(
+                "name",
+                format!(
+                    "unknown built-in vehicle {name:?} (known: {})",
+                    names().join(", ")
+                ),
+            )
+        })
 }
 
 /// Parse a built-in vehicle.

@@ -79,9 +79,13 @@ impl TwoCone {
             positive("corner_radius", p.corner_radius)?;
             let tf = p.flange_angle.tan();
             if !(p.flange_angle > p.conicity.atan() && p.flange_angle < 89f64.to_radians()) {
-                return Err(Error::input("flange_angle", "must lie between atan(conicity) and 89°"));
+                return Err(Error::input(
+                    "flange_angle",
+                    "must lie between atan(conicity) and 89°",
+                ));
             }
-            let root = (tf * (p.corner_offset + p.flange_clearance) - p.corner_drop) / (tf - p.conicity);
+            let root =
+                (tf * (p.corner_offset + p.flange_clearance) - p.corner_drop) / (tf - p.conicity);
             if !(root > 0.0 && root < p.corner_offset + p.flange_clearance) {
                 return Err(Error::input(
                     "flange_clearance",
@@ -90,7 +94,11 @@ impl TwoCone {
             }
             root
         };
-        Ok(TwoCone { p, r0: nominal_radius, root })
+        Ok(TwoCone {
+            p,
+            r0: nominal_radius,
+            root,
+        })
     }
 
     /// Radius and slope `dr/du` of the wheel at local coordinate `u`.
@@ -99,12 +107,22 @@ impl TwoCone {
             (self.r0 - self.p.conicity * u, -self.p.conicity)
         } else {
             let tf = self.p.flange_angle.tan();
-            (self.r0 + self.p.conicity * self.root + tf * (-u - self.root), -tf)
+            (
+                self.r0 + self.p.conicity * self.root + tf * (-u - self.root),
+                -tf,
+            )
         }
     }
 
     #[allow(clippy::too_many_arguments)]
-    fn point(&self, side: usize, pose: &WheelsetPose, rail: [f64; 2], rail_y: f64, rail_radius: f64) -> GeometryPoint {
+    fn point(
+        &self,
+        side: usize,
+        pose: &WheelsetPose,
+        rail: [f64; 2],
+        rail_y: f64,
+        rail_radius: f64,
+    ) -> GeometryPoint {
         let sigma = if side == 0 { 1.0 } else { -1.0 };
         let (sp, cp) = pose.roll.sin_cos();
         let dy = rail[0] - pose.y;

@@ -74,7 +74,11 @@ pub struct Model<'a> {
 type Contribution = [(usize, [f64; 7]); 2];
 
 impl<'a> Model<'a> {
-    pub fn new(vehicle: &'a Vehicle, track: &'a Track, contacts: Vec<Arc<dyn WheelRailContact>>) -> Model<'a> {
+    pub fn new(
+        vehicle: &'a Vehicle,
+        track: &'a Track,
+        contacts: Vec<Arc<dyn WheelRailContact>>,
+    ) -> Model<'a> {
         let mut index = vec![[None; 7]; vehicle.bodies.len()];
         let mut unknowns = Vec::new();
         for (b, body) in vehicle.bodies.iter().enumerate() {
@@ -87,7 +91,15 @@ impl<'a> Model<'a> {
         terms.extend((0..vehicle.elements.len()).map(Term::Element));
         terms.extend((vehicle.first_wheelset..vehicle.bodies.len()).map(Term::Contact));
         let wheel_load = vehicle.mass() * GRAVITY / (2.0 * vehicle.wheelset_count() as f64);
-        Model { vehicle, track, contacts, index, unknowns, wheel_load, terms }
+        Model {
+            vehicle,
+            track,
+            contacts,
+            index,
+            unknowns,
+            wheel_load,
+            terms,
+        }
     }
 
     pub fn size(&self) -> usize {
@@ -109,10 +121,21 @@ impl<'a> Model<'a> {
     }
 
     /// Contact of wheelset body `b` at its current state (fills `s.contact`).
-    pub fn evaluate_contact(&self, b: usize, curve: &Curve, state: &State, out: &mut WheelsetContact) -> Result<()> {
+    pub fn evaluate_contact(
+        &self,
+        b: usize,
+        curve: &Curve,
+        state: &State,
+        out: &mut WheelsetContact,
+    ) -> Result<()> {
         let body = &self.vehicle.bodies[b];
         let ws = body.wheelset.as_ref().expect("contact term on a wheelset");
-        let pose = WheelsetPose { y: state[1], z: state[2], roll: state[3], yaw: state[5] };
+        let pose = WheelsetPose {
+            y: state[1],
+            z: state[2],
+            roll: state[3],
+            yaw: state[5],
+        };
         let kin = Kinematics {
             speed: curve.speed,
             curvature: curve.curvature,
@@ -123,7 +146,13 @@ impl<'a> Model<'a> {
         self.contacts[b - self.vehicle.first_wheelset].evaluate(&pose, &kin, track, out)
     }
 
-    fn project(curve: &Curve, body: &Body, f: Vector3<f64>, m: Vector3<f64>, spin: f64) -> [f64; 7] {
+    fn project(
+        curve: &Curve,
+        body: &Body,
+        f: Vector3<f64>,
+        m: Vector3<f64>,
+        spin: f64,
+    ) -> [f64; 7] {
         let fr = curve.frame(body.x).transpose();
         let fl = fr * f;
         let ml = fr * m;
@@ -131,7 +160,13 @@ impl<'a> Model<'a> {
     }
 
     /// Generalised forces of one term on the bodies it touches; returns how many.
-    fn term(&self, t: Term, curve: &Curve, s: &mut Scratch, out: &mut Contribution) -> Result<usize> {
+    fn term(
+        &self,
+        t: Term,
+        curve: &Curve,
+        s: &mut Scratch,
+        out: &mut Contribution,
+    ) -> Result<usize> {
         let bodies = &self.vehicle.bodies;
         match t {
             Term::Inertial(b) => {
@@ -139,7 +174,8 @@ impl<'a> Model<'a> {
                 let p = s.poses[b].position;
                 let k = curve.curvature;
                 let v2 = curve.speed * curve.speed;
-                let f = body.mass * Vector3::new(k * k * v2 * p.x, k * k * v2 * p.y - k * v2, -GRAVITY);
+                let f =
+                    body.mass * Vector3::new(k * k * v2 * p.x, k * k * v2 * p.y - k * v2, -GRAVITY);
                 let mut m = Vector3::zeros();
                 let mut spin = 0.0;
                 if let Some(ws) = &body.wheelset {
@@ -163,7 +199,11 @@ impl<'a> Model<'a> {
                 let xb = pb.position + pb.rotation * lb;
                 let fe = curve.frame(el.at[0]);
                 let d = fe.transpose() * (xb - xa);
-                let mut fl = Vector3::new(el.stiffness[0] * d.x, el.stiffness[1] * d.y, el.stiffness[2] * d.z);
+                let mut fl = Vector3::new(
+                    el.stiffness[0] * d.x,
+                    el.stiffness[1] * d.y,
+                    el.stiffness[2] * d.z,
+                );
                 for stop in &el.bump_stops {
                     let x = d[stop.axis];
                     let over = x.abs() - stop.clearance;
@@ -173,8 +213,17 @@ impl<'a> Model<'a> {
                 }
                 let f_b = -(fe * fl);
                 let w = pa.rotation.transpose() * pb.rotation;
-                let theta = 0.5 * Vector3::new(w[(2, 1)] - w[(1, 2)], w[(0, 2)] - w[(2, 0)], w[(1, 0)] - w[(0, 1)]);
-                let kr = Vector3::new(el.rotational[0] * theta.x, el.rotational[1] * theta.y, el.rotational[2] * theta.z);
+                let theta = 0.5
+                    * Vector3::new(
+                        w[(2, 1)] - w[(1, 2)],
+                        w[(0, 2)] - w[(2, 0)],
+                        w[(1, 0)] - w[(0, 1)],
+                    );
+                let kr = Vector3::new(
+                    el.rotational[0] * theta.x,
+                    el.rotational[1] * theta.y,
+                    el.rotational[2] * theta.z,
+                );
                 let m_b = -(pa.rotation * kr);
                 let mb = m_b + (xb - pb.position).cross(&f_b);
                 let ma = -m_b + (xa - pa.position).cross(&(-f_b));
@@ -238,7 +287,9 @@ impl<'a> Model<'a> {
                 let saved_state = s.states[b];
                 let saved_pose = s.poses[b];
                 for c in 0..7 {
-                    let Some(col) = self.index[b][c] else { continue };
+                    let Some(col) = self.index[b][c] else {
+                        continue;
+                    };
                     let h = STEP[c];
                     s.states[b][c] += h;
                     s.poses[b] = pose(curve, bodies[b].x, bodies[b].height, &s.states[b]);

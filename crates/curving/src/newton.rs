@@ -13,7 +13,7 @@ pub struct NewtonOptions {
     /// load for forces, wheel load × 1 m for moments).
     pub tolerance: f64,
     pub max_iterations: usize,
-    /// Largest translation (m) and rotation (rad) of one Newton step.
+    /// Largest wheelset translation (m) and rotation (rad) of one Newton step.
     pub max_step: f64,
     /// Smallest continuation step in the curve parameter.
     pub min_continuation_step: f64,
@@ -60,12 +60,23 @@ fn fail(model: &Model, iterations: usize, r: &[f64], why: &str) -> Error {
         what: "quasi-static curving".into(),
         iterations,
         residual: worst,
-        detail: format!("{why}; worst equation: {} ({:.3e} N or N m)", model.equation_name(at), r[at]),
+        detail: format!(
+            "{why}; worst equation: {} ({:.3e} N or N m)",
+            model.equation_name(at),
+            r[at]
+        ),
     }
 }
 
 /// Newton on one curve; `q` is the start and, on success, the solution.
-pub fn newton(model: &Model, curve: &Curve, q: &mut [f64], opt: &NewtonOptions, s: &mut Scratch, stats: &mut Stats) -> Result<()> {
+pub fn newton(
+    model: &Model,
+    curve: &Curve,
+    q: &mut [f64],
+    opt: &NewtonOptions,
+    s: &mut Scratch,
+    stats: &mut Stats,
+) -> Result<()> {
     let n = model.size();
     let mut r = vec![0.0; n];
     let mut jac = Mat::<f64>::zeros(n, n);
@@ -91,9 +102,18 @@ pub fn newton(model: &Model, curve: &Curve, q: &mut [f64], opt: &NewtonOptions, 
         for i in 0..n {
             let v = dx[(i, 0)];
             if !v.is_finite() {
-                return Err(fail(model, stats.iterations, &r, "singular Jacobian (a body without stiffness or a wheel off the rail)"));
+                return Err(fail(
+                    model,
+                    stats.iterations,
+                    &r,
+                    "singular Jacobian (a body without stiffness or a wheel off the rail)",
+                ));
             }
-            let limit = match model.unknowns[i].1 {
+            // Only wheelset steps are capped: the contact is the strongly non-linear part,
+            // the suspension is linear and its first Newton step is exact.
+            let (b, d) = model.unknowns[i];
+            let limit = match d {
+                _ if model.vehicle.bodies[b].wheelset.is_none() => f64::INFINITY,
                 crate::vehicle::Dof::Spin => 1e-2,
                 _ => opt.max_step,
             };
@@ -130,8 +150,19 @@ pub fn newton(model: &Model, curve: &Curve, q: &mut [f64], opt: &NewtonOptions, 
 /// Continuation from tangent track (`t = 0`) to the curve (`t = 1`): curvature and cant
 /// angle grow together, so the cant deficiency grows with them. Steps are halved on
 /// failure and doubled after success.
-pub fn continuation(model: &Model, target: &Curve, q: &mut Vec<f64>, opt: &NewtonOptions, s: &mut Scratch, stats: &mut Stats) -> Result<()> {
-    let at = |t: f64| Curve { curvature: t * target.curvature, cant_angle: t * target.cant_angle, speed: target.speed };
+pub fn continuation(
+    model: &Model,
+    target: &Curve,
+    q: &mut Vec<f64>,
+    opt: &NewtonOptions,
+    s: &mut Scratch,
+    stats: &mut Stats,
+) -> Result<()> {
+    let at = |t: f64| Curve {
+        curvature: t * target.curvature,
+        cant_angle: t * target.cant_angle,
+        speed: target.speed,
+    };
     newton(model, &at(0.0), q, opt, s, stats)?;
     stats.continuation_steps = 1;
     if target.curvature == 0.0 && target.cant_angle == 0.0 {

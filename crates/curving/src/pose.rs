@@ -41,7 +41,11 @@ impl Curve {
             Vector3::new(s, 0.5 * self.curvature * s * s, 0.0)
         } else {
             let h = 0.5 * t;
-            Vector3::new(t.sin() / self.curvature, 2.0 * h.sin() * h.sin() / self.curvature, 0.0)
+            Vector3::new(
+                t.sin() / self.curvature,
+                2.0 * h.sin() * h.sin() / self.curvature,
+                0.0,
+            )
         }
     }
 
@@ -72,5 +76,10 @@ pub fn pose(curve: &Curve, x_nominal: f64, height: f64, u: &State) -> Pose {
     let frame = curve.frame(s);
     let position = curve.centre(s) + frame * Vector3::new(0.0, u[1], height + u[2]);
     let rotation = frame * rot_z(u[5]) * rot_y(u[4]) * rot_x(u[3]);
-    Pose { position, rotation, frame, arc: s }
+    Pose {
+        position,
+        rotation,
+        frame,
+        arc: s,
+    }
 }

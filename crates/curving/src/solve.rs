@@ -8,7 +8,10 @@ use crate::newton::{NewtonOptions, Stats, continuation};
 use crate::pose::{Curve, State};
 use crate::track::Track;
 use crate::vehicle::{Vehicle, WheelsetData};
-use crate::wheelrail::{ContactGeometry, CreepLaw, NormalLaw, Patch, ProfileContact, WheelRailContact, WheelsetContact, WheelsetPose};
+use crate::wheelrail::{
+    ContactGeometry, CreepLaw, NormalLaw, Patch, ProfileContact, WheelRailContact, WheelsetContact,
+    WheelsetPose,
+};
 use contact::error::positive;
 use contact::{Error, Result};
 use std::sync::Arc;
@@ -29,12 +32,18 @@ impl CreepModel {
         match name {
             "linear" | "kalker" => Ok(CreepModel::Linear),
             "she" => Ok(CreepModel::She),
-            other => Err(Error::input("creep_model", format!("unknown creep model {other:?} (known: \"she\", \"linear\")"))),
+            other => Err(Error::input(
+                "creep_model",
+                format!("unknown creep model {other:?} (known: \"she\", \"linear\")"),
+            )),
         }
     }
 
     fn law(&self, hertz: &Hertz) -> Arc<dyn CreepLaw> {
-        let kalker = KalkerLinear { shear_modulus: hertz.young / (2.0 * (1.0 + hertz.poisson)), poisson: hertz.poisson };
+        let kalker = KalkerLinear {
+            shear_modulus: hertz.young / (2.0 * (1.0 + hertz.poisson)),
+            poisson: hertz.poisson,
+        };
         match *self {
             CreepModel::Linear => Arc::new(kalker),
             CreepModel::She => Arc::new(She { kalker }),
@@ -164,7 +173,12 @@ impl GeometryProvider for TwoConeProvider {
 }
 
 /// Solve the steady curving of `vehicle` on `track` at `speed` (m/s).
-pub fn solve(vehicle: &Vehicle, track: &Track, speed: f64, options: &SolveOptions) -> Result<Solution> {
+pub fn solve(
+    vehicle: &Vehicle,
+    track: &Track,
+    speed: f64,
+    options: &SolveOptions,
+) -> Result<Solution> {
     positive("speed", speed)?;
     track.validate()?;
     let provider: Arc<dyn GeometryProvider> = match &options.geometry {
@@ -179,19 +193,39 @@ pub fn solve(vehicle: &Vehicle, track: &Track, speed: f64, options: &SolveOption
     let mut contacts: Vec<Arc<dyn WheelRailContact>> = Vec::new();
     for body in &vehicle.bodies[vehicle.first_wheelset..] {
         let ws = body.wheelset.as_ref().expect("wheelset");
-        contacts.push(Arc::new(ProfileContact { geometry: provider.geometry(ws, track)?, normal: normal.clone(), creep: creep.clone() }));
+        contacts.push(Arc::new(ProfileContact {
+            geometry: provider.geometry(ws, track)?,
+            normal: normal.clone(),
+            creep: creep.clone(),
+        }));
     }
     let model = Model::new(vehicle, track, contacts);
     let mut q = initial_guess(&model, normal.as_ref(), &*provider, track)?;
-    let target = Curve { curvature: track.curvature(), cant_angle: track.cant_angle(), speed };
+    let target = Curve {
+        curvature: track.curvature(),
+        cant_angle: track.cant_angle(),
+        speed,
+    };
     let mut scratch = Scratch::default();
     let mut stats = Stats::default();
-    continuation(&model, &target, &mut q, &options.newton, &mut scratch, &mut stats)?;
+    continuation(
+        &model,
+        &target,
+        &mut q,
+        &options.newton,
+        &mut scratch,
+        &mut stats,
+    )?;
     Ok(collect(&model, &target, &q, &mut scratch, &stats))
 }
 
 /// Wheelsets pressed in by the static penetration of the mean wheel load.
-fn initial_guess(model: &Model, normal: &dyn NormalLaw, provider: &dyn GeometryProvider, track: &Track) -> Result<Vec<f64>> {
+fn initial_guess(
+    model: &Model,
+    normal: &dyn NormalLaw,
+    provider: &dyn GeometryProvider,
+    track: &Track,
+) -> Result<Vec<f64>> {
     let v = model.vehicle;
     let mut q = vec![0.0; model.size()];
     let w = model.wheel_load;
@@ -274,7 +308,11 @@ fn collect(model: &Model, curve: &Curve, q: &[f64], s: &mut Scratch, stats: &Sta
                 inner: side == inner_side,
                 y_force: y,
                 q_force: qf,
-                y_over_q: if qf > 0.0 { toward_centre * y / qf } else { f64::NAN },
+                y_over_q: if qf > 0.0 {
+                    toward_centre * y / qf
+                } else {
+                    f64::NAN
+                },
             });
         }
     }
@@ -284,10 +322,19 @@ fn collect(model: &Model, curve: &Curve, q: &[f64], s: &mut Scratch, stats: &Sta
     let mut bodies = Vec::new();
     for (b, body) in v.bodies.iter().enumerate() {
         let p = s.poses[b].position;
-        let f = body.mass * nalgebra::Vector3::new(k * k * v2 * p.x, k * k * v2 * p.y - k * v2, -contact::frames::GRAVITY);
+        let f = body.mass
+            * nalgebra::Vector3::new(
+                k * k * v2 * p.x,
+                k * k * v2 * p.y - k * v2,
+                -contact::frames::GRAVITY,
+            );
         lateral_inertial += (curve.frame(body.x).transpose() * f).y;
         let st = s.states[b];
-        bodies.push(BodyResult { name: body.name.clone(), wheelset: body.wheelset.is_some(), displacement: [st[0], st[1], st[2], st[3], st[4], st[5]] });
+        bodies.push(BodyResult {
+            name: body.name.clone(),
+            wheelset: body.wheelset.is_some(),
+            displacement: [st[0], st[1], st[2], st[3], st[4], st[5]],
+        });
     }
     Solution {
         wheelsets,

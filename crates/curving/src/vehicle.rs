@@ -130,7 +130,10 @@ impl Vehicle {
     /// Validate a spec: every number in its domain, every name resolved.
     pub fn from_spec(spec: &VehicleSpec) -> Result<Vehicle> {
         if spec.wheelsets.is_empty() {
-            return Err(Error::input("wheelsets", "a vehicle needs at least one wheelset"));
+            return Err(Error::input(
+                "wheelsets",
+                "a vehicle needs at least one wheelset",
+            ));
         }
         let mut bodies = Vec::with_capacity(spec.bodies.len() + spec.wheelsets.len());
         for (i, b) in spec.bodies.iter().enumerate() {
@@ -173,7 +176,10 @@ impl Vehicle {
                 if !dofs.contains(&needed) {
                     return Err(Error::input(
                         p("dofs"),
-                        format!("a wheelset must keep `{}` (set by the contact)", needed.name()),
+                        format!(
+                            "a wheelset must keep `{}` (set by the contact)",
+                            needed.name()
+                        ),
                     ));
                 }
             }
@@ -236,15 +242,19 @@ impl Vehicle {
     }
 }
 
-fn parse_dofs(given: &Option<Vec<String>>, default: &[Dof], ws: bool, name: &str) -> Result<Vec<Dof>> {
+fn parse_dofs(
+    given: &Option<Vec<String>>,
+    default: &[Dof],
+    ws: bool,
+    name: &str,
+) -> Result<Vec<Dof>> {
     let Some(list) = given else {
         return Ok(default.to_vec());
     };
     let mut out = Vec::with_capacity(list.len());
     for s in list {
-        let d = Dof::parse(s, ws).ok_or_else(|| {
-            Error::input(name, format!("unknown degree of freedom `{s}`"))
-        })?;
+        let d = Dof::parse(s, ws)
+            .ok_or_else(|| Error::input(name, format!("unknown degree of freedom `{s}`")))?;
         if out.contains(&d) {
             return Err(Error::input(name, format!("`{s}` listed twice")));
         }
@@ -256,14 +266,18 @@ fn parse_dofs(given: &Option<Vec<String>>, default: &[Dof], ws: bool, name: &str
 fn element(i: usize, s: &SuspensionSpec, bodies: &[Body]) -> Result<Element> {
     let p = |f: &str| format!("suspension[{i}].{f}");
     let find = |n: &str| {
-        bodies.iter().position(|b| b.name == n).ok_or_else(|| {
-            Error::input(p("between"), format!("no body or wheelset named `{n}`"))
-        })
+        bodies
+            .iter()
+            .position(|b| b.name == n)
+            .ok_or_else(|| Error::input(p("between"), format!("no body or wheelset named `{n}`")))
     };
     let a = find(&s.between[0])?;
     let b = find(&s.between[1])?;
     if a == b {
-        return Err(Error::input(p("between"), "an element needs two different bodies"));
+        return Err(Error::input(
+            p("between"),
+            "an element needs two different bodies",
+        ));
     }
     for &v in &s.at {
         finite(&p("at"), v)?;
@@ -281,7 +295,12 @@ fn element(i: usize, s: &SuspensionSpec, bodies: &[Body]) -> Result<Element> {
             "x" => 0,
             "y" => 1,
             "z" => 2,
-            other => return Err(Error::input(q("axis"), format!("must be x, y or z, got `{other}`"))),
+            other => {
+                return Err(Error::input(
+                    q("axis"),
+                    format!("must be x, y or z, got `{other}`"),
+                ));
+            }
         };
         non_negative(&q("clearance"), bs.clearance)?;
         positive(&q("stiffness"), bs.stiffness)?;
@@ -292,7 +311,11 @@ fn element(i: usize, s: &SuspensionSpec, bodies: &[Body]) -> Result<Element> {
         });
     }
     Ok(Element {
-        name: if s.name.is_empty() { format!("suspension[{i}]") } else { s.name.clone() },
+        name: if s.name.is_empty() {
+            format!("suspension[{i}]")
+        } else {
+            s.name.clone()
+        },
         a,
         b,
         at: s.at,

@@ -224,7 +224,11 @@ impl WheelRailContact for ProfileContact {
             // Velocity of the point fixed in the curve-following frame: rotation about the
             // curve's vertical axis, V(1 - κY, κX, 0) in the level frame (Y, X level coords).
             let gy = ca * pos[1] - sa * pos[2];
-            let vg = [v * (1.0 - kin.curvature * gy), kin.curvature * v * pos[0], 0.0];
+            let vg = [
+                v * (1.0 - kin.curvature * gy),
+                kin.curvature * v * pos[0],
+                0.0,
+            ];
             let vframe = [vg[0], ca * vg[1] + sa * vg[2], -sa * vg[1] + ca * vg[2]];
             let rel = [pos[0] - centre[0], pos[1] - centre[1], pos[2] - centre[2]];
             let vspin = cross(axle, rel);
