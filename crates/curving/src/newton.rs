@@ -170,7 +170,7 @@ pub fn continuation(
     }
     let mut done = 0.0;
     let mut dt: f64 = 1.0;
-    let mut trial = q.clone();
+    let mut trial = q.to_vec();
     while done < 1.0 {
         let t = (done + dt).min(1.0);
         trial.copy_from_slice(q);

@@ -1,0 +1,144 @@
+"""squeal.curving: the Python contract of the steady curving solve.
+
+The physics is validated in crates/curving/tests/validation.rs (closed forms, balances);
+here the same checks run through the public API, plus the input validation."""
+
+import math
+import tomllib
+
+import polars as pl
+import pytest
+
+import squeal
+from squeal import curving
+
+CONTACT_COLUMNS = ["axle", "side", "inner", "contact", "normal_force", "angle_of_attack", "contact_angle",
+                   "wheel_y", "rail_y", "a", "b", "xi", "eta", "phi", "fx", "fy", "mz", "t_gamma"]
+
+
+@pytest.fixture(scope="module")
+def x60_case1():
+    return curving.solve(curving.Vehicle.builtin("x60"), curving.Track(300.0, 0.14), 60 / 3.6)
+
+
+def test_builtins():
+    assert set(curving.builtin_names()) >= {"x60", "manchester-v1", "wheelset", "bogie"}
+    x60 = curving.Vehicle.builtin("x60")
+    assert len(x60.bodies) == 13 and len(x60.wheelsets) == 14
+    # 150 kN average axle load (paper, section 2), to 1 %.
+    assert x60.mass * 9.81 / 14 == pytest.approx(150e3, rel=0.01)
+
+
+def test_result_tables(x60_case1):
+    r = x60_case1
+    assert isinstance(r.contacts, pl.DataFrame)
+    for c in CONTACT_COLUMNS:
+        assert c in r.contacts.columns
+    assert r.wheelsets.height == 14 and r.bodies.height == 27 and r.wheels.height == 28
+    assert r.residual < 1e-9 and r.iterations > 0
+    third = r.contacts.filter(pl.col("axle") == 3)
+    inner = third.filter(pl.col("inner"))
+    # Left curve: inner = left wheel, one tread contact; outer wheel tread + flange.
+    assert inner.height == 1 and inner["side"][0] == "left"
+    assert third.filter(~pl.col("inner")).height == 2
+    assert inner["eta"][0] > 0 and inner["angle_of_attack"][0] > 0
+    # On the tread the lateral creepage is close to the angle of attack (paper, section 4):
+    # η = ψ(r/r0)cos δ up to second order, so within 2 %.
+    assert inner["eta"][0] == pytest.approx(inner["angle_of_attack"][0], rel=0.02)
+
+
+def test_from_dict_and_from_toml_round_trip(tmp_path):
+    text = curving.Vehicle.builtin("bogie").to_toml()
+    d = tomllib.loads(text)
+    track = curving.Track(500.0, 0.05)
+    a = curving.solve(curving.Vehicle.builtin("bogie"), track, 15.0)
+    b = curving.solve(curving.Vehicle.from_dict(d), track, 15.0)
+    p = tmp_path / "bogie.toml"
+    p.write_text(text)
+    c = curving.solve(curving.Vehicle.from_toml(p), track, 15.0)
+    for r in (b, c):
+        assert r.wheelsets["lateral"].to_list() == pytest.approx(a.wheelsets["lateral"].to_list(), rel=1e-12)
+
+
+def test_balance_speed():
+    # R = 300 m, h = 0.14 m, 1.5 m between rail centres: 59.7 km/h by the engineering
+    # formula V² = gRh/s (rounding 0.05 km/h); the exact in-plane balance V² = gR tan α is
+    # 0.22 % higher (see the Rust test).
+    t = curving.Track(300.0, 0.14)
+    assert math.sqrt(9.81 * 300 * 0.14 / 1.5) * 3.6 == pytest.approx(59.7, abs=0.05)
+    assert curving.balance_speed(t) * 3.6 == pytest.approx(59.66 * (1 - (0.14 / 1.5) ** 2) ** -0.25, abs=0.01)
+
+
+def test_mirror_symmetry():
+    v = curving.Vehicle.builtin("manchester-v1")
+    left = curving.solve(v, curving.Track(300.0, 0.1, direction="left"), 18.0)
+    right = curving.solve(v, curving.Track(300.0, 0.1, direction="right"), 18.0)
+    assert left.wheelsets["lateral"].to_list() == pytest.approx((-right.wheelsets["lateral"]).to_list(), abs=1e-8)
+    assert left.wheelsets["angle_of_attack"].to_list() == pytest.approx(
+        right.wheelsets["angle_of_attack"].to_list(), abs=1e-8)
+    key = ["axle", "inner", "contact"]
+    l_ = left.contacts.sort(key)
+    r_ = right.contacts.sort(key)
+    assert l_["normal_force"].to_list() == pytest.approx(r_["normal_force"].to_list(), rel=1e-6)
+    assert l_["eta"].to_list() == pytest.approx((-r_["eta"]).to_list(), abs=1e-8)
+
+
+def test_global_lateral_balance():
+    # Sum of lateral contact forces = -(gravity + centrifugal) in the track plane, 0.5 %
+    # (frame-rotation terms over the car length, see the Rust test).
+    r = curving.solve(curving.Vehicle.builtin("manchester-v1"), curving.Track(300.0, 0.05), 20.0)
+    assert abs(r.lateral_inertial_force) > 1e3
+    assert r.lateral_contact_force == pytest.approx(-r.lateral_inertial_force, rel=5e-3)
+
+
+@pytest.mark.parametrize("radius", [0.0, -300.0, float("nan"), "300"])
+def test_bad_radius(radius):
+    with pytest.raises(squeal.InputError, match="radius"):
+        curving.Track(radius, 0.1)
+
+
+def test_bad_inputs():
+    v = curving.Vehicle.builtin("bogie")
+    t = curving.Track(300.0, 0.1)
+    with pytest.raises(squeal.InputError, match="speed"):
+        curving.solve(v, t, -1.0)
+    with pytest.raises(squeal.InputError, match="speed"):
+        curving.solve(v, t, float("nan"))
+    with pytest.raises(squeal.InputError, match="cant"):
+        curving.Track(300.0, float("nan"))
+    with pytest.raises(squeal.InputError, match="direction"):
+        curving.Track(300.0, 0.1, direction="up")
+    with pytest.raises(squeal.InputError, match="friction"):
+        curving.Track(300.0, 0.1, friction=-0.1)
+    with pytest.raises(squeal.InputError, match="creep_model"):
+        curving.solve(v, t, 10.0, creep_model="magic")
+    with pytest.raises(squeal.InputError, match="name"):
+        curving.Vehicle.builtin("x61")
+
+
+def test_bad_vehicle_files(tmp_path):
+    d = tomllib.loads(curving.Vehicle.builtin("bogie").to_toml())
+    d["bodies"][0]["cog_hieght"] = 0.6
+    with pytest.raises(squeal.InputError, match="cog_hieght"):
+        curving.Vehicle.from_dict(d)
+    d = tomllib.loads(curving.Vehicle.builtin("bogie").to_toml())
+    d["suspension"][0]["between"] = ["ws1", "frme"]
+    with pytest.raises(squeal.InputError, match=r"suspension\[0\]\.between"):
+        curving.Vehicle.from_dict(d)
+    d = tomllib.loads(curving.Vehicle.builtin("bogie").to_toml())
+    del d["wheelsets"]
+    with pytest.raises(squeal.InputError, match="wheelsets"):
+        curving.Vehicle.from_dict(d)
+    p = tmp_path / "typo.toml"
+    p.write_text(curving.Vehicle.builtin("bogie").to_toml().replace("nominal_radius", "nominal_radios", 1))
+    with pytest.raises(squeal.InputError, match="nominal_radios"):
+        curving.Vehicle.from_toml(p)
+    with pytest.raises(squeal.InputError, match="path"):
+        curving.Vehicle.from_toml(tmp_path / "missing.toml")
+
+
+def test_convergence_error_carries_diagnostics():
+    with pytest.raises(squeal.ConvergenceError) as e:
+        curving.solve(curving.Vehicle.builtin("bogie"), curving.Track(300.0, 0.1), 20.0, max_iterations=1)
+    assert e.value.iterations >= 1 and e.value.residual > 0
+    assert "worst equation" in str(e.value)
