@@ -69,6 +69,8 @@ pub struct Model<'a> {
     /// Reference wheel load used to scale the equations (N).
     pub wheel_load: f64,
     terms: Vec<Term>,
+    /// Per element, the attachment point in the body axes of `a` and `b` (m).
+    attach: Vec<[Vector3<f64>; 2]>,
 }
 
 type Contribution = [(usize, [f64; 7]); 2];
@@ -91,6 +93,15 @@ impl<'a> Model<'a> {
         terms.extend((0..vehicle.elements.len()).map(Term::Element));
         terms.extend((vehicle.first_wheelset..vehicle.bodies.len()).map(Term::Contact));
         let wheel_load = vehicle.mass() * GRAVITY / (2.0 * vehicle.wheelset_count() as f64);
+        let attach = vehicle
+            .elements
+            .iter()
+            .map(|e| {
+                let at = Vector3::from(e.at);
+                let local = |b: &Body| at - Vector3::new(b.x, 0.0, b.height);
+                [local(&vehicle.bodies[e.a]), local(&vehicle.bodies[e.b])]
+            })
+            .collect();
         Model {
             vehicle,
             track,
@@ -99,6 +110,34 @@ impl<'a> Model<'a> {
             unknowns,
             wheel_load,
             terms,
+            attach,
+        }
+    }
+
+    /// Level the vehicle at the static equilibrium `q` on tangent track (as air-spring
+    /// levelling valves or shimming do): every attachment point of a body other than a
+    /// wheelset moves, in the body axes, to where it sits in that equilibrium, and the
+    /// body unknowns are reset to zero. The equilibrium is unchanged (same spring
+    /// deflections, same forces), but the bodies now sit at their nominal heights and
+    /// attitudes, and their displacements are counted from there.
+    pub fn level(&mut self, curve: &Curve, q: &mut [f64], s: &mut Scratch) {
+        self.fill_states(q, curve, s);
+        let bodies = &self.vehicle.bodies;
+        for (e, el) in self.vehicle.elements.iter().enumerate() {
+            for (k, b) in [el.a, el.b].into_iter().enumerate() {
+                if bodies[b].wheelset.is_some() {
+                    continue;
+                }
+                let p = &s.poses[b];
+                let nominal = pose(curve, bodies[b].x, bodies[b].height, &[0.0; 7]);
+                let world = p.position + p.rotation * self.attach[e][k];
+                self.attach[e][k] = nominal.rotation.transpose() * (world - nominal.position);
+            }
+        }
+        for (i, &(b, _)) in self.unknowns.iter().enumerate() {
+            if bodies[b].wheelset.is_none() {
+                q[i] = 0.0;
+            }
         }
     }
 
@@ -192,9 +231,7 @@ impl<'a> Model<'a> {
                 let el: &Element = &self.vehicle.elements[e];
                 let (pa, pb) = (&s.poses[el.a], &s.poses[el.b]);
                 let (ba, bb) = (&bodies[el.a], &bodies[el.b]);
-                let at = Vector3::from(el.at);
-                let la = at - Vector3::new(ba.x, 0.0, ba.height);
-                let lb = at - Vector3::new(bb.x, 0.0, bb.height);
+                let [la, lb] = self.attach[e];
                 let xa = pa.position + pa.rotation * la;
                 let xb = pb.position + pb.rotation * lb;
                 let fe = curve.frame(el.at[0]);

@@ -147,13 +147,13 @@ pub fn newton(
     Err(fail(model, stats.iterations, &r, "iteration limit reached"))
 }
 
-/// Continuation from tangent track (`t = 0`) to the curve (`t = 1`): curvature and cant
-/// angle grow together, so the cant deficiency grows with them. Steps are halved on
-/// failure and doubled after success.
+/// Continuation from tangent track (`t = 0`, `q` already in equilibrium there) to the
+/// curve (`t = 1`): curvature and cant angle grow together, so the cant deficiency grows
+/// with them. Steps are halved on failure and doubled after success.
 pub fn continuation(
     model: &Model,
     target: &Curve,
-    q: &mut Vec<f64>,
+    q: &mut [f64],
     opt: &NewtonOptions,
     s: &mut Scratch,
     stats: &mut Stats,

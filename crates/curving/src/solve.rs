@@ -4,7 +4,7 @@ use crate::cone::{TwoCone, TwoConeParams};
 use crate::creep::{FixedLinear, KalkerLinear, She};
 use crate::hertz::Hertz;
 use crate::model::{Model, Scratch};
-use crate::newton::{NewtonOptions, Stats, continuation};
+use crate::newton::{NewtonOptions, Stats, continuation, newton};
 use crate::pose::{Curve, State};
 use crate::track::Track;
 use crate::vehicle::{Vehicle, WheelsetData};
@@ -75,6 +75,9 @@ pub struct SolveOptions {
     /// Replace the normal law (default: [`Hertz`] with `hertz`).
     pub normal: Option<Arc<dyn NormalLaw>>,
     pub newton: NewtonOptions,
+    /// Level the bodies at the tangent-track equilibrium (springs preloaded so that every
+    /// centre of gravity sits at its nominal height; displacements from there). Default on.
+    pub level: bool,
 }
 
 impl Default for SolveOptions {
@@ -85,6 +88,7 @@ impl Default for SolveOptions {
             hertz: Hertz::default(),
             normal: None,
             newton: NewtonOptions::default(),
+            level: true,
         }
     }
 }
@@ -199,7 +203,7 @@ pub fn solve(
             creep: creep.clone(),
         }));
     }
-    let model = Model::new(vehicle, track, contacts);
+    let mut model = Model::new(vehicle, track, contacts);
     let mut q = initial_guess(&model, normal.as_ref(), &*provider, track)?;
     let target = Curve {
         curvature: track.curvature(),
@@ -208,6 +212,31 @@ pub fn solve(
     };
     let mut scratch = Scratch::default();
     let mut stats = Stats::default();
+    let tangent = Curve {
+        curvature: 0.0,
+        cant_angle: 0.0,
+        speed,
+    };
+    newton(
+        &model,
+        &tangent,
+        &mut q,
+        &options.newton,
+        &mut scratch,
+        &mut stats,
+    )?;
+    if options.level {
+        model.level(&tangent, &mut q, &mut scratch);
+        newton(
+            &model,
+            &tangent,
+            &mut q,
+            &options.newton,
+            &mut scratch,
+            &mut stats,
+        )?;
+    }
+    stats.continuation_steps = 1;
     continuation(
         &model,
         &target,
