@@ -120,7 +120,8 @@ pub struct KalkerLinear {
 impl Default for KalkerLinear {
     fn default() -> Self {
         KalkerLinear {
-            shear_modulus: 8.2e10,
+            // G = E/(2(1+ν)) of the default Hertz steel (210 GPa, ν = 0.28).
+            shear_modulus: 2.1e11 / 2.56,
             poisson: 0.28,
         }
     }

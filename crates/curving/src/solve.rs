@@ -17,7 +17,7 @@ use contact::{Error, Result};
 use std::sync::Arc;
 
 /// Tangential contact model.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Clone)]
 pub enum CreepModel {
     /// Kalker's linear theory, coefficients from each patch.
     Linear,
@@ -25,6 +25,8 @@ pub enum CreepModel {
     She,
     /// Fixed `[f11, f22, f23, f33]`.
     Fixed([f64; 4]),
+    /// Any creep law (the adapter to `contact::mechanics` goes here).
+    Custom(Arc<dyn CreepLaw>),
 }
 
 impl CreepModel {
@@ -44,10 +46,11 @@ impl CreepModel {
             shear_modulus: hertz.young / (2.0 * (1.0 + hertz.poisson)),
             poisson: hertz.poisson,
         };
-        match *self {
+        match self {
             CreepModel::Linear => Arc::new(kalker),
             CreepModel::She => Arc::new(She { kalker }),
-            CreepModel::Fixed(f) => Arc::new(FixedLinear(f)),
+            CreepModel::Fixed(f) => Arc::new(FixedLinear(*f)),
+            CreepModel::Custom(law) => law.clone(),
         }
     }
 }

@@ -411,3 +411,48 @@ fn builtins() {
     let axle_load = x60.mass() * G / 14.0;
     assert!((axle_load / 150e3 - 1.0).abs() < 0.01, "{axle_load}");
 }
+
+/// The plug-in path the S1002/60E1 and `contact::mechanics` adapters will take: a custom
+/// geometry provider and a custom creep law give, when they wrap the built-in ones, the
+/// same solution to the last bit.
+#[test]
+fn pluggable_geometry_and_creep_law() {
+    use curving::cone::TwoCone;
+    use curving::creep::She;
+    use curving::vehicle::WheelsetData;
+    use curving::wheelrail::{ContactGeometry, CreepInput, CreepLaw};
+    use std::sync::Arc;
+    struct Provider;
+    impl GeometryProvider for Provider {
+        fn geometry(&self, ws: &WheelsetData, track: &Track) -> Result<Arc<dyn ContactGeometry>> {
+            assert_eq!(ws.profile, "S1002");
+            assert_eq!(track.rail, "60E1");
+            Ok(Arc::new(TwoCone::new(
+                TwoConeParams::default(),
+                ws.nominal_radius,
+            )?))
+        }
+    }
+    struct Law(She);
+    impl CreepLaw for Law {
+        fn forces(&self, c: &CreepInput) -> [f64; 3] {
+            self.0.forces(c)
+        }
+    }
+    let v = builtin::vehicle("manchester-v1").unwrap();
+    let t = Track::new(300.0, Direction::Left, 0.1).unwrap();
+    let reference = solve(&v, &t, 18.0, &SolveOptions::default()).unwrap();
+    let o = SolveOptions {
+        geometry: GeometryModel::Provider(Arc::new(Provider)),
+        // The shear modulus the solver derives from the Hertz constants, G = E/(2(1+ν)).
+        creep: CreepModel::Custom(Arc::new(Law(She {
+            kalker: KalkerLinear {
+                shear_modulus: 2.1e11 / 2.56,
+                poisson: 0.28,
+            },
+        }))),
+        ..SolveOptions::default()
+    };
+    let plugged = solve(&v, &t, 18.0, &o).unwrap();
+    assert_eq!(reference.patches, plugged.patches);
+}
