@@ -35,6 +35,11 @@ def test_result_tables(x60_case1):
     for c in CONTACT_COLUMNS:
         assert c in r.contacts.columns
     assert r.wheelsets.height == 14 and r.bodies.height == 27 and r.wheels.height == 28
+    # Vertical balance of the train: the primary springs carry everything but the
+    # wheelsets (levelled static loads included), to 1 % (cant: cos α, centrifugal sin α).
+    primary = r.elements.filter(pl.col("name").str.starts_with("primary"))
+    carried = (curving.Vehicle.builtin("x60").mass - 14 * 1600.0) * 9.81
+    assert (-primary["fz"]).sum() == pytest.approx(carried, rel=0.01)
     assert r.residual < 1e-9 and r.iterations > 0
     third = r.contacts.filter(pl.col("axle") == 3)
     inner = third.filter(pl.col("inner"))

@@ -238,6 +238,10 @@ class CurvingResult:
     y_over_q (positive when the rail pushes the wheel towards the track centre)."""
     bodies: pl.DataFrame
     """Per body: name, wheelset, x, y, z (m), roll, pitch, yaw (rad) in its local track frame."""
+    elements: pl.DataFrame
+    """Per suspension element: name, body_a, body_b, deflection dx, dy, dz of b relative to
+    a (m, static part included) and force fx, fy, fz on a (N, bump stops included), in the
+    element's track axes."""
     iterations: int
     """Newton iterations, all continuation steps together."""
     residual: float
@@ -286,7 +290,7 @@ def solve(vehicle: Vehicle, track: Track, speed: float, *, creep_model: str = "s
     wheels = pl.DataFrame(r["wheels"]).with_columns(side)
     return CurvingResult(
         wheelsets=pl.DataFrame(r["wheelsets"]), contacts=contacts, wheels=wheels,
-        bodies=pl.DataFrame(r["bodies"]), iterations=int(r["iterations"]), residual=float(r["residual"]),
+        bodies=pl.DataFrame(r["bodies"]), elements=pl.DataFrame(r["elements"]), iterations=int(r["iterations"]), residual=float(r["residual"]),
         continuation_steps=int(r["continuation_steps"]), unknowns=int(r["unknowns"]),
         lateral_contact_force=float(r["lateral_contact_force"]),
         lateral_inertial_force=float(r["lateral_inertial_force"]))

@@ -231,23 +231,7 @@ impl<'a> Model<'a> {
                 let el: &Element = &self.vehicle.elements[e];
                 let (pa, pb) = (&s.poses[el.a], &s.poses[el.b]);
                 let (ba, bb) = (&bodies[el.a], &bodies[el.b]);
-                let [la, lb] = self.attach[e];
-                let xa = pa.position + pa.rotation * la;
-                let xb = pb.position + pb.rotation * lb;
-                let fe = curve.frame(el.at[0]);
-                let d = fe.transpose() * (xb - xa);
-                let mut fl = Vector3::new(
-                    el.stiffness[0] * d.x,
-                    el.stiffness[1] * d.y,
-                    el.stiffness[2] * d.z,
-                );
-                for stop in &el.bump_stops {
-                    let x = d[stop.axis];
-                    let over = x.abs() - stop.clearance;
-                    if over > 0.0 {
-                        fl[stop.axis] += stop.stiffness * over * x.signum();
-                    }
-                }
+                let (xa, xb, fe, _, fl) = self.element_state(e, curve, s);
                 let f_b = -(fe * fl);
                 let w = pa.rotation.transpose() * pb.rotation;
                 let theta = 0.5
@@ -282,6 +266,49 @@ impl<'a> Model<'a> {
                 Ok(1)
             }
         }
+    }
+
+    /// Attachment points (level frame), element frame, deflection `d` (B relative to A,
+    /// element axes) and spring force `fl` (element axes, the force on A; B gets `-fl`).
+    fn element_state(
+        &self,
+        e: usize,
+        curve: &Curve,
+        s: &Scratch,
+    ) -> (
+        Vector3<f64>,
+        Vector3<f64>,
+        nalgebra::Matrix3<f64>,
+        Vector3<f64>,
+        Vector3<f64>,
+    ) {
+        let el: &Element = &self.vehicle.elements[e];
+        let (pa, pb) = (&s.poses[el.a], &s.poses[el.b]);
+        let [la, lb] = self.attach[e];
+        let xa = pa.position + pa.rotation * la;
+        let xb = pb.position + pb.rotation * lb;
+        let fe = curve.frame(el.at[0]);
+        let d = fe.transpose() * (xb - xa);
+        let mut fl = Vector3::new(
+            el.stiffness[0] * d.x,
+            el.stiffness[1] * d.y,
+            el.stiffness[2] * d.z,
+        );
+        for stop in &el.bump_stops {
+            let x = d[stop.axis];
+            let over = x.abs() - stop.clearance;
+            if over > 0.0 {
+                fl[stop.axis] += stop.stiffness * over * x.signum();
+            }
+        }
+        (xa, xb, fe, d, fl)
+    }
+
+    /// Deflection (m) and force (N) of element `e` in its track axes at the states in `s`:
+    /// deflection of body `b` relative to body `a`, force exerted on `a` (incl. bump stops).
+    pub fn element_force(&self, e: usize, curve: &Curve, s: &Scratch) -> ([f64; 3], [f64; 3]) {
+        let (_, _, _, d, fl) = self.element_state(e, curve, s);
+        (d.into(), fl.into())
     }
 
     fn bodies_of(&self, t: Term) -> ([usize; 2], usize) {

@@ -46,7 +46,7 @@ fn scaled_norm(model: &Model, r: &[f64]) -> (f64, usize, f64) {
     for (i, &x) in r.iter().enumerate() {
         let v = x / model.scale(i);
         merit += v * v;
-        if !(v.abs() <= worst) {
+        if v.is_nan() || v.abs() > worst {
             worst = v.abs();
             at = i;
         }

@@ -153,6 +153,18 @@ pub struct BodyResult {
     pub displacement: [f64; 6],
 }
 
+/// Per suspension element (mirrored elements separately), in its track axes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ElementResult {
+    pub name: String,
+    /// The two bodies (`a`, `b`).
+    pub between: [String; 2],
+    /// Deflection of `b` relative to `a` (m), static deflection included.
+    pub deflection: [f64; 3],
+    /// Force on `a` (N), bump stops included; `b` carries the opposite.
+    pub force: [f64; 3],
+}
+
 /// The steady state.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Solution {
@@ -160,6 +172,7 @@ pub struct Solution {
     pub patches: Vec<PatchResult>,
     pub wheels: Vec<WheelResult>,
     pub bodies: Vec<BodyResult>,
+    pub elements: Vec<ElementResult>,
     pub iterations: usize,
     pub continuation_steps: usize,
     /// Largest equation residual, relative to the mean wheel load (per metre for moments).
@@ -368,7 +381,22 @@ fn collect(model: &Model, curve: &Curve, q: &[f64], s: &mut Scratch, stats: &Sta
             displacement: [st[0], st[1], st[2], st[3], st[4], st[5]],
         });
     }
+    let elements = v
+        .elements
+        .iter()
+        .enumerate()
+        .map(|(e, el)| {
+            let (deflection, force) = model.element_force(e, curve, s);
+            ElementResult {
+                name: el.name.clone(),
+                between: [v.bodies[el.a].name.clone(), v.bodies[el.b].name.clone()],
+                deflection,
+                force,
+            }
+        })
+        .collect();
     Solution {
+        elements,
         wheelsets,
         patches,
         wheels,

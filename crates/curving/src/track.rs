@@ -83,7 +83,7 @@ impl Track {
 
     /// Check every field; errors name the field.
     pub fn validate(&self) -> Result<()> {
-        if !(self.radius > 0.0) || self.radius.is_nan() {
+        if self.radius.is_nan() || self.radius <= 0.0 {
             return Err(Error::input(
                 "radius",
                 format!("must be > 0 (inf for tangent track), got {}", self.radius),

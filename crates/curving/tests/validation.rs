@@ -456,3 +456,56 @@ fn pluggable_geometry_and_creep_law() {
     let plugged = solve(&v, &t, 18.0, &o).unwrap();
     assert_eq!(reference.patches, plugged.patches);
 }
+
+/// Suspension forces: the secondary lateral forces carry the car body's in-plane load
+/// `m (κV² cos α - g sin α)` (to 1 %: the body's own yaw and the frames' rotation κΔx over
+/// the bogie spacing change the projection by < 0.1 %, the body's centre of gravity
+/// radius by h sin α κ); the lateral bump stops (25 mm) engage at 1.3 m/s² cant deficiency
+/// and make the suspension stiffer (smaller deflection than without them).
+#[test]
+fn secondary_forces_and_bump_stops() {
+    let track = Track::new(300.0, Direction::Left, 0.0).unwrap();
+    let speed = 20.0;
+    let with = builtin::text("manchester-v1").unwrap();
+    let without: String = with
+        .lines()
+        .filter(|l| !l.starts_with("bump_stops"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    assert!(without.len() < with.len());
+    let lateral = |text: &str| {
+        let v = Vehicle::from_toml_str(text, "m").unwrap();
+        let s = solve(&v, &track, speed, &SolveOptions::default()).unwrap();
+        let sec: Vec<_> = s
+            .elements
+            .iter()
+            .filter(|e| e.name.starts_with("secondary"))
+            .cloned()
+            .collect();
+        assert_eq!(sec.len(), 4);
+        // Force on the bogie (a); the body (b) gets the opposite.
+        let on_body: f64 = sec.iter().map(|e| -e.force[1]).sum();
+        let max_defl = sec
+            .iter()
+            .map(|e| e.deflection[1].abs())
+            .fold(0.0, f64::max);
+        (on_body, max_defl)
+    };
+    let load = 32000.0 * speed * speed / 300.0;
+    let (f_with, d_with) = lateral(&with);
+    let (f_without, d_without) = lateral(&without);
+    for f in [f_with, f_without] {
+        assert!(
+            (f / load - 1.0).abs() < 0.01,
+            "secondary lateral force {f} vs body load {load}"
+        );
+    }
+    assert!(
+        d_without > 0.025,
+        "the case must reach the bump stops ({d_without})"
+    );
+    assert!(
+        d_with < d_without && d_with > 0.025,
+        "{d_with} vs {d_without}"
+    );
+}

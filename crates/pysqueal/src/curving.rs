@@ -179,6 +179,24 @@ fn curving_solve<'py>(
         bd.set_item(*key, arr(py, b.iter().map(|x| x.displacement[k]).collect()))?;
     }
     d.set_item("bodies", bd)?;
+    let el = PyDict::new(py);
+    let e = &s.elements;
+    el.set_item("name", e.iter().map(|x| x.name.clone()).collect::<Vec<_>>())?;
+    el.set_item(
+        "body_a",
+        e.iter().map(|x| x.between[0].clone()).collect::<Vec<_>>(),
+    )?;
+    el.set_item(
+        "body_b",
+        e.iter().map(|x| x.between[1].clone()).collect::<Vec<_>>(),
+    )?;
+    for (k, key) in ["dx", "dy", "dz"].iter().enumerate() {
+        el.set_item(*key, arr(py, e.iter().map(|x| x.deflection[k]).collect()))?;
+    }
+    for (k, key) in ["fx", "fy", "fz"].iter().enumerate() {
+        el.set_item(*key, arr(py, e.iter().map(|x| x.force[k]).collect()))?;
+    }
+    d.set_item("elements", el)?;
     d.set_item("iterations", s.iterations)?;
     d.set_item("continuation_steps", s.continuation_steps)?;
     d.set_item("residual", s.residual)?;
