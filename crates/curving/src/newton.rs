@@ -137,14 +137,72 @@ pub fn newton(
             alpha *= 0.5;
         }
         if !accepted {
+            accepted =
+                levenberg_marquardt(model, curve, q, &r, &jac, merit, &mut trial, &mut rt, s)?;
+        }
+        if !accepted {
             model.fill_states(q, curve, s);
-            return Err(fail(model, stats.iterations, &r, "line search failed"));
+            return Err(fail(
+                model,
+                stats.iterations,
+                &r,
+                "line search and Levenberg-Marquardt failed",
+            ));
         }
         q.copy_from_slice(&trial);
         std::mem::swap(&mut r, &mut rt);
         let _ = it;
     }
     Err(fail(model, stats.iterations, &r, "iteration limit reached"))
+}
+
+/// Fallback when the Newton direction gives no descent (near-singular Jacobian: fully
+/// sliding patches, contacts at their onset): Levenberg–Marquardt steps on the scaled
+/// equations, `(JᵀJ + μ diag JᵀJ) Δ = -Jᵀr`, with `μ` raised from 1e-6 until the merit
+/// decreases. On success `trial`/`rt` hold the new point and its residual.
+#[allow(clippy::too_many_arguments)]
+fn levenberg_marquardt(
+    model: &Model,
+    curve: &Curve,
+    q: &[f64],
+    r: &[f64],
+    jac: &Mat<f64>,
+    merit: f64,
+    trial: &mut [f64],
+    rt: &mut [f64],
+    s: &mut Scratch,
+) -> Result<bool> {
+    let n = model.size();
+    let scale: Vec<f64> = (0..n).map(|i| 1.0 / model.scale(i)).collect();
+    let js = Mat::<f64>::from_fn(n, n, |i, j| scale[i] * jac[(i, j)]);
+    let jtj = js.transpose() * &js;
+    let rs = Mat::<f64>::from_fn(n, 1, |i, _| scale[i] * r[i]);
+    let g = js.transpose() * &rs;
+    let mut mu = 1e-6;
+    while mu < 1e8 {
+        let a = Mat::<f64>::from_fn(n, n, |i, j| {
+            if i == j {
+                jtj[(i, i)] * (1.0 + mu) + 1e-300
+            } else {
+                jtj[(i, j)]
+            }
+        });
+        let mut dx = Mat::<f64>::from_fn(n, 1, |i, _| -g[(i, 0)]);
+        a.partial_piv_lu().solve_in_place(dx.as_mut());
+        if (0..n).all(|i| dx[(i, 0)].is_finite()) {
+            for i in 0..n {
+                trial[i] = q[i] + dx[(i, 0)];
+            }
+            model.fill_states(trial, curve, s);
+            model.residual(curve, s, rt)?;
+            let (_, _, m) = scaled_norm(model, rt);
+            if m.is_finite() && m < merit {
+                return Ok(true);
+            }
+        }
+        mu *= 10.0;
+    }
+    Ok(false)
 }
 
 /// Continuation from tangent track (`t = 0`, `q` already in equilibrium there) to the
