@@ -9,7 +9,7 @@
 //! `G(ω) = A(ω)·Y(ω) = −K_c·Y(ω)` and the closed loop is unstable where `det(I − G) = 0`
 //! has roots in the right half plane.
 
-use crate::rail::Rail;
+use crate::rail::{M4, Rail, rotate};
 use crate::wheel::{DOF, WheelModes};
 use contact::error::finite;
 use contact::mechanics::LinearContact;
@@ -89,29 +89,19 @@ impl Model {
 
     /// Total mobility `Y_w + Y_r` into `y` (row-major `dim × dim`).
     pub fn mobility_into(&self, frequency: f64, y: &mut [C64]) {
-        let m = self.dim();
         self.wheel.mobility_into(frequency, y);
-        if self.rail.is_rigid() {
-            return;
+        if !self.rail.is_rigid() {
+            self.add_rail(&self.rail.track_mobility(frequency), y);
         }
-        if let Rail::Beam { .. } = self.rail {
-            // Same rail section for every contact: track mobility once, rotate per pair.
-            let yt = self.rail.track_mobility(frequency);
-            for (c, cc) in self.contacts.iter().enumerate() {
-                for (d, cd) in self.contacts.iter().enumerate() {
-                    let r = crate::rail::rotate(&yt, cc.angle, cd.angle);
-                    for i in 0..DOF {
-                        for j in 0..DOF {
-                            y[(c * DOF + i) * m + d * DOF + j] += r[i][j];
-                        }
-                    }
-                }
-            }
-            return;
-        }
+    }
+
+    /// Add the rail mobility, given in the track frame, for every contact pair (same rail
+    /// section for every contact: rotated by each pair of contact angles).
+    pub fn add_rail(&self, track: &M4, y: &mut [C64]) {
+        let m = self.dim();
         for (c, cc) in self.contacts.iter().enumerate() {
             for (d, cd) in self.contacts.iter().enumerate() {
-                let r = self.rail.contact_mobility(frequency, cc.angle, cd.angle);
+                let r = rotate(track, cc.angle, cd.angle);
                 for i in 0..DOF {
                     for j in 0..DOF {
                         y[(c * DOF + i) * m + d * DOF + j] += r[i][j];
@@ -123,8 +113,13 @@ impl Model {
 
     /// Open loop `G = A(ω) Y(ω)` into `g`, using `y` as scratch (both `dim × dim`).
     pub fn open_loop_into(&self, frequency: f64, y: &mut [C64], g: &mut [C64]) {
-        let m = self.dim();
         self.mobility_into(frequency, y);
+        self.close_with_contact(frequency, y, g);
+    }
+
+    /// `g = A(ω) y` for a given total mobility `y`.
+    pub fn close_with_contact(&self, frequency: f64, y: &[C64], g: &mut [C64]) {
+        let m = self.dim();
         let w = TAU * frequency;
         let inv_iw = C64::new(0.0, -1.0 / w);
         g[..m * m].fill(C64::new(0.0, 0.0));

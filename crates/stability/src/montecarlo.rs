@@ -7,7 +7,7 @@
 
 use crate::coupling::{Contact, Model};
 use crate::modal::ModalTable;
-use crate::nyquist::{NyquistOptions, NyquistResult, Scratch, nyquist};
+use crate::nyquist::{GridCache, NyquistOptions, NyquistResult, Scratch, nyquist_cached};
 use crate::rail::Rail;
 use crate::tread::{ContactPoint, Damping, Side};
 use crate::wheel::WheelModes;
@@ -192,6 +192,7 @@ impl MonteCarlo {
         linearise: &L,
         inputs: &SampledInputs,
         s: &mut Scratch,
+        cache: Option<&GridCache>,
     ) -> Result<NyquistResult>
     where
         L: Fn(&SampledInputs) -> Result<LinearContact> + Sync,
@@ -218,7 +219,29 @@ impl MonteCarlo {
             angle: inputs.contact_angle,
         };
         let model = Model::new(wheel, self.rail.clone(), vec![contact])?;
-        nyquist(&model, &self.options, s)
+        nyquist_cached(&model, &self.options, s, cache)
+    }
+
+    /// Grid and mobilities shared by all runs: the grid depends on the mode frequencies and
+    /// damping only (the same for every run), the wheel mobility also on the shapes (fixed
+    /// unless re-interpolated from a table per run), the rail's on nothing sampled.
+    fn cache(&self) -> Result<GridCache> {
+        match &self.wheel {
+            WheelSource::Modes(w) => GridCache::new(w, &self.rail, &self.options, true),
+            WheelSource::Table {
+                table,
+                side,
+                damping,
+            } => {
+                let n = &self.nominal;
+                let point = ContactPoint {
+                    y: n.lateral_position,
+                    angle: n.contact_angle,
+                };
+                let w = WheelModes::from_table(table, &[point], *side, damping)?;
+                GridCache::new(&w, &self.rail, &self.options, false)
+            }
+        }
     }
 
     /// Runs `runs` on `threads` worker threads (0: rayon's default). Results in run order.
@@ -232,6 +255,7 @@ impl MonteCarlo {
         L: Fn(&SampledInputs) -> Result<LinearContact> + Sync,
     {
         self.validate()?;
+        let cache = self.cache()?;
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
             .build()
@@ -242,7 +266,7 @@ impl MonteCarlo {
                     || Scratch::new(4),
                     |s, i| {
                         let inputs = self.sample(i);
-                        let outcome = self.one(linearise, &inputs, s);
+                        let outcome = self.one(linearise, &inputs, s, Some(&cache));
                         RunResult { inputs, outcome }
                     },
                 )

@@ -11,7 +11,8 @@
 use crate::coupling::{Model, contact_law};
 use crate::eig::ComplexEig;
 use crate::grid::{GridOptions, frequency_grid};
-use crate::wheel::DOF;
+use crate::rail::{M4, Rail};
+use crate::wheel::{DOF, WheelModes};
 use contact::{Error, Result};
 use num_complex::Complex64 as C64;
 use std::f64::consts::TAU;
@@ -187,6 +188,65 @@ impl Scratch {
         model.open_loop_into(f, &mut self.y, &mut self.g);
         self.eig.eigenvalues(&self.g, &mut self.lam)
     }
+
+    /// Same at grid point `k` of `cache` (mobilities taken from the cache where present).
+    fn eval_cached(&mut self, model: &Model, f: f64, cache: &GridCache, k: usize) -> Result<()> {
+        let mm = model.dim() * model.dim();
+        match &cache.wheel {
+            Some(w) => self.y[..mm].copy_from_slice(&w[k * mm..(k + 1) * mm]),
+            None => model.wheel.mobility_into(f, &mut self.y),
+        }
+        if !model.rail.is_rigid() {
+            match &cache.rail {
+                Some(r) => model.add_rail(&r[k], &mut self.y),
+                None => model.add_rail(&model.rail.track_mobility(f), &mut self.y),
+            }
+        }
+        model.close_with_contact(f, &self.y, &mut self.g);
+        self.eig.eigenvalues(&self.g, &mut self.lam)
+    }
+}
+
+/// Mobilities precomputed on the adaptive grid, shared read-only by many sweeps whose
+/// wheel modes (grid and, optionally, mobility) and rail are fixed — the runs of a Monte
+/// Carlo study. Only the contact changes between them.
+#[derive(Debug, Clone)]
+pub struct GridCache {
+    grid: Vec<f64>,
+    dim: usize,
+    wheel: Option<Vec<C64>>,
+    rail: Option<Vec<M4>>,
+}
+
+impl GridCache {
+    /// Grid of `wheel` for `o`; the wheel mobility is stored if `store_wheel`, the rail's
+    /// track-frame mobility always (unless rigid).
+    pub fn new(
+        wheel: &WheelModes,
+        rail: &Rail,
+        o: &NyquistOptions,
+        store_wheel: bool,
+    ) -> Result<Self> {
+        o.validate()?;
+        rail.validate(o.f_min, o.f_max)?;
+        let grid = frequency_grid(wheel, o.f_min, o.f_max, &o.grid);
+        let m = wheel.n_contacts() * DOF;
+        let wheel_y = store_wheel.then(|| {
+            let mut v = vec![C64::new(0.0, 0.0); grid.len() * m * m];
+            for (k, &f) in grid.iter().enumerate() {
+                wheel.mobility_into(f, &mut v[k * m * m..(k + 1) * m * m]);
+            }
+            v
+        });
+        let rail_y =
+            (!rail.is_rigid()).then(|| grid.iter().map(|&f| rail.track_mobility(f)).collect());
+        Ok(Self {
+            grid,
+            dim: m,
+            wheel: wheel_y,
+            rail: rail_y,
+        })
+    }
 }
 
 /// Assign `lam` to branches predicted at `pred`, greedily by distance; result into `out`.
@@ -223,20 +283,56 @@ fn sort_by_real(v: &mut [C64]) {
 
 /// Run the sweep.
 pub fn nyquist(model: &Model, o: &NyquistOptions, s: &mut Scratch) -> Result<NyquistResult> {
+    nyquist_cached(model, o, s, None)
+}
+
+/// Run the sweep, taking grid mobilities from `cache` (built for this model's wheel, rail
+/// and options: see [`GridCache`]).
+pub fn nyquist_cached(
+    model: &Model,
+    o: &NyquistOptions,
+    s: &mut Scratch,
+    cache: Option<&GridCache>,
+) -> Result<NyquistResult> {
     o.validate()?;
     model.rail.validate(o.f_min, o.f_max)?;
     let n = model.dim();
     s.fit(n);
-    let grid = frequency_grid(&model.wheel, o.f_min, o.f_max, &o.grid);
+    let own;
+    let grid: &[f64] = match cache {
+        Some(c) => {
+            if c.dim != n {
+                return Err(Error::input(
+                    "cache",
+                    "built for another number of contacts",
+                ));
+            }
+            &c.grid
+        }
+        None => {
+            own = frequency_grid(&model.wheel, o.f_min, o.f_max, &o.grid);
+            &own
+        }
+    };
     let mut crossings = Vec::new();
     let (mut f_prev, mut f_prev2) = (0.0, 0.0);
-    // Pending frequencies, last = next; steps that move a branch too far are halved.
-    let mut pending: Vec<f64> = grid.iter().rev().copied().collect();
+    // Pending (frequency, grid index or NONE), last = next; steps that move a branch too
+    // far are halved.
+    const NONE: usize = usize::MAX;
+    let mut pending: Vec<(f64, usize)> = grid
+        .iter()
+        .enumerate()
+        .map(|(i, &f)| (f, i))
+        .rev()
+        .collect();
     let mut evaluated = 0usize;
     let max_evaluations = 20 * grid.len();
     let mut k = 0usize;
-    while let Some(f) = pending.pop() {
-        s.eval(model, f)?;
+    while let Some((f, gi)) = pending.pop() {
+        match cache {
+            Some(c) if gi != NONE => s.eval_cached(model, f, c, gi)?,
+            _ => s.eval(model, f)?,
+        }
         evaluated += 1;
         match (o.tracking, k) {
             (Tracking::SortedByRealPart, _) | (Tracking::Continuity, 0) => {
@@ -278,8 +374,8 @@ pub fn nyquist(model: &Model, o: &NyquistOptions, s: &mut Scratch) -> Result<Nyq
                             .any(|o| step > STEP_SEPARATION * (s.prev[o] - a).norm())
                 });
                 if too_far && f - f_prev > 1e-7 * f && evaluated < max_evaluations {
-                    pending.push(f);
-                    pending.push(0.5 * (f + f_prev));
+                    pending.push((f, gi));
+                    pending.push((0.5 * (f + f_prev), NONE));
                     continue;
                 }
             }

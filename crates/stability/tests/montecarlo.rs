@@ -204,3 +204,24 @@ fn bad_study_is_input_error() {
         Err(Error::Input { .. })
     ));
 }
+
+/// The shared grid cache (wheel and rail mobilities reused by every run) changes nothing:
+/// each run equals a fresh uncached sweep of the same model, bit for bit.
+#[test]
+fn cached_runs_equal_fresh_sweeps() {
+    use stability::coupling::{Contact, Model};
+    use stability::nyquist::{Scratch, nyquist};
+    let mut mc = study(lateral_modes(), 5);
+    mc.rail = Rail::uic60_timoshenko();
+    let res = mc.run(&linearise, 0..4, 2).unwrap();
+    for r in &res {
+        let i = &r.inputs;
+        let c = Contact {
+            linear: linearise(i).unwrap(),
+            angle: i.contact_angle,
+        };
+        let m = Model::new(lateral_modes(), mc.rail.clone(), vec![c]).unwrap();
+        let fresh = nyquist(&m, &mc.options, &mut Scratch::new(4)).unwrap();
+        assert_eq!(r.outcome.as_ref().unwrap(), &fresh);
+    }
+}
