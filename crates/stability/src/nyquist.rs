@@ -568,3 +568,28 @@ fn describe(model: &Model, c: &Crossing) -> Instability {
         },
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn band_must_be_ordered_and_positive() {
+        for (a, b, name) in [
+            (100.0, 100.0, "f_max"),
+            (0.0, 10.0, "f_min"),
+            (f64::NAN, 10.0, "f_min"),
+            (10.0, f64::INFINITY, "f_max"),
+        ] {
+            let o = NyquistOptions {
+                f_min: a,
+                f_max: b,
+                ..Default::default()
+            };
+            match o.validate() {
+                Err(Error::Input { name: n, .. }) => assert_eq!(n, name),
+                other => panic!("{other:?}"),
+            }
+        }
+    }
+}

@@ -193,3 +193,61 @@ impl WheelModes {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bad_input_is_named() {
+        let name = |r: Result<WheelModes>| match r {
+            Err(Error::Input { name, .. }) => name,
+            other => panic!("{other:?}"),
+        };
+        assert_eq!(
+            name(WheelModes::new(vec![100.0], vec![1e-4], 1, vec![0.0; 3])),
+            "shapes"
+        );
+        assert_eq!(
+            name(WheelModes::new(vec![100.0], vec![-1e-4], 1, vec![0.0; 4])),
+            "damping"
+        );
+        assert_eq!(
+            name(WheelModes::new(
+                vec![100.0],
+                vec![1e-4, 0.0],
+                1,
+                vec![0.0; 4]
+            )),
+            "damping"
+        );
+        assert_eq!(
+            name(WheelModes::new(vec![f64::NAN], vec![1e-4], 1, vec![0.0; 4])),
+            "frequency"
+        );
+        assert_eq!(
+            name(WheelModes::new(
+                vec![100.0],
+                vec![1e-4],
+                1,
+                vec![0.0, f64::NAN, 0.0, 0.0]
+            )),
+            "shapes"
+        );
+        assert_eq!(
+            name(WheelModes::new(vec![100.0], vec![1e-4], 0, vec![])),
+            "shapes"
+        );
+    }
+
+    /// Mobility of one mode at resonance: `ψψᵀ/(2ζω_r)` (real), exact to round-off.
+    #[test]
+    fn resonance_value() {
+        let w = WheelModes::new(vec![1000.0], vec![1e-3], 1, vec![0.0, 0.2, 0.1, 0.0]).unwrap();
+        let mut y = vec![C64::new(0.0, 0.0); 16];
+        w.mobility_into(1000.0, &mut y);
+        let peak = 1.0 / (2.0 * 1e-3 * TAU * 1000.0);
+        assert!((y[5] - C64::new(0.04 * peak, 0.0)).norm() < 1e-12 * peak);
+        assert!((y[6] - y[9]).norm() == 0.0 && (y[6].re - 0.02 * peak).abs() < 1e-12 * peak);
+    }
+}
