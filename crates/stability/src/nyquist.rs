@@ -140,7 +140,7 @@ pub struct NyquistResult {
     pub instabilities: Vec<Instability>,
     /// Net count of downward minus upward crossings (number of unstable closed-loop pairs).
     pub net_count: i64,
-    /// Number of frequencies evaluated (adaptive grid plus step halvings, not refinements).
+    /// Number of frequencies evaluated (adaptive grid plus step halvings, not crossing refinements).
     pub n_frequencies: usize,
 }
 
@@ -154,6 +154,7 @@ pub struct Scratch {
     prev2: Vec<C64>,
     cur: Vec<C64>,
     pred: Vec<C64>,
+    saved: Vec<C64>,
     taken: Vec<bool>,
     done: Vec<bool>,
     pairs: Vec<(f64, usize, usize)>,
@@ -171,6 +172,7 @@ impl Scratch {
             prev2: vec![z; dim],
             cur: vec![z; dim],
             pred: vec![z; dim],
+            saved: Vec::with_capacity(64 * dim),
             taken: vec![false; dim],
             done: vec![false; dim],
             pairs: Vec::with_capacity(dim * dim),
@@ -316,24 +318,32 @@ pub fn nyquist_cached(
     };
     let mut crossings = Vec::new();
     let (mut f_prev, mut f_prev2) = (0.0, 0.0);
-    // Pending (frequency, grid index or NONE), last = next; steps that move a branch too
-    // far are halved.
+    // Pending (frequency, grid index or NONE, eigenvalues saved), last = next; steps that
+    // move a branch too far are halved, and the eigenvalues of the rejected end are kept
+    // (on `s.saved`, LIFO like `pending`) for when the sweep comes back to it.
     const NONE: usize = usize::MAX;
-    let mut pending: Vec<(f64, usize)> = grid
+    let mut pending: Vec<(f64, usize, bool)> = grid
         .iter()
         .enumerate()
-        .map(|(i, &f)| (f, i))
+        .map(|(i, &f)| (f, i, false))
         .rev()
         .collect();
+    s.saved.clear();
     let mut evaluated = 0usize;
     let max_evaluations = 20 * grid.len();
     let mut k = 0usize;
-    while let Some((f, gi)) = pending.pop() {
-        match cache {
-            Some(c) if gi != NONE => s.eval_cached(model, f, c, gi)?,
-            _ => s.eval(model, f)?,
+    while let Some((f, gi, saved)) = pending.pop() {
+        if saved {
+            let at = s.saved.len() - n;
+            s.lam.copy_from_slice(&s.saved[at..]);
+            s.saved.truncate(at);
+        } else {
+            match cache {
+                Some(c) if gi != NONE => s.eval_cached(model, f, c, gi)?,
+                _ => s.eval(model, f)?,
+            }
+            evaluated += 1;
         }
-        evaluated += 1;
         match (o.tracking, k) {
             (Tracking::SortedByRealPart, _) | (Tracking::Continuity, 0) => {
                 s.cur.copy_from_slice(&s.lam);
@@ -374,8 +384,9 @@ pub fn nyquist_cached(
                             .any(|o| step > STEP_SEPARATION * (s.prev[o] - a).norm())
                 });
                 if too_far && f - f_prev > 1e-7 * f && evaluated < max_evaluations {
-                    pending.push((f, gi));
-                    pending.push((0.5 * (f + f_prev), NONE));
+                    s.saved.extend_from_slice(&s.lam);
+                    pending.push((f, gi, true));
+                    pending.push((0.5 * (f + f_prev), NONE, false));
                     continue;
                 }
             }
