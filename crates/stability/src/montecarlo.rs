@@ -171,8 +171,8 @@ impl MonteCarlo {
         let kappa = uniform(&mut rng, n.kappa, r.kappa * n.kappa);
         let contact_angle = uniform(&mut rng, n.contact_angle, r.contact_angle);
         let mut creepage = [0.0; 3];
-        for k in 0..3 {
-            creepage[k] = uniform(&mut rng, n.creepage[k], r.creepage[k] * n.creepage[k].abs());
+        for ((c, &nom), &half) in creepage.iter_mut().zip(&n.creepage).zip(&r.creepage) {
+            *c = uniform(&mut rng, nom, half * nom.abs());
         }
         let lateral_position = uniform(&mut rng, n.lateral_position, r.lateral_position);
         SampledInputs {

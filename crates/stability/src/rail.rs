@@ -38,7 +38,7 @@ impl FrfTable {
             ));
         }
         for w in frequency.windows(2) {
-            if !(w[1] > w[0]) || !w[0].is_finite() || !w[1].is_finite() {
+            if !w[0].is_finite() || !w[1].is_finite() || w[1] <= w[0] {
                 return Err(Error::input(
                     "frequency",
                     "must be finite and strictly increasing",
@@ -60,13 +60,8 @@ impl FrfTable {
         let fr = &self.frequency;
         let k = fr.partition_point(|&x| x <= f).clamp(1, fr.len() - 1) - 1;
         let w = ((f - fr[k]) / (fr[k + 1] - fr[k])).clamp(0.0, 1.0);
-        let mut out = [[ZERO; 4]; 4];
-        for i in 0..4 {
-            for j in 0..4 {
-                out[i][j] = self.values[k][i][j] * (1.0 - w) + self.values[k + 1][i][j] * w;
-            }
-        }
-        out
+        let (a, b) = (&self.values[k], &self.values[k + 1]);
+        std::array::from_fn(|i| std::array::from_fn(|j| a[i][j] * (1.0 - w) + b[i][j] * w))
     }
 }
 

@@ -70,7 +70,7 @@ pub fn validate_table(t: &ModalTable) -> Result<()> {
         }
     }
     for w in t.points.windows(2) {
-        if !(w[1].y > w[0].y) {
+        if w[1].y.partial_cmp(&w[0].y) != Some(std::cmp::Ordering::Greater) {
             return Err(Error::input(
                 "table.points",
                 "tread points must have strictly increasing y",
