@@ -273,6 +273,7 @@ fn _stability_nyquist<'py>(
 }
 
 /// All closed-loop poles with Im ≥ 0 (rigid rail): `(frequency, growth_rate)`.
+#[allow(clippy::type_complexity)]
 #[pyfunction]
 fn _stability_poles<'py>(
     py: Python<'py>,
@@ -473,7 +474,7 @@ fn _stability_monte_carlo<'py>(
 
 /// Wheel modes at contact points from a modal-table CSV file:
 /// `(frequency, damping, shapes flat (n_modes, n_contacts, 4), nodal_diameters, mode_type)`.
-#[allow(clippy::type_complexity)]
+#[allow(clippy::type_complexity, clippy::too_many_arguments)]
 #[pyfunction]
 fn _stability_modes_from_table(
     py: Python<'_>,
