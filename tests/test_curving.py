@@ -147,3 +147,15 @@ def test_convergence_error_carries_diagnostics():
         curving.solve(curving.Vehicle.builtin("bogie"), curving.Track(300.0, 0.1), 20.0, max_iterations=1)
     assert e.value.iterations >= 1 and e.value.residual > 0
     assert "worst equation" in str(e.value)
+
+
+def test_levelling_keeps_the_equilibrium_forces():
+    # Levelling moves the bodies to their nominal heights without changing the wheel
+    # loads on tangent track (same spring forces): the static wheel loads agree to 1e-6.
+    v = curving.Vehicle.builtin("manchester-v1")
+    t = curving.Track(math.inf, 0.0)
+    a = curving.solve(v, t, 10.0, level=True)
+    b = curving.solve(v, t, 10.0, level=False)
+    assert a.contacts["normal_force"].to_list() == pytest.approx(b.contacts["normal_force"].to_list(), rel=1e-6)
+    assert abs(a.bodies.filter(pl.col("name") == "body")["z"][0]) < 1e-9
+    assert b.bodies.filter(pl.col("name") == "body")["z"][0] < -0.05  # unloaded springs: sag

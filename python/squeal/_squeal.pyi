@@ -38,4 +38,5 @@ def curving_solve(
     flange_clearance: float,
     tolerance: float,
     max_iterations: int,
+    level: bool,
 ) -> dict[str, object]: ...

@@ -258,11 +258,15 @@ _CREEP_MODELS = ("she", "linear")
 
 
 def solve(vehicle: Vehicle, track: Track, speed: float, *, creep_model: str = "she",
-          geometry: TwoCone | None = None, tolerance: float = 1e-9, max_iterations: int = 60) -> CurvingResult:
+          geometry: TwoCone | None = None, tolerance: float = 1e-9, max_iterations: int = 60,
+          level: bool = True) -> CurvingResult:
     """Steady curving of ``vehicle`` on ``track`` at ``speed`` (m/s).
 
     ``creep_model``: ``"she"`` (Kalker linear with Shen–Hedrick–Elkins saturation) or
-    ``"linear"`` (Kalker). Raises :class:`squeal.ConvergenceError` with the residual,
+    ``"linear"`` (Kalker). ``level``: preload the springs so that every body sits at its
+    nominal height in the tangent-track static equilibrium (air-spring levelling); body
+    displacements are then counted from that equilibrium. ``tolerance`` is relative to the
+    mean wheel load, ``max_iterations`` per Newton solve. Raises :class:`squeal.ConvergenceError` with the residual,
     iteration count and worst equation if the solve fails."""
     if not isinstance(vehicle, Vehicle):
         raise _bad("vehicle", f"must be a squeal.curving.Vehicle, got {type(vehicle).__name__}")
@@ -284,7 +288,8 @@ def solve(vehicle: Vehicle, track: Track, speed: float, *, creep_model: str = "s
         vehicle._text, vehicle._source, track.radius, track.direction, track.cant, track.gauge,
         track.rail_distance, track.rail, track.inclination, track.friction, track.gauge_face_friction,
         speed, creep_model, _real("conicity", g.conicity, non_negative=True),
-        _real("flange_angle", g.flange_angle, positive=True), float(flange), tolerance, max_iterations)
+        _real("flange_angle", g.flange_angle, positive=True), float(flange), tolerance, max_iterations,
+        bool(level))
     side = pl.col("side").replace_strict({0: "left", 1: "right"}, return_dtype=pl.String)
     contacts = pl.DataFrame(r["contacts"]).with_columns(side)
     wheels = pl.DataFrame(r["wheels"]).with_columns(side)

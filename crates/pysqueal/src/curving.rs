@@ -61,7 +61,7 @@ fn iarr<'py>(py: Python<'py>, v: Vec<i64>) -> Bound<'py, PyArray1<i64>> {
 #[pyfunction]
 #[pyo3(signature = (text, file, radius, direction, cant, gauge, rail_distance, rail, inclination,
     friction, gauge_face_friction, speed, creep_model, conicity, flange_angle, flange_clearance,
-    tolerance, max_iterations))]
+    tolerance, max_iterations, level))]
 #[allow(clippy::too_many_arguments)]
 fn curving_solve<'py>(
     py: Python<'py>,
@@ -83,6 +83,7 @@ fn curving_solve<'py>(
     flange_clearance: f64,
     tolerance: f64,
     max_iterations: usize,
+    level: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
     let (text, file, direction, rail, creep_model) = (
         text.to_string(),
@@ -114,6 +115,7 @@ fn curving_solve<'py>(
         contact::error::positive("tolerance", tolerance)?;
         o.newton.tolerance = tolerance;
         o.newton.max_iterations = max_iterations;
+        o.level = level;
         let s = curving::solve(&vehicle, &track, speed, &o)?;
         Ok::<_, BindError>((vehicle, s))
     })?;
