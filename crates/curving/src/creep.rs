@@ -85,26 +85,43 @@ const C33: [[f64; NODES]; 3] = [
     ],
 ];
 
-/// Kalker's `[C11, C22, C23, C33]` at semi-axis ratio `a/b` (clamped to 0.1..10) and
-/// Poisson ratio `ν` (quadratic Lagrange interpolation through 0, 0.25, 0.5; linear in
-/// the table's ratio column).
+/// Kalker's `[C11, C22, C23, C33]` at semi-axis ratio `a/b` and Poisson ratio `ν`.
+///
+/// In `ν`: quadratic Lagrange interpolation through 0, 0.25, 0.5. In `a/b` (0.1..10): cubic
+/// Hermite in `ln(a/b)` with three-point slopes, so the coefficients and the creep forces
+/// are continuously differentiable in the pose (piecewise-linear interpolation puts kinks
+/// at the table nodes that stall Newton's method). Outside the table the end values are
+/// held (a flange patch can reach `a/b ≈ 20`; TODO(mechanics): Kalker's slender-ellipse
+/// asymptotes, or FASTSIM, from `contact::mechanics`).
 pub fn kalker_coefficients(a_over_b: f64, nu: f64) -> [f64; 4] {
-    let g = a_over_b.clamp(0.1, 10.0);
+    let x = a_over_b.clamp(0.1, 10.0).ln();
+    let node = |i: usize| ratio_node(i).ln();
     let mut i = 0;
-    while i + 2 < NODES && ratio_node(i + 1) < g {
+    while i + 2 < NODES && node(i + 1) < x {
         i += 1;
     }
-    let (g0, g1) = (ratio_node(i), ratio_node(i + 1));
-    let t = ((g - g0) / (g1 - g0)).clamp(0.0, 1.0);
+    let (x0, x1) = (node(i), node(i + 1));
+    let h = x1 - x0;
+    let t = ((x - x0) / h).clamp(0.0, 1.0);
+    let (t2, t3) = (t * t, t * t * t);
+    let (h00, h10, h01, h11) = (
+        2.0 * t3 - 3.0 * t2 + 1.0,
+        t3 - 2.0 * t2 + t,
+        -2.0 * t3 + 3.0 * t2,
+        t3 - t2,
+    );
     let w = [
         (nu - 0.25) * (nu - 0.5) / (0.25 * 0.5),
         nu * (nu - 0.5) / (0.25 * -0.25),
         nu * (nu - 0.25) / (0.5 * 0.25),
     ];
     let at = |table: &[[f64; NODES]; 3]| {
-        (0..3)
-            .map(|n| w[n] * (table[n][i] + t * (table[n][i + 1] - table[n][i])))
-            .sum::<f64>()
+        let y = |j: usize| (0..3).map(|n| w[n] * table[n][j]).sum::<f64>();
+        let slope = |j: usize| {
+            let (lo, hi) = (j.saturating_sub(1), (j + 1).min(NODES - 1));
+            (y(hi) - y(lo)) / (node(hi) - node(lo))
+        };
+        h00 * y(i) + h10 * h * slope(i) + h01 * y(i + 1) + h11 * h * slope(i + 1)
     };
     [at(&C11), at(&C22), at(&C23), at(&C33)]
 }
