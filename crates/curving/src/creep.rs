@@ -90,11 +90,26 @@ const C33: [[f64; NODES]; 3] = [
 /// In `ν`: quadratic Lagrange interpolation through 0, 0.25, 0.5. In `a/b` (0.1..10): cubic
 /// Hermite in `ln(a/b)` with three-point slopes, so the coefficients and the creep forces
 /// are continuously differentiable in the pose (piecewise-linear interpolation puts kinks
-/// at the table nodes that stall Newton's method). Outside the table the end values are
-/// held (a flange patch can reach `a/b ≈ 20`; TODO(mechanics): Kalker's slender-ellipse
-/// asymptotes, or FASTSIM, from `contact::mechanics`).
+/// at the table nodes that stall Newton's method). Outside the table (a flange patch
+/// reaches `a/b ≈ 20`) C11, C22, C23 follow Kalker's slender-ellipse asymptotes
+/// ([`slender_asymptotes`]) scaled to join the table's end values continuously; C33 is
+/// held at its end value.
 pub fn kalker_coefficients(a_over_b: f64, nu: f64) -> [f64; 4] {
-    let x = a_over_b.clamp(0.1, 10.0).ln();
+    if a_over_b > 10.0 || a_over_b < 0.1 {
+        let edge = a_over_b.clamp(0.1, 10.0);
+        let c = kalker_coefficients(edge, nu);
+        let (far, near) = (
+            slender_asymptotes(a_over_b, nu),
+            slender_asymptotes(edge, nu),
+        );
+        return [
+            c[0] * far[0] / near[0],
+            c[1] * far[1] / near[1],
+            c[2] * far[2] / near[2],
+            c[3],
+        ];
+    }
+    let x = a_over_b.ln();
     let node = |i: usize| ratio_node(i).ln();
     let mut i = 0;
     while i + 2 < NODES && node(i + 1) < x {
@@ -124,6 +139,37 @@ pub fn kalker_coefficients(a_over_b: f64, nu: f64) -> [f64; 4] {
         h00 * y(i) + h10 * h * slope(i) + h01 * y(i + 1) + h11 * h * slope(i + 1)
     };
     [at(&C11), at(&C22), at(&C23), at(&C33)]
+}
+
+/// Kalker's asymptotic `[C11, C22, C23]` of slender ellipses, with `g = min(a/b, b/a)`
+/// and `Λ = ln(16/g²)` (as used in CONTACT, Vollebregt, for ratios beyond the table):
+/// * `a ≪ b`: `C11 = π²/(4(1-ν))`, `C22 = π²/4`, `C23 = π√g/(3(1-ν)) (1 + ν(ln(16/g) - 5))`;
+/// * `a ≫ b`: `C11 = 2π/((Λ-2ν)g) (1 + (3 - ln 4)/(Λ-2ν))`,
+///   `C22 = 2π/(g D) (1 + (1-ν)(3 - ln 4)/D)` with `D = (1-ν)Λ + 2ν`,
+///   `C23 = 2π/(3 g^1.5 ((1-ν)Λ - 2 + 4ν))`.
+///
+/// At the table's ends (g = 0.1, ν = 0.25) they are within 5 % of the table (checked in
+/// the tests), which is what makes the scaled continuation credible.
+pub fn slender_asymptotes(a_over_b: f64, nu: f64) -> [f64; 3] {
+    let pi = std::f64::consts::PI;
+    if a_over_b <= 1.0 {
+        let g = a_over_b;
+        [
+            pi * pi / (4.0 * (1.0 - nu)),
+            pi * pi / 4.0,
+            pi * g.sqrt() / (3.0 * (1.0 - nu)) * (1.0 + nu * ((16.0 / g).ln() - 5.0)),
+        ]
+    } else {
+        let g = 1.0 / a_over_b;
+        let l = (16.0 / (g * g)).ln();
+        let d = (1.0 - nu) * l + 2.0 * nu;
+        let c3 = 3.0 - 4f64.ln();
+        [
+            2.0 * pi / ((l - 2.0 * nu) * g) * (1.0 + c3 / (l - 2.0 * nu)),
+            2.0 * pi / (g * d) * (1.0 + (1.0 - nu) * c3 / d),
+            2.0 * pi / (3.0 * g.powf(1.5) * ((1.0 - nu) * l - 2.0 + 4.0 * nu)),
+        ]
+    }
 }
 
 /// Kalker's linear creep law with coefficients from the patch.
@@ -230,6 +276,38 @@ mod tests {
         for i in 0..4 {
             assert!((lo[i] - hi[i]).abs() < 1e-9);
         }
+    }
+
+    /// The asymptotes agree with the table ends within 5 % (ν = 0.25), and the scaled
+    /// continuation is continuous there and keeps growing for slender flange patches.
+    #[test]
+    fn slender_ellipses() {
+        for (g, row) in [(0.1, 0usize), (10.0, 18)] {
+            let a = slender_asymptotes(g, 0.25);
+            for (k, table) in [&C11, &C22, &C23].iter().enumerate() {
+                assert!(
+                    (a[k] / table[1][row] - 1.0).abs() < 0.05,
+                    "{g} C{k}: {} vs {}",
+                    a[k],
+                    table[1][row]
+                );
+            }
+        }
+        for edge in [0.1, 10.0] {
+            let inside = kalker_coefficients(edge, 0.28);
+            let outside = kalker_coefficients(
+                edge * (1.0 + 1e-12f64).powf(if edge > 1.0 { 1.0 } else { -1.0 }),
+                0.28,
+            );
+            for k in 0..4 {
+                assert!((inside[k] / outside[k] - 1.0).abs() < 1e-9);
+            }
+        }
+        let (c10, c20) = (
+            kalker_coefficients(10.0, 0.28),
+            kalker_coefficients(20.0, 0.28),
+        );
+        assert!(c20[0] > 1.5 * c10[0] && c20[1] > 1.5 * c10[1] && c20[2] > 2.0 * c10[2]);
     }
 
     /// SHE saturates at μN and is linear for small creepage.

@@ -296,7 +296,7 @@ fn balance_speed() {
 /// inner wheel, higher friction raises its longitudinal creepage; 86 km/h unloads the
 /// inner wheel. (The paper's rise of ξ with speed is not asserted: with cones the
 /// rolling-radius difference at flange contact is fixed by the flange clearance, and ξ
-/// stays flat to 1 % here.) The
+/// changes by a few per cent only.) The
 /// third axle leads the first Jacobs bogie; its outer wheel has tread + flange contact.
 #[test]
 fn x60_reference_trends() {
