@@ -48,6 +48,23 @@ enum Term {
     Contact(usize),
 }
 
+/// Half-width of the rounding of bump-stop contact (m).
+pub const BUMP_ROUNDING: f64 = 0.5e-3;
+
+/// `max(x, 0)` rounded to C¹ over `|x| < BUMP_ROUNDING` (quadratic blend): a sharp kink
+/// at the contact of a bump stop makes Newton's method cycle across it. The force differs
+/// from the piecewise-linear law by at most `k · BUMP_ROUNDING / 4` (0.125 mm of deflection).
+pub fn rounded_ramp(x: f64) -> f64 {
+    let w = BUMP_ROUNDING;
+    if x <= -w {
+        0.0
+    } else if x >= w {
+        x
+    } else {
+        (x + w) * (x + w) / (4.0 * w)
+    }
+}
+
 /// Reusable buffers of one solve.
 #[derive(Default)]
 pub struct Scratch {
@@ -296,10 +313,7 @@ impl<'a> Model<'a> {
         );
         for stop in &el.bump_stops {
             let x = d[stop.axis];
-            let over = x.abs() - stop.clearance;
-            if over > 0.0 {
-                fl[stop.axis] += stop.stiffness * over * x.signum();
-            }
+            fl[stop.axis] += stop.stiffness * rounded_ramp(x.abs() - stop.clearance) * x.signum();
         }
         (xa, xb, fe, d, fl)
     }

@@ -92,7 +92,8 @@ pub struct SuspensionSpec {
 }
 
 /// A symmetric piecewise-linear bump stop on one axis of an element: no force within
-/// `±clearance`, then `stiffness` per metre of further deflection.
+/// `±clearance`, then `stiffness` per metre of further deflection (the corner is rounded
+/// over ±0.5 mm so that the equations stay continuously differentiable).
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct BumpStopSpec {

@@ -69,7 +69,8 @@ pub struct Body {
     pub wheelset: Option<WheelsetData>,
 }
 
-/// Piecewise-linear bump stop on a translational axis (0 = x, 1 = y, 2 = z).
+/// Piecewise-linear bump stop on a translational axis (0 = x, 1 = y, 2 = z), its corner
+/// rounded over ±0.5 mm ([`crate::model::rounded_ramp`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BumpStop {
     pub axis: usize,
