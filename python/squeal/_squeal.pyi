@@ -203,4 +203,5 @@ def curving_solve(
     flange_clearance: float,
     tolerance: float,
     max_iterations: int,
+    level: bool,
 ) -> dict[str, object]: ...

@@ -11,7 +11,8 @@
 use crate::coupling::{Model, contact_law};
 use crate::eig::ComplexEig;
 use crate::grid::{GridOptions, frequency_grid};
-use crate::wheel::DOF;
+use crate::rail::{M4, Rail};
+use crate::wheel::{DOF, WheelModes};
 use contact::{Error, Result};
 use num_complex::Complex64 as C64;
 use std::f64::consts::TAU;
@@ -139,7 +140,7 @@ pub struct NyquistResult {
     pub instabilities: Vec<Instability>,
     /// Net count of downward minus upward crossings (number of unstable closed-loop pairs).
     pub net_count: i64,
-    /// Number of frequencies evaluated (adaptive grid plus step halvings, not refinements).
+    /// Number of frequencies evaluated (adaptive grid plus step halvings, not crossing refinements).
     pub n_frequencies: usize,
 }
 
@@ -153,6 +154,7 @@ pub struct Scratch {
     prev2: Vec<C64>,
     cur: Vec<C64>,
     pred: Vec<C64>,
+    saved: Vec<C64>,
     taken: Vec<bool>,
     done: Vec<bool>,
     pairs: Vec<(f64, usize, usize)>,
@@ -170,6 +172,7 @@ impl Scratch {
             prev2: vec![z; dim],
             cur: vec![z; dim],
             pred: vec![z; dim],
+            saved: Vec::with_capacity(64 * dim),
             taken: vec![false; dim],
             done: vec![false; dim],
             pairs: Vec::with_capacity(dim * dim),
@@ -186,6 +189,65 @@ impl Scratch {
     fn eval(&mut self, model: &Model, f: f64) -> Result<()> {
         model.open_loop_into(f, &mut self.y, &mut self.g);
         self.eig.eigenvalues(&self.g, &mut self.lam)
+    }
+
+    /// Same at grid point `k` of `cache` (mobilities taken from the cache where present).
+    fn eval_cached(&mut self, model: &Model, f: f64, cache: &GridCache, k: usize) -> Result<()> {
+        let mm = model.dim() * model.dim();
+        match &cache.wheel {
+            Some(w) => self.y[..mm].copy_from_slice(&w[k * mm..(k + 1) * mm]),
+            None => model.wheel.mobility_into(f, &mut self.y),
+        }
+        if !model.rail.is_rigid() {
+            match &cache.rail {
+                Some(r) => model.add_rail(&r[k], &mut self.y),
+                None => model.add_rail(&model.rail.track_mobility(f), &mut self.y),
+            }
+        }
+        model.close_with_contact(f, &self.y, &mut self.g);
+        self.eig.eigenvalues(&self.g, &mut self.lam)
+    }
+}
+
+/// Mobilities precomputed on the adaptive grid, shared read-only by many sweeps whose
+/// wheel modes (grid and, optionally, mobility) and rail are fixed — the runs of a Monte
+/// Carlo study. Only the contact changes between them.
+#[derive(Debug, Clone)]
+pub struct GridCache {
+    grid: Vec<f64>,
+    dim: usize,
+    wheel: Option<Vec<C64>>,
+    rail: Option<Vec<M4>>,
+}
+
+impl GridCache {
+    /// Grid of `wheel` for `o`; the wheel mobility is stored if `store_wheel`, the rail's
+    /// track-frame mobility always (unless rigid).
+    pub fn new(
+        wheel: &WheelModes,
+        rail: &Rail,
+        o: &NyquistOptions,
+        store_wheel: bool,
+    ) -> Result<Self> {
+        o.validate()?;
+        rail.validate(o.f_min, o.f_max)?;
+        let grid = frequency_grid(wheel, o.f_min, o.f_max, &o.grid);
+        let m = wheel.n_contacts() * DOF;
+        let wheel_y = store_wheel.then(|| {
+            let mut v = vec![C64::new(0.0, 0.0); grid.len() * m * m];
+            for (k, &f) in grid.iter().enumerate() {
+                wheel.mobility_into(f, &mut v[k * m * m..(k + 1) * m * m]);
+            }
+            v
+        });
+        let rail_y =
+            (!rail.is_rigid()).then(|| grid.iter().map(|&f| rail.track_mobility(f)).collect());
+        Ok(Self {
+            grid,
+            dim: m,
+            wheel: wheel_y,
+            rail: rail_y,
+        })
     }
 }
 
@@ -223,21 +285,65 @@ fn sort_by_real(v: &mut [C64]) {
 
 /// Run the sweep.
 pub fn nyquist(model: &Model, o: &NyquistOptions, s: &mut Scratch) -> Result<NyquistResult> {
+    nyquist_cached(model, o, s, None)
+}
+
+/// Run the sweep, taking grid mobilities from `cache` (built for this model's wheel, rail
+/// and options: see [`GridCache`]).
+pub fn nyquist_cached(
+    model: &Model,
+    o: &NyquistOptions,
+    s: &mut Scratch,
+    cache: Option<&GridCache>,
+) -> Result<NyquistResult> {
     o.validate()?;
     model.rail.validate(o.f_min, o.f_max)?;
     let n = model.dim();
     s.fit(n);
-    let grid = frequency_grid(&model.wheel, o.f_min, o.f_max, &o.grid);
+    let own;
+    let grid: &[f64] = match cache {
+        Some(c) => {
+            if c.dim != n {
+                return Err(Error::input(
+                    "cache",
+                    "built for another number of contacts",
+                ));
+            }
+            &c.grid
+        }
+        None => {
+            own = frequency_grid(&model.wheel, o.f_min, o.f_max, &o.grid);
+            &own
+        }
+    };
     let mut crossings = Vec::new();
     let (mut f_prev, mut f_prev2) = (0.0, 0.0);
-    // Pending frequencies, last = next; steps that move a branch too far are halved.
-    let mut pending: Vec<f64> = grid.iter().rev().copied().collect();
+    // Pending (frequency, grid index or NONE, eigenvalues saved), last = next; steps that
+    // move a branch too far are halved, and the eigenvalues of the rejected end are kept
+    // (on `s.saved`, LIFO like `pending`) for when the sweep comes back to it.
+    const NONE: usize = usize::MAX;
+    let mut pending: Vec<(f64, usize, bool)> = grid
+        .iter()
+        .enumerate()
+        .map(|(i, &f)| (f, i, false))
+        .rev()
+        .collect();
+    s.saved.clear();
     let mut evaluated = 0usize;
     let max_evaluations = 20 * grid.len();
     let mut k = 0usize;
-    while let Some(f) = pending.pop() {
-        s.eval(model, f)?;
-        evaluated += 1;
+    while let Some((f, gi, saved)) = pending.pop() {
+        if saved {
+            let at = s.saved.len() - n;
+            s.lam.copy_from_slice(&s.saved[at..]);
+            s.saved.truncate(at);
+        } else {
+            match cache {
+                Some(c) if gi != NONE => s.eval_cached(model, f, c, gi)?,
+                _ => s.eval(model, f)?,
+            }
+            evaluated += 1;
+        }
         match (o.tracking, k) {
             (Tracking::SortedByRealPart, _) | (Tracking::Continuity, 0) => {
                 s.cur.copy_from_slice(&s.lam);
@@ -278,8 +384,9 @@ pub fn nyquist(model: &Model, o: &NyquistOptions, s: &mut Scratch) -> Result<Nyq
                             .any(|o| step > STEP_SEPARATION * (s.prev[o] - a).norm())
                 });
                 if too_far && f - f_prev > 1e-7 * f && evaluated < max_evaluations {
-                    pending.push(f);
-                    pending.push(0.5 * (f + f_prev));
+                    s.saved.extend_from_slice(&s.lam);
+                    pending.push((f, gi, true));
+                    pending.push((0.5 * (f + f_prev), NONE, false));
                     continue;
                 }
             }
@@ -470,5 +577,30 @@ fn describe(model: &Model, c: &Crossing) -> Instability {
         } else {
             Mechanism::ModeCoupling
         },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn band_must_be_ordered_and_positive() {
+        for (a, b, name) in [
+            (100.0, 100.0, "f_max"),
+            (0.0, 10.0, "f_min"),
+            (f64::NAN, 10.0, "f_min"),
+            (10.0, f64::INFINITY, "f_max"),
+        ] {
+            let o = NyquistOptions {
+                f_min: a,
+                f_max: b,
+                ..Default::default()
+            };
+            match o.validate() {
+                Err(Error::Input { name: n, .. }) => assert_eq!(n, name),
+                other => panic!("{other:?}"),
+            }
+        }
     }
 }
