@@ -1,0 +1,3 @@
+from squeal.cli import main
+
+main()

@@ -1,0 +1,205 @@
+"""Study case files: TOML read, validated and filled with defaults.
+
+Every key is checked: an unknown key or a value of the wrong type raises
+:class:`squeal.InputError` naming the key (``track.radius``, ``cases[1].friction``) and the
+file. The built-in case is the paper's study (``squeal example`` prints it).
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+from squeal.errors import InputError
+
+
+@dataclass(frozen=True)
+class PaperInputs:
+    """The paper's Table 3 values for one case (SI)."""
+
+    angle_of_attack: float
+    contact_angle: float
+    normal_force: float
+    xi: float
+    eta: float
+    phi: float
+
+
+@dataclass(frozen=True)
+class OperatingPoint:
+    name: str
+    speed: float
+    friction: float
+    paper: PaperInputs | None = None
+
+
+@dataclass(frozen=True)
+class Study:
+    vehicle: str
+    radius: float
+    cant: float
+    direction: str
+    inclination: float
+    axle: int
+    wheel_side: str
+    lambda_: float
+    kappa_method: str
+    fastsim_grid: int
+    f_min: float
+    f_max: float
+    wheel: str
+    modal_table: str | None
+    rail: str
+    runs: int
+    seed: int
+    ranges: dict[str, Any]
+    cases: list[OperatingPoint] = field(default_factory=list)
+    source: str = "<built-in>"
+
+
+_SCHEMA: dict[str, dict[str, tuple[type, Any]]] = {
+    # section -> key -> (type, default); default None = required
+    "vehicle": {"builtin": (str, "x60")},
+    "track": {"radius": (float, None), "cant": (float, 0.0), "direction": (str, "left"),
+              "inclination": (float, 0.025)},
+    "squeal": {"axle": (int, 3), "wheel": (str, "inner"), "lambda": (float, 0.65), "kappa_method": (str, "she"),
+               "fastsim_grid": (int, 40), "f_min": (float, 50.0), "f_max": (float, 10000.0)},
+    "wheel": {"builtin": (str, "x60"), "modal_table": (str, "")},
+    "rail": {"model": (str, "timoshenko")},
+    "monte_carlo": {"runs": (int, 50), "seed": (int, 0), "normal_load": (float, 0.05), "speed": (float, 0.05),
+                    "kappa": (float, 0.05), "contact_angle": (float, math.radians(0.5)),
+                    "creepage": (list, [0.1, 0.1, 0.1]), "lateral_position": (float, 0.005)},
+}
+_CASE_KEYS = {"name": str, "speed": float, "friction": float, "paper": dict}
+_PAPER_KEYS = ("angle_of_attack", "contact_angle", "normal_force", "xi", "eta", "phi")
+
+
+def _value(v: Any, kind: type, where: str, src: str) -> Any:
+    if kind is float:
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            raise InputError(f"{src}: `{where}` must be a finite number, got {v!r}")
+        return float(v)
+    if kind is int:
+        if isinstance(v, bool) or not isinstance(v, int):
+            raise InputError(f"{src}: `{where}` must be an integer, got {v!r}")
+        return v
+    if not isinstance(v, kind):
+        raise InputError(f"{src}: `{where}` must be a {kind.__name__}, got {v!r}")
+    return v
+
+
+def _section(doc: dict, name: str, src: str) -> dict[str, Any]:
+    raw = doc.get(name, {})
+    if not isinstance(raw, dict):
+        raise InputError(f"{src}: `{name}` must be a table")
+    schema = _SCHEMA[name]
+    for k in raw:
+        if k not in schema:
+            raise InputError(f"{src}: unknown key `{name}.{k}` (allowed: {', '.join(schema)})")
+    out = {}
+    for k, (kind, default) in schema.items():
+        if k in raw:
+            out[k] = _value(raw[k], kind, f"{name}.{k}", src)
+        elif default is None:
+            raise InputError(f"{src}: missing key `{name}.{k}`")
+        else:
+            out[k] = default
+    return out
+
+
+def _case(raw: Any, i: int, src: str) -> OperatingPoint:
+    where = f"cases[{i}]"
+    if not isinstance(raw, dict):
+        raise InputError(f"{src}: `{where}` must be a table")
+    for k in raw:
+        if k not in _CASE_KEYS:
+            raise InputError(f"{src}: unknown key `{where}.{k}` (allowed: {', '.join(_CASE_KEYS)})")
+    for k in ("name", "speed", "friction"):
+        if k not in raw:
+            raise InputError(f"{src}: missing key `{where}.{k}`")
+    name = _value(raw["name"], str, f"{where}.name", src)
+    speed = _value(raw["speed"], float, f"{where}.speed", src)
+    friction = _value(raw["friction"], float, f"{where}.friction", src)
+    if speed <= 0:
+        raise InputError(f"{src}: `{where}.speed` must be > 0 m/s, got {speed}")
+    if friction <= 0:
+        raise InputError(f"{src}: `{where}.friction` must be > 0, got {friction}")
+    paper = None
+    if "paper" in raw:
+        p = _value(raw["paper"], dict, f"{where}.paper", src)
+        for k in p:
+            if k not in _PAPER_KEYS:
+                raise InputError(f"{src}: unknown key `{where}.paper.{k}` (allowed: {', '.join(_PAPER_KEYS)})")
+        missing = [k for k in _PAPER_KEYS if k not in p]
+        if missing:
+            raise InputError(f"{src}: missing key `{where}.paper.{missing[0]}`")
+        paper = PaperInputs(**{k: _value(p[k], float, f"{where}.paper.{k}", src) for k in _PAPER_KEYS})
+    return OperatingPoint(name, speed, friction, paper)
+
+
+def parse(text: str, source: str = "<string>") -> Study:
+    """Parse and validate a case file's text."""
+    try:
+        doc = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as e:
+        raise InputError(f"{source}: {e}") from None
+    allowed = set(_SCHEMA) | {"cases"}
+    for k in doc:
+        if k not in allowed:
+            raise InputError(f"{source}: unknown key `{k}` (allowed: {', '.join(sorted(allowed))})")
+    s = {name: _section(doc, name, source) for name in _SCHEMA}
+    cases_raw = doc.get("cases", [])
+    if not isinstance(cases_raw, list) or not cases_raw:
+        raise InputError(f"{source}: `cases` must be a non-empty array of tables ([[cases]])")
+    cases = [_case(c, i, source) for i, c in enumerate(cases_raw)]
+    t, q, mc = s["track"], s["squeal"], s["monte_carlo"]
+    checks = [
+        (t["radius"] > 0, "track.radius", "must be > 0 m"),
+        (t["direction"] in ("left", "right"), "track.direction", "must be \"left\" or \"right\""),
+        (q["axle"] >= 1, "squeal.axle", "must be >= 1"),
+        (q["wheel"] in ("inner", "outer"), "squeal.wheel", "must be \"inner\" or \"outer\""),
+        (0.0 <= q["lambda"] <= 1.0, "squeal.lambda", "must be in [0, 1]"),
+        (q["kappa_method"] in ("she", "fastsim"), "squeal.kappa_method", "must be \"she\" or \"fastsim\""),
+        (q["fastsim_grid"] >= 4, "squeal.fastsim_grid", "must be >= 4"),
+        (0 < q["f_min"] < q["f_max"], "squeal.f_min", "must satisfy 0 < f_min < f_max"),
+        (s["rail"]["model"] in ("rigid", "euler_bernoulli", "timoshenko"), "rail.model",
+         "must be \"rigid\", \"euler_bernoulli\" or \"timoshenko\""),
+        (mc["runs"] >= 1, "monte_carlo.runs", "must be >= 1"),
+        (mc["seed"] >= 0, "monte_carlo.seed", "must be >= 0"),
+        (len(mc["creepage"]) == 3, "monte_carlo.creepage", "must be [xi, eta, phi] half-widths"),
+    ]
+    for ok, key, why in checks:
+        if not ok:
+            raise InputError(f"{source}: `{key}` {why}")
+    ranges = {k: mc[k] for k in ("normal_load", "speed", "kappa", "contact_angle", "lateral_position")}
+    ranges["creepage"] = tuple(_value(v, float, "monte_carlo.creepage", source) for v in mc["creepage"])
+    return Study(
+        vehicle=s["vehicle"]["builtin"], radius=t["radius"], cant=t["cant"], direction=t["direction"],
+        inclination=t["inclination"], axle=q["axle"], wheel_side=q["wheel"], lambda_=q["lambda"],
+        kappa_method=q["kappa_method"], fastsim_grid=q["fastsim_grid"], f_min=q["f_min"], f_max=q["f_max"],
+        wheel=s["wheel"]["builtin"], modal_table=s["wheel"]["modal_table"] or None, rail=s["rail"]["model"],
+        runs=mc["runs"], seed=mc["seed"], ranges=ranges, cases=cases, source=source,
+    )
+
+
+def load(path: str | Path) -> Study:
+    """Read a case file (errors name the file and key)."""
+    p = Path(path)
+    try:
+        text = p.read_text()
+    except OSError as e:
+        raise InputError(f"{p}: cannot read case file ({e.strerror})") from None
+    return parse(text, str(p))
+
+
+def example_text() -> str:
+    """The built-in case file of the paper's study."""
+    return resources.files("squeal").joinpath("cases/paper.toml").read_text()
+
+
+def paper_study() -> Study:
+    return parse(example_text(), "<built-in paper.toml>")

@@ -1,0 +1,233 @@
+"""The paper's two-step method as one pipeline: steady curving -> κ -> Monte Carlo squeal.
+
+``run(study, out)`` does, for every operating point of a :class:`squeal.case.Study`:
+
+1. steady contact state of the chosen wheel: from :func:`squeal.curving.solve` (default) or
+   from the paper's Table 3 (``paper_inputs=True``; the semi-axes then come from Hertz with
+   the S1002/60E1 curvatures of the rigid tread contact of the inner wheel when the outer
+   wheel flanges);
+2. κ of eq. (1), the saturation creepage of that patch (``study.kappa_method``);
+3. the Monte Carlo of Table 4: per run FASTSIM with falling friction is linearised at the
+   sampled state and the open loop of wheel (FE modes), rail and contact is swept.
+
+Tables are polars DataFrames, written as parquet; figures as PNG (:mod:`squeal.figures`).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+import polars as pl
+
+from squeal import contact, curving, profiles, stability, wheel
+from squeal.case import OperatingPoint, Study
+from squeal.errors import InputError
+
+KMH = 3.6
+
+
+@dataclass(frozen=True)
+class Steady:
+    """Steady state of one contact patch, the input of the squeal step (SI)."""
+
+    source: str
+    angle_of_attack: float
+    contact_angle: float
+    normal_force: float
+    xi: float
+    eta: float
+    phi: float
+    wheel_y: float
+    a: float
+    b: float
+    kappa: float = float("nan")
+
+
+def cache_dir() -> Path:
+    base = os.environ.get("SQUEAL_CACHE") or os.path.join(
+        os.environ.get("XDG_CACHE_HOME", os.path.expanduser("~/.cache")), "squeal")
+    p = Path(base)
+    p.mkdir(parents=True, exist_ok=True)
+    return p
+
+
+def modal_table(study: Study, out: Path | None = None) -> Path:
+    """The wheel's modal table as a CSV file: the user's, or the built-in wheel's FE modes,
+    computed once and cached (``$SQUEAL_CACHE``, default ``~/.cache/squeal``)."""
+    if study.modal_table:
+        p = Path(study.modal_table)
+        if not p.is_file():
+            raise InputError(f"`wheel.modal_table`: no file {p}")
+        return p
+    from squeal import __version__
+
+    cached = cache_dir() / f"wheel-{study.wheel}-{__version__}.csv"
+    if not cached.is_file():
+        table = wheel.wheel_modes(wheel.default_wheel(study.wheel), f_max=max(12000.0, study.f_max * 1.2))
+        tmp = cached.with_suffix(".tmp.csv")
+        table.write(tmp)
+        tmp.replace(cached)
+    if out is not None:
+        (out / "wheel_modes.csv").write_bytes(cached.read_bytes())
+    return cached
+
+
+def _rail(study: Study):
+    return {"rigid": stability.RigidRail, "euler_bernoulli": stability.EulerBernoulliRail,
+            "timoshenko": stability.TimoshenkoRail}[study.rail]()
+
+
+def _tread_geometry(study: Study) -> dict:
+    """Rigid S1002/60E1 contact of the inner wheel at the first lateral shift where the outer
+    wheel runs on its flange (the paper's situation): curvatures and position."""
+    outer = 1.0 if study.direction == "left" else -1.0  # lateral_shift is positive to the right
+    shifts = outer * np.linspace(0.0, 0.012, 241)
+    g = contact.geometry_table(profiles.s1002(), profiles.rail_60e1(), shifts, inclination=study.inclination)
+    outer_side, inner_side = ("right", "left") if study.direction == "left" else ("left", "right")
+    main = g.filter(pl.col("contact") == 0)
+    flanging = main.filter((pl.col("side") == outer_side) & (pl.col("contact_angle").abs() > math.radians(45)))
+    if flanging.is_empty():
+        raise InputError("geometry: the outer wheel never reaches its flange within 12 mm")
+    shift = flanging["lateral_shift"][0]
+    row = main.filter((pl.col("side") == inner_side) & (pl.col("lateral_shift") == shift)).row(0, named=True)
+    return row
+
+
+def steady_state(study: Study, op: OperatingPoint, *, paper_inputs: bool) -> Steady:
+    """Steady contact state of the studied wheel (without κ)."""
+    if paper_inputs:
+        if op.paper is None:
+            raise InputError(f"--paper-inputs: case `{op.name}` has no `paper` table")
+        p = op.paper
+        g = _tread_geometry(study)
+        h = contact.hertz(p.normal_force, 1.0 / g["rolling_radius"], g["wheel_curvature"] + g["rail_curvature"])
+        return Steady("paper Table 3", p.angle_of_attack, p.contact_angle, p.normal_force, p.xi, p.eta, p.phi,
+                      float(g["wheel_y"]), h.a, h.b)
+    veh = curving.Vehicle.builtin(study.vehicle)
+    track = curving.Track(study.radius, study.cant, direction=study.direction, inclination=study.inclination,
+                          friction=op.friction)
+    res = curving.solve(veh, track, op.speed)
+    inner = study.wheel_side == "inner"
+    rows = res.contacts.filter((pl.col("axle") == study.axle) & (pl.col("inner") == inner))
+    if rows.is_empty():
+        raise InputError(f"squeal.axle: the vehicle has no axle {study.axle} in contact")
+    r = rows.sort("normal_force", descending=True).row(0, named=True)
+    return Steady("curving", r["angle_of_attack"], r["contact_angle"], r["normal_force"], r["xi"], r["eta"],
+                  r["phi"], r["wheel_y"], r["a"], r["b"])
+
+
+def with_kappa(study: Study, op: OperatingPoint, s: Steady) -> Steady:
+    k = contact.saturation_creepage(study.kappa_method, normal_force=s.normal_force, a=s.a, b=s.b,
+                                    friction=op.friction, xi=s.xi, eta=s.eta, phi=s.phi)
+    return Steady(**{**asdict(s), "kappa": k})
+
+
+def linearisation(study: Study, op: OperatingPoint, s: Steady):
+    """Per-run linearisation: FASTSIM with the falling-friction law at the sampled state; the
+    semi-axes follow the sampled load as N^(1/3) (Hertz, fixed curvatures)."""
+    grid = study.fastsim_grid
+
+    def lin(x: stability.SampledInputs):
+        k = (x.normal_load / s.normal_force) ** (1.0 / 3.0)
+        xi, eta, phi = x.creepage
+        return contact.linearise("fastsim", normal_force=x.normal_load, speed=x.speed, a=s.a * k, b=s.b * k,
+                                 xi=xi, eta=eta, phi=phi,
+                                 friction=contact.FallingFriction(op.friction, x.kappa, x.lambda_), nx=grid, ny=grid)
+
+    return lin
+
+
+def squeal_case(study: Study, op: OperatingPoint, s: Steady, table: Path, *, threads: int = 0,
+                runs: int | None = None, seed: int | None = None, progress: bool = True):
+    """Monte Carlo of one operating point; returns (runs, instabilities) DataFrames."""
+    modes = stability.WheelModes.from_table(table, s.wheel_y, s.contact_angle,
+                                            side=_wheel_side(study), damping="paper")
+    nominal = stability.Nominal(normal_load=s.normal_force, speed=op.speed, kappa=s.kappa,
+                                contact_angle=s.contact_angle, creepage=(s.xi, s.eta, s.phi),
+                                lambda_=study.lambda_, lateral_position=s.wheel_y)
+    ranges = stability.Ranges(**study.ranges)
+    res = stability.monte_carlo(modes, linearisation(study, op, s), nominal, rail=_rail(study),
+                                runs=study.runs if runs is None else runs, seed=study.seed if seed is None else seed,
+                                threads=threads, ranges=ranges, f_min=study.f_min, f_max=study.f_max,
+                                progress=progress)
+    tag = pl.lit(op.name).alias("case")
+    return res.runs.with_columns(tag).select("case", pl.exclude("case")), \
+        res.instabilities.with_columns(tag).select("case", pl.exclude("case"))
+
+
+def _wheel_side(study: Study) -> str:
+    inner_is_left = study.direction == "left"
+    return "left" if (study.wheel_side == "inner") == inner_is_left else "right"
+
+
+def table3(steadies: dict[str, Steady], study: Study) -> pl.DataFrame:
+    """Ours beside the paper's Table 3, in the paper's units."""
+    rows = []
+    units = {"angle_of_attack": ("mrad", 1e3), "contact_angle": ("deg", 180 / math.pi),
+             "normal_force": ("kN", 1e-3), "xi": ("-", 1.0), "eta": ("-", 1.0), "phi": ("1/m", 1.0)}
+    for op in study.cases:
+        s = steadies[op.name]
+        for q, (unit, f) in units.items():
+            paper = getattr(op.paper, q) * f if op.paper is not None else None
+            rows.append({"case": op.name, "quantity": q, "unit": unit, "ours": getattr(s, q) * f, "paper": paper,
+                         "source": s.source})
+        rows.append({"case": op.name, "quantity": "kappa", "unit": "-", "ours": s.kappa, "paper": None,
+                     "source": study.kappa_method})
+    return pl.DataFrame(rows, schema={"case": pl.Utf8, "quantity": pl.Utf8, "unit": pl.Utf8, "ours": pl.Float64,
+                                      "paper": pl.Float64, "source": pl.Utf8})
+
+
+def summary(runs: pl.DataFrame, inst: pl.DataFrame) -> pl.DataFrame:
+    """Per case: runs, failed runs, runs with at least one instability, and the unstable
+    frequencies (rounded to 10 Hz) with their modes and mechanisms."""
+    base = runs.group_by("case", maintain_order=True).agg(
+        pl.len().alias("runs"), (pl.col("n_unstable") < 0).sum().alias("failed"),
+        (pl.col("n_unstable") > 0).sum().alias("squealing_runs"))
+    if inst.is_empty():
+        return base.with_columns(pl.lit("").alias("instabilities"))
+    label = pl.when(pl.col("mode_label").is_not_null()).then(pl.col("mode_label")).otherwise(pl.lit("?")) \
+        if "mode_label" in inst.columns else pl.lit("?")
+    per = (inst.with_columns(((pl.col("frequency") / 10).round() * 10).cast(pl.Int64).alias("f10"),
+                             label.alias("label"))
+           .group_by("case", "f10", "label", "mechanism").agg(pl.col("run").n_unique().alias("n"))
+           .sort("case", "f10")
+           .with_columns(pl.format("{} Hz {} {} ×{}", "f10", "label", "mechanism", "n").alias("txt"))
+           .group_by("case", maintain_order=True).agg(pl.col("txt").str.join("; ").alias("instabilities")))
+    return base.join(per, on="case", how="left").with_columns(pl.col("instabilities").fill_null(""))
+
+
+def run(study: Study, out: str | Path, *, paper_inputs: bool = False, threads: int = 0, runs: int | None = None,
+        seed: int | None = None, progress: bool = True, figures: bool = True, echo=print) -> dict[str, pl.DataFrame]:
+    """The whole study; writes parquet tables and PNG figures to ``out``; returns the tables."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    echo(f"wheel modes: {study.modal_table or 'built-in ' + study.wheel + ' wheel (axisymmetric FE, cached)'}")
+    table = modal_table(study, out)
+    steadies: dict[str, Steady] = {}
+    all_runs, all_inst = [], []
+    for op in study.cases:
+        s = with_kappa(study, op, steady_state(study, op, paper_inputs=paper_inputs))
+        steadies[op.name] = s
+        echo(f"{op.name}: V = {op.speed * KMH:.0f} km/h, mu = {op.friction}, N = {s.normal_force / 1e3:.1f} kN, "
+             f"xi = {s.xi:.4f}, eta = {s.eta:.4f}, phi = {s.phi:.4f} 1/m, kappa = {s.kappa:.4f} ({s.source})")
+        r, i = squeal_case(study, op, s, table, threads=threads, runs=runs, seed=seed, progress=progress)
+        all_runs.append(r)
+        all_inst.append(i)
+    tables = {
+        "table3": table3(steadies, study),
+        "runs": pl.concat(all_runs, how="vertical_relaxed"),
+        "instabilities": pl.concat(all_inst, how="vertical_relaxed"),
+        "wheel_modes": wheel.read_modal_table(table).frequencies,
+    }
+    tables["summary"] = summary(tables["runs"], tables["instabilities"])
+    for name, df in tables.items():
+        df.write_parquet(out / f"{name}.parquet")
+    if figures:
+        from squeal import figures as fig
+
+        fig.all_figures(study, steadies, tables, table, out)
+    return tables

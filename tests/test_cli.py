@@ -1,0 +1,91 @@
+"""The study pipeline, case files and the command line."""
+
+import polars as pl
+import pytest
+from click.testing import CliRunner
+
+import squeal
+from squeal import case
+from squeal.cli import cli
+
+
+def test_example_is_the_paper_study():
+    s = case.paper_study()
+    assert [c.name for c in s.cases] == ["Case 1", "Case 2", "Case 3"]
+    # Table 2 of the paper: speeds 60/60/86 km/h, friction 0.35/0.6/0.35; Table 4 ranges.
+    assert [round(c.speed * 3.6, 3) for c in s.cases] == [60.0, 60.0, 86.0]
+    assert [c.friction for c in s.cases] == [0.35, 0.6, 0.35]
+    assert s.radius == 300.0 and s.cant == 0.14 and s.direction == "left" and s.axle == 3
+    assert s.ranges["normal_load"] == 0.05 and s.ranges["creepage"] == (0.1, 0.1, 0.1)
+    assert s.lambda_ == 0.65 and s.runs == 50
+
+
+@pytest.mark.parametrize(
+    "edit, key",
+    [
+        (("radius = 300.0", "radius = -3.0"), "track.radius"),
+        (("radius = 300.0", "radius = 300.0\nradiuss = 2.0"), "track.radiuss"),
+        (("runs = 50", "runs = 0"), "monte_carlo.runs"),
+        (("friction = 0.6", "friction = \"high\""), "cases[1].friction"),
+        (("name = \"Case 3\"", "name = \"Case 3\"\nsped = 3.0"), "cases[2].sped"),
+        (("model = \"timoshenko\"", "model = \"steel\""), "rail.model"),
+    ],
+)
+def test_case_errors_name_the_key(edit, key):
+    text = case.example_text().replace(*edit, 1)
+    with pytest.raises(squeal.InputError, match=key.replace("[", r"\[").replace("]", r"\]")):
+        case.parse(text, "case.toml")
+
+
+def test_bad_toml_names_the_file():
+    with pytest.raises(squeal.InputError, match="bad.toml"):
+        case.parse("[track\nradius = 1", "bad.toml")
+
+
+def test_cli_bad_case_is_one_line_and_nonzero(tmp_path):
+    bad = tmp_path / "case.toml"
+    bad.write_text(case.example_text().replace("cant = 0.14", "cant = 0.14\ncolour = 1"))
+    r = CliRunner().invoke(cli, ["run", str(bad)], standalone_mode=False, catch_exceptions=True)
+    assert isinstance(r.exception, squeal.InputError)
+    assert "track.colour" in str(r.exception)
+
+
+def test_cli_main_exit_code(tmp_path, monkeypatch, capsys):
+    from squeal import cli as cli_mod
+
+    monkeypatch.setattr("sys.argv", ["squeal", "run", str(tmp_path / "missing.toml")])
+    with pytest.raises(SystemExit) as e:
+        cli_mod.main()
+    assert e.value.code == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "missing.toml" in err and "Traceback" not in err
+
+
+def test_example_command_prints_a_valid_case(tmp_path):
+    r = CliRunner().invoke(cli, ["example"])
+    assert r.exit_code == 0
+    p = tmp_path / "case.toml"
+    p.write_text(r.output)
+    assert len(case.load(p).cases) == 3
+
+
+def test_reproduce_paper_inputs_small(tmp_path, monkeypatch):
+    """End to end on the paper's inputs with 3 runs per case: every table and figure is
+    written, the instability table has the contract's columns and the result does not
+    depend on the thread count."""
+    monkeypatch.setenv("SQUEAL_CACHE", str(tmp_path / "cache"))
+    from squeal import study
+
+    s = case.paper_study()
+    t1 = study.run(s, tmp_path / "a", paper_inputs=True, runs=3, threads=1, progress=False, echo=lambda *_: None)
+    for name in ("table3", "runs", "instabilities", "summary", "wheel_modes"):
+        assert (tmp_path / "a" / f"{name}.parquet").is_file()
+    for fig in ("fig2_wheel_mobility.png", "fig4_creep_curves.png", "fig5_instabilities.png"):
+        assert (tmp_path / "a" / fig).stat().st_size > 10_000
+    assert {"case", "run", "frequency", "margin", "mode", "mechanism"} <= set(t1["instabilities"].columns)
+    assert t1["runs"].height == 9 and (t1["runs"]["n_unstable"] >= 0).all()
+    t3 = t1["table3"].filter(pl.col("quantity") == "normal_force")
+    assert t3["ours"].to_list() == pytest.approx(t3["paper"].to_list())  # paper inputs pass through
+    t2 = study.run(s, tmp_path / "b", paper_inputs=True, runs=3, threads=2, progress=False, figures=False,
+                   echo=lambda *_: None)
+    assert t1["instabilities"].equals(t2["instabilities"])
