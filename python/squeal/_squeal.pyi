@@ -173,6 +173,7 @@ def _stability_monte_carlo(
     linearise: _Callable[[dict[str, _Any]], tuple[float, float, float, list[float], list[float]]],
     nominal: list[float], ranges: list[float], rail_spec: _RailSpec, f_min: float, f_max: float,
     base_points: int, seed: int, start: int, stop: int, threads: int,
+    table: tuple[str, str, str, float] | None,
 ) -> dict[str, _Any]: ...
 def _stability_modes_from_table(
     path: str, y: list[float], angle: list[float], side: str, damping: str, low_damping: float,

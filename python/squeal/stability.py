@@ -404,6 +404,23 @@ class SampledInputs:
     lateral_position: float
 
 
+@dataclass(frozen=True)
+class TableWheel:
+    """A wheel given by its modal-table CSV file, for :func:`monte_carlo`: every run takes the
+    modes at its own sampled lateral contact position and contact angle (Table 4's ±5 mm and
+    ±0.5°) by interpolation across the tread and rigid transport (``WheelModes.from_table``).
+    ``damping``: ``"paper"`` (ζ = 1e-4 for n ≥ 2, ``low_damping`` below) or ``"table"``."""
+
+    path: str
+    side: str = "left"
+    damping: str = "paper"
+    low_damping: float = 1e-3
+
+    def at(self, y: float, contact_angle: float) -> "WheelModes":
+        return WheelModes.from_table(self.path, y, contact_angle, side=self.side, damping=self.damping,
+                                     low_damping=self.low_damping)
+
+
 class MonteCarloResult(NamedTuple):
     runs: pl.DataFrame
     """One row per run: sampled inputs, ``n_unstable`` (−1 if failed) and ``error``."""
@@ -424,7 +441,7 @@ def _adapter(linearise: Callable[[SampledInputs], LinearContact]):
 
 
 def monte_carlo(
-    wheel: WheelModes,
+    wheel: "WheelModes | TableWheel",
     linearise: Callable[[SampledInputs], LinearContact],
     nominal: Nominal,
     *,
@@ -445,10 +462,15 @@ def monte_carlo(
     threads, with the GIL); an exception fails that run only (recorded in ``runs.error``).
     Run ``i`` uses ChaCha stream ``i`` of ``seed``: results are identical for any ``threads``
     (0 = all cores). Runs go in chunks with a tqdm progress bar; Ctrl-C stops after the
-    current chunk and raises KeyboardInterrupt.
+    current chunk and raises KeyboardInterrupt. ``wheel``: fixed modes at the contact point
+    (:class:`WheelModes`), or a :class:`TableWheel` whose contact point follows each run.
     """
+    table = None
+    if isinstance(wheel, TableWheel):
+        table = (str(wheel.path), wheel.side, wheel.damping, _scalar("low_damping", wheel.low_damping))
+        wheel = wheel.at(nominal.lateral_position, nominal.contact_angle)  # labels; same mode order
     if not isinstance(wheel, WheelModes) or wheel.n_contacts != 1:
-        raise _bad("wheel", "must be WheelModes with one contact")
+        raise _bad("wheel", "must be WheelModes with one contact or a TableWheel")
     if not callable(linearise):
         raise _bad("linearise", "must be callable")
     if not isinstance(nominal, Nominal):
@@ -472,7 +494,7 @@ def monte_carlo(
             stop = min(runs, start + chunk)
             parts.append(_squeal._stability_monte_carlo(
                 wheel.frequency.tolist(), wheel.damping.tolist(), wheel.shapes.ravel().tolist(), fn, nom, rng,
-                rail._spec(), a, b, base_points, seed, start, stop, threads))
+                rail._spec(), a, b, base_points, seed, start, stop, threads, table))
             if bar is not None:
                 bar.update(stop - start)
     finally:

@@ -144,8 +144,7 @@ def linearisation(study: Study, op: OperatingPoint, s: Steady):
 def squeal_case(study: Study, op: OperatingPoint, s: Steady, table: Path, *, threads: int = 0,
                 runs: int | None = None, seed: int | None = None, progress: bool = True):
     """Monte Carlo of one operating point; returns (runs, instabilities) DataFrames."""
-    modes = stability.WheelModes.from_table(table, s.wheel_y, s.contact_angle,
-                                            side=_wheel_side(study), damping="paper")
+    modes = stability.TableWheel(str(table), side=_wheel_side(study), damping="paper")
     nominal = stability.Nominal(normal_load=s.normal_force, speed=op.speed, kappa=s.kappa,
                                 contact_angle=s.contact_angle, creepage=(s.xi, s.eta, s.phi),
                                 lambda_=study.lambda_, lateral_position=s.wheel_y)
@@ -154,9 +153,12 @@ def squeal_case(study: Study, op: OperatingPoint, s: Steady, table: Path, *, thr
                                 runs=study.runs if runs is None else runs, seed=study.seed if seed is None else seed,
                                 threads=threads, ranges=ranges, f_min=study.f_min, f_max=study.f_max,
                                 progress=progress)
+    labels = wheel.read_modal_table(table)
+    inst = res.instabilities.with_columns(
+        pl.Series("mode_label", [labels.label(int(m)) for m in res.instabilities["mode"]], dtype=pl.Utf8))
     tag = pl.lit(op.name).alias("case")
     return res.runs.with_columns(tag).select("case", pl.exclude("case")), \
-        res.instabilities.with_columns(tag).select("case", pl.exclude("case"))
+        inst.with_columns(tag).select("case", pl.exclude("case"))
 
 
 def _wheel_side(study: Study) -> str:
@@ -189,10 +191,8 @@ def summary(runs: pl.DataFrame, inst: pl.DataFrame) -> pl.DataFrame:
         (pl.col("n_unstable") > 0).sum().alias("squealing_runs"))
     if inst.is_empty():
         return base.with_columns(pl.lit("").alias("instabilities"))
-    label = pl.when(pl.col("mode_label").is_not_null()).then(pl.col("mode_label")).otherwise(pl.lit("?")) \
-        if "mode_label" in inst.columns else pl.lit("?")
     per = (inst.with_columns(((pl.col("frequency") / 10).round() * 10).cast(pl.Int64).alias("f10"),
-                             label.alias("label"))
+                             pl.col("mode_label").alias("label"))
            .group_by("case", "f10", "label", "mechanism").agg(pl.col("run").n_unique().alias("n"))
            .sort("case", "f10")
            .with_columns(pl.format("{} Hz {} {} ×{}", "f10", "label", "mechanism", "n").alias("txt"))

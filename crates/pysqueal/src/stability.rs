@@ -332,6 +332,29 @@ fn py_linearise(f: &Py<PyAny>, i: &SampledInputs) -> contact::Result<LinearConta
     })
 }
 
+fn parse_side(side: &str) -> BindResult<stability::tread::Side> {
+    use stability::tread::Side;
+    match side {
+        "left" => Ok(Side::Left),
+        "right" => Ok(Side::Right),
+        o => Err(Error::input("side", format!("must be \"left\" or \"right\", got {o:?}")).into()),
+    }
+}
+
+fn parse_damping(
+    rule: &str,
+    low: f64,
+    per_mode: Vec<f64>,
+) -> BindResult<stability::tread::Damping> {
+    use stability::tread::Damping;
+    match rule {
+        "table" => Ok(Damping::Table),
+        "paper" => Ok(Damping::Paper { low }),
+        "per_mode" => Ok(Damping::PerMode(per_mode)),
+        o => Err(Error::input("damping", format!("unknown rule {o:?}")).into()),
+    }
+}
+
 /// Monte Carlo runs `[start, stop)`; returns per-run inputs and errors, and the instabilities.
 #[allow(clippy::too_many_arguments)]
 #[pyfunction]
@@ -351,6 +374,7 @@ fn _stability_monte_carlo<'py>(
     start: usize,
     stop: usize,
     threads: usize,
+    table: Option<(std::path::PathBuf, String, String, f64)>,
 ) -> PyResult<Bound<'py, PyDict>> {
     if nominal.len() != 9 || ranges.len() != 8 {
         return Err(BindError::from(Error::input(
@@ -379,7 +403,16 @@ fn _stability_monte_carlo<'py>(
                 lateral_position: ranges[7],
             },
             seed,
-            wheel: WheelSource::Modes(wheel(&frequency, &damping, 1, &shapes)?),
+            // A modal table moves the contact point with each run's sampled lateral position
+            // and contact angle; plain modes keep the contact point fixed.
+            wheel: match table {
+                Some((path, side, rule, low)) => WheelSource::Table {
+                    table: stability::modal_io::read_csv(&path)?,
+                    side: parse_side(&side)?,
+                    damping: parse_damping(&rule, low, Vec::new())?,
+                },
+                None => WheelSource::Modes(wheel(&frequency, &damping, 1, &shapes)?),
+            },
             rail: rail(&rail_spec)?,
             options: options(f_min, f_max, base_points),
         };
@@ -487,7 +520,7 @@ fn _stability_modes_from_table(
     per_mode: Vec<f64>,
 ) -> PyResult<(Vec<f64>, Vec<f64>, Vec<f64>, Vec<i64>, Vec<String>)> {
     use stability::modal::ModeType;
-    use stability::tread::{ContactPoint, Damping, Side};
+    use stability::tread::ContactPoint;
     detached(py, move || {
         let table = stability::modal_io::read_csv(&path)?;
         if y.len() != angle.len() {
@@ -498,23 +531,8 @@ fn _stability_modes_from_table(
             .zip(&angle)
             .map(|(&y, &angle)| ContactPoint { y, angle })
             .collect();
-        let side = match side.as_str() {
-            "left" => Side::Left,
-            "right" => Side::Right,
-            o => {
-                return Err(Error::input(
-                    "side",
-                    format!("must be \"left\" or \"right\", got {o:?}"),
-                )
-                .into());
-            }
-        };
-        let damping = match damping.as_str() {
-            "table" => Damping::Table,
-            "paper" => Damping::Paper { low: low_damping },
-            "per_mode" => Damping::PerMode(per_mode),
-            o => return Err(Error::input("damping", format!("unknown rule {o:?}")).into()),
-        };
+        let side = parse_side(&side)?;
+        let damping = parse_damping(&damping, low_damping, per_mode)?;
         let w = WheelModes::from_table(&table, &points, side, &damping)?;
         let mut shapes = Vec::with_capacity(w.n_modes() * w.n_contacts() * 4);
         for r in 0..w.n_modes() {

@@ -346,7 +346,7 @@ fn wheel_read_table<'py>(
     py: Python<'py>,
     path: std::path::PathBuf,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let t = detached(py, move || Ok(wheelfe::table_io::read_csv(&path)?))?;
+    let t = detached(py, move || Ok(stability::modal_io::read_csv(&path)?))?;
     table_to_dict(py, &t)
 }
 
@@ -423,5 +423,7 @@ fn wheel_write_table(
             .collect(),
         shapes,
     };
-    detached(py, move || Ok(wheelfe::table_io::write_csv(&table, &path)?))
+    detached(py, move || {
+        Ok(stability::modal_io::write_csv(&table, &path)?)
+    })
 }

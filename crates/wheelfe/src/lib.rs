@@ -20,5 +20,4 @@ pub mod assembly;
 pub mod eigen;
 pub mod modes;
 pub mod table;
-pub mod table_io;
 pub mod wheel;
