@@ -5,14 +5,19 @@
 //!
 //! Boundary segments are split until no vertex encroaches on them (then each is a Delaunay
 //! edge); triangles with a minimum angle below [`MIN_ANGLE_DEG`] or a circumradius above the
-//! size limit get their circumcentre inserted. Input corners sharper than ~60° may keep
-//! the refinement from terminating: a vertex budget turns that into an input error.
+//! size limit get their circumcentre inserted. Outline corners below [`MIN_CORNER_DEG`]
+//! are rejected (the refinement would not end there), and a vertex budget turns any other
+//! runaway into an input error.
 
 use crate::outline::Outline;
 use crate::{Error, Result};
+use std::collections::HashMap;
 
 /// Ruppert's guaranteed bound is 20.7°; 20° leaves a margin for rounding.
 pub const MIN_ANGLE_DEG: f64 = 20.0;
+
+/// Smallest interior corner of an outline the mesher accepts.
+pub const MIN_CORNER_DEG: f64 = 20.0;
 
 #[derive(Clone, Copy)]
 struct Tri {
@@ -139,6 +144,41 @@ pub fn triangulate(outline: &Outline, h: f64) -> Result<(Vec<[f64; 2]>, Vec<[usi
     let (lo, hi) = outline.bounds();
     let mut tr = Triangulation::new(lo, hi);
     // Boundary: the outline's edges split into equal pieces no longer than h.
+    // Ruppert's refinement is only guaranteed to end for corners of 60° or more; in
+    // practice it copes down to ~20° here, below which it refines without end.
+    let nv = verts.len();
+    for i in 0..nv {
+        let (p, c, n) = (verts[(i + nv - 1) % nv], verts[i], verts[(i + 1) % nv]);
+        let (u, v) = ([n[0] - c[0], n[1] - c[1]], [p[0] - c[0], p[1] - c[1]]);
+        let mut interior = (u[0] * v[1] - u[1] * v[0]).atan2(u[0] * v[0] + u[1] * v[1]);
+        if interior < 0.0 {
+            interior += 2.0 * std::f64::consts::PI;
+        }
+        if interior.to_degrees() < MIN_CORNER_DEG {
+            return Err(Error::input(
+                "outline",
+                format!(
+                    "corner {i} at {c:?} has an interior angle of {:.1}°, below the mesher's \
+                     {MIN_CORNER_DEG}°: round or chamfer it",
+                    interior.to_degrees()
+                ),
+            ));
+        }
+    }
+    let area = outline.area();
+    let perimeter: f64 = (0..verts.len())
+        .map(|i| {
+            let (a, b) = (verts[i], verts[(i + 1) % verts.len()]);
+            (b[0] - a[0]).hypot(b[1] - a[1])
+        })
+        .sum();
+    let estimate = area / (0.3 * h * h) + perimeter / h;
+    if estimate > 400_000.0 {
+        return Err(Error::input(
+            "mesh_size",
+            format!("{h} m would need about {estimate:.0} vertices: too small for this outline"),
+        ));
+    }
     let mut segs: Vec<(usize, usize)> = Vec::new();
     let mut ring: Vec<usize> = Vec::new();
     for i in 0..verts.len() {
@@ -153,8 +193,8 @@ pub fn triangulate(outline: &Outline, h: f64) -> Result<(Vec<[f64; 2]>, Vec<[usi
     for i in 0..ring.len() {
         segs.push((ring[i], ring[(i + 1) % ring.len()]));
     }
-    let area = outline.area();
-    let budget = 50 * ((area / (0.3 * h * h)) as usize + ring.len()) + 10_000;
+    let expected = (area / (0.3 * h * h)) as usize + ring.len();
+    let budget = 4 * expected + 5_000;
     let sin_min = MIN_ANGLE_DEG.to_radians().sin();
     let r_max = 0.62 * h;
     loop {
@@ -171,12 +211,20 @@ pub fn triangulate(outline: &Outline, h: f64) -> Result<(Vec<[f64; 2]>, Vec<[usi
         let mut split_any = true;
         while split_any {
             split_any = false;
-            let present = edge_set(&tr);
+            // A present segment is encroached iff a vertex opposite it lies in its
+            // diametral circle (the triangulation being Delaunay).
+            let edges = edge_map(&tr);
             let mut k = 0;
-            while k < segs.len() {
+            let n_before = segs.len();
+            while k < n_before {
                 let (a, b) = segs[k];
-                let missing = !present.contains(&key(a, b));
-                if missing || encroached(&tr.pts, a, b) {
+                let bad = match edges.get(&key(a, b)) {
+                    None => true,
+                    Some(opp) => opp
+                        .iter()
+                        .any(|&o| o != usize::MAX && in_diametral(&tr.pts, (a, b), tr.pts[o])),
+                };
+                if bad {
                     let m = midpoint(tr.pts[a], tr.pts[b]);
                     let id = tr.insert(m);
                     segs[k] = (a, id);
@@ -253,15 +301,22 @@ fn key(a: usize, b: usize) -> (usize, usize) {
     (a.min(b), a.max(b))
 }
 
-fn edge_set(tr: &Triangulation) -> std::collections::HashSet<(usize, usize)> {
-    let mut s = std::collections::HashSet::new();
+/// Every edge of the triangulation with the vertices opposite it (one or two).
+fn edge_map(tr: &Triangulation) -> HashMap<(usize, usize), [usize; 2]> {
+    let mut m: HashMap<(usize, usize), [usize; 2]> = HashMap::new();
     for t in tr.tris.iter().filter(|t| t.alive) {
         let v = t.v;
-        s.insert(key(v[0], v[1]));
-        s.insert(key(v[1], v[2]));
-        s.insert(key(v[2], v[0]));
+        for (e, o) in [
+            ((v[0], v[1]), v[2]),
+            ((v[1], v[2]), v[0]),
+            ((v[2], v[0]), v[1]),
+        ] {
+            m.entry(key(e.0, e.1))
+                .and_modify(|x| x[1] = o)
+                .or_insert([o, usize::MAX]);
+        }
     }
-    s
+    m
 }
 
 fn midpoint(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
@@ -273,19 +328,6 @@ fn in_diametral(pts: &[[f64; 2]], (a, b): (usize, usize), p: [f64; 2]) -> bool {
     let dot = (pa[0] - p[0]) * (pb[0] - p[0]) + (pa[1] - p[1]) * (pb[1] - p[1]);
     let len2 = (pa[0] - pb[0]).powi(2) + (pa[1] - pb[1]).powi(2);
     dot < -1e-10 * len2
-}
-
-/// Does any vertex lie strictly inside the diametral circle of segment `a b`?
-fn encroached(pts: &[[f64; 2]], a: usize, b: usize) -> bool {
-    let (pa, pb) = (pts[a], pts[b]);
-    let c = midpoint(pa, pb);
-    let r2 = 0.25 * ((pa[0] - pb[0]).powi(2) + (pa[1] - pb[1]).powi(2));
-    pts.iter().enumerate().skip(3).any(|(i, &p)| {
-        i != a
-            && i != b
-            && (p[0] - c[0]).powi(2) + (p[1] - c[1]).powi(2) < r2
-            && in_diametral(pts, (a, b), p)
-    })
 }
 
 fn centroid(tr: &Triangulation, t: &Tri) -> [f64; 2] {

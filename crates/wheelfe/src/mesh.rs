@@ -166,6 +166,40 @@ mod tests {
         }
     }
 
+    /// A 20° corner is meshed; sharper ones are rejected at once, naming the outline.
+    #[test]
+    fn sharp_corners_are_meshed_or_rejected() {
+        for deg in [45.0f64, 30.0, 25.0, 22.0, 20.5, 15.0, 3.0] {
+            let t0 = std::time::Instant::now();
+            let t = deg.to_radians();
+            let o = Outline::new(&[
+                [0.2, 0.0],
+                [0.3, 0.0],
+                [0.2 + 0.1 * t.cos(), 0.1 * t.sin()],
+                [0.2, 0.0],
+            ])
+            .unwrap();
+            match Mesh::new(&o, 0.005) {
+                Ok(m) => {
+                    assert!(deg >= crate::delaunay::MIN_CORNER_DEG);
+                    assert!((m.area() - o.area()).abs() < 1e-12);
+                    println!("{deg} ok {:?} {}", t0.elapsed(), m.elements.len());
+                }
+                Err(Error::Input { name, reason }) => {
+                    assert!(
+                        deg < crate::delaunay::MIN_CORNER_DEG && name == "outline",
+                        "{deg}: {reason}"
+                    )
+                }
+                Err(e) => panic!("{e}"),
+            }
+        }
+        let o = Outline::new(&[[0.1, 0.0], [0.3, 0.0], [0.3, 0.1], [0.1, 0.0]]).unwrap();
+        assert!(
+            matches!(Mesh::new(&o, 1e-7), Err(Error::Input { name, .. }) if name == "mesh_size")
+        );
+    }
+
     #[test]
     fn circle_is_meshed() {
         let pts: Vec<[f64; 2]> = (0..=48)
