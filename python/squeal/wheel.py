@@ -68,8 +68,8 @@ def _harmonics(h: Iterable[int]) -> list[int]:
         raise _bad("harmonics", f"must be an iterable of integers ({e})") from None
     if not out:
         raise _bad("harmonics", "is empty")
-    if any(n < 0 for n in out):
-        raise _bad("harmonics", f"must be >= 0, got {out}")
+    if any(n < 0 or n > 1000 for n in out):
+        raise _bad("harmonics", f"must be in 0..1000, got {out}")
     return out
 
 
