@@ -1,9 +1,9 @@
 //! Analytic stand-in geometry: two-cone wheels (tread cone + flange cone) on rails reduced
 //! to two knife edges (crown and gauge corner).
 //!
-//! TODO(geometry): replace by the S1002/60E1 contact geometry of `contact::geometry` through
-//! a [`ContactGeometry`] adapter; this model exists for closed-form validation and to
-//! exercise the solve path (flange contact included) until then.
+//! The real profiles are in [`crate::profile_geometry`]; this model exists for the
+//! closed-form validations (conical wheels) and is selectable with
+//! `GeometryModel::TwoCone`.
 //!
 //! Wheel profile (local `u` from the tread datum, positive towards the field side):
 //! `r(u) = r0 - λu` on the tread (`u ≥ -u_r`), and on the flange `r(u) = r0 + λu_r +

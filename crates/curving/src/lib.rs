@@ -9,11 +9,11 @@
 
 pub mod builtin;
 pub mod cone;
-pub mod creep;
-pub mod hertz;
+pub mod laws;
 pub mod model;
 pub mod newton;
 pub mod pose;
+pub mod profile_geometry;
 pub mod solve;
 pub mod spec;
 pub mod track;

@@ -1,11 +1,11 @@
 //! The public steady-curving solve and its results.
 
 use crate::cone::{TwoCone, TwoConeParams};
-use crate::creep::{FixedLinear, KalkerLinear, She};
-use crate::hertz::Hertz;
+use crate::laws::{FixedLinear, Material, MechanicsCreep, MultiHertz};
 use crate::model::{Model, Scratch};
 use crate::newton::{NewtonOptions, Stats, continuation, newton};
 use crate::pose::{Curve, State};
+use crate::profile_geometry::ProfileProvider;
 use crate::track::Track;
 use crate::vehicle::{Vehicle, WheelsetData};
 use crate::wheelrail::{
@@ -13,45 +13,65 @@ use crate::wheelrail::{
     WheelsetPose,
 };
 use contact::error::positive;
+use contact::mechanics as mech;
 use contact::{Error, Result};
 use std::sync::Arc;
 
 /// Tangential contact model.
 #[derive(Clone)]
 pub enum CreepModel {
-    /// Kalker's linear theory, coefficients from each patch.
-    Linear,
-    /// Kalker linear with Shen–Hedrick–Elkins saturation.
-    She,
-    /// Fixed `[f11, f22, f23, f33]`.
+    /// A creep-force model of `contact::mechanics` (linear, SHE, FASTSIM, Polach), Kalker's
+    /// coefficients from each patch.
+    Mechanics(mech::CreepModel),
+    /// Kalker's linear law with fixed `[f11, f22, f23, f33]`.
     Fixed([f64; 4]),
-    /// Any creep law (the adapter to `contact::mechanics` goes here).
+    /// Any creep law.
     Custom(Arc<dyn CreepLaw>),
 }
 
+/// FASTSIM grid of `CreepModel::parse("fastsim")`: cells per strip × strips. 20 × 20 keeps
+/// FASTSIM's discretisation error of the linear regime below 1 % (mechanics docs) at a
+/// tenth of the cost of 50 × 50.
+pub const FASTSIM_GRID: (usize, usize) = (20, 20);
+
 impl CreepModel {
+    /// Kalker's linear theory.
+    pub const LINEAR: CreepModel = CreepModel::Mechanics(mech::CreepModel::Linear);
+    /// Shen–Hedrick–Elkins (the default).
+    pub const SHE: CreepModel = CreepModel::Mechanics(mech::CreepModel::ShenHedrickElkins);
+
+    /// `"she"`, `"linear"` (or `"kalker"`), `"fastsim"` (parabolic bound, [`FASTSIM_GRID`]),
+    /// `"polach"` (Polach 1999).
     pub fn parse(name: &str) -> Result<CreepModel> {
         match name {
-            "linear" | "kalker" => Ok(CreepModel::Linear),
-            "she" => Ok(CreepModel::She),
+            "linear" | "kalker" => Ok(Self::LINEAR),
+            "she" => Ok(Self::SHE),
+            "fastsim" => Ok(CreepModel::Mechanics(mech::CreepModel::Fastsim(
+                mech::Fastsim::new(FASTSIM_GRID.0, FASTSIM_GRID.1, mech::Bound::Parabolic)?,
+            ))),
+            "polach" => Ok(CreepModel::Mechanics(mech::CreepModel::polach_1999())),
             other => Err(Error::input(
                 "creep_model",
-                format!("unknown creep model {other:?} (known: \"she\", \"linear\")"),
+                format!(
+                    "unknown creep model {other:?} (known: \"she\", \"linear\", \"fastsim\", \"polach\")"
+                ),
             )),
         }
     }
 
-    fn law(&self, hertz: &Hertz) -> Arc<dyn CreepLaw> {
-        let kalker = KalkerLinear {
-            shear_modulus: hertz.young / (2.0 * (1.0 + hertz.poisson)),
-            poisson: hertz.poisson,
-        };
-        match self {
-            CreepModel::Linear => Arc::new(kalker),
-            CreepModel::She => Arc::new(She { kalker }),
+    fn law(&self, material: &Material) -> Result<Arc<dyn CreepLaw>> {
+        Ok(match self {
+            CreepModel::Mechanics(model) => {
+                model.validate()?;
+                Arc::new(MechanicsCreep {
+                    model: model.clone(),
+                    shear_modulus: material.shear_modulus(),
+                    poisson: material.poisson,
+                })
+            }
             CreepModel::Fixed(f) => Arc::new(FixedLinear(*f)),
             CreepModel::Custom(law) => law.clone(),
-        }
+        })
     }
 }
 
@@ -63,6 +83,9 @@ pub trait GeometryProvider: Send + Sync {
 /// Which contact geometry to use.
 #[derive(Clone)]
 pub enum GeometryModel {
+    /// The wheelsets' profiles (`S1002`) on the track's rails (`60E1`/`UIC60`) at its
+    /// gauge and inclination ([`ProfileProvider`]); the default.
+    Profiles,
     /// Two-cone wheels on knife-edge rails for every wheelset, whatever its profile name.
     TwoCone(TwoConeParams),
     /// A provider resolving the profile names (the S1002/60E1 adapter goes here).
@@ -74,8 +97,9 @@ pub enum GeometryModel {
 pub struct SolveOptions {
     pub creep: CreepModel,
     pub geometry: GeometryModel,
-    pub hertz: Hertz,
-    /// Replace the normal law (default: [`Hertz`] with `hertz`).
+    /// Elastic constants of wheel and rail.
+    pub material: Material,
+    /// Replace the normal law (default: [`MultiHertz`] with `material`).
     pub normal: Option<Arc<dyn NormalLaw>>,
     pub newton: NewtonOptions,
     /// Level the bodies at the tangent-track equilibrium (springs preloaded so that every
@@ -86,9 +110,9 @@ pub struct SolveOptions {
 impl Default for SolveOptions {
     fn default() -> Self {
         SolveOptions {
-            creep: CreepModel::She,
-            geometry: GeometryModel::TwoCone(TwoConeParams::default()),
-            hertz: Hertz::default(),
+            creep: CreepModel::SHE,
+            geometry: GeometryModel::Profiles,
+            material: Material::default(),
             normal: None,
             newton: NewtonOptions::default(),
             level: true,
@@ -202,25 +226,29 @@ pub fn solve(
     positive("speed", speed)?;
     track.validate()?;
     let provider: Arc<dyn GeometryProvider> = match &options.geometry {
+        GeometryModel::Profiles => Arc::new(ProfileProvider::default()),
         GeometryModel::TwoCone(p) => Arc::new(TwoConeProvider(*p)),
         GeometryModel::Provider(p) => p.clone(),
     };
     let normal: Arc<dyn NormalLaw> = match &options.normal {
         Some(n) => n.clone(),
-        None => Arc::new(options.hertz),
+        None => Arc::new(MultiHertz::new(&options.material)?),
     };
-    let creep = options.creep.law(&options.hertz);
+    let creep = options.creep.law(&options.material)?;
     let mut contacts: Vec<Arc<dyn WheelRailContact>> = Vec::new();
+    let mut geometries = Vec::new();
     for body in &vehicle.bodies[vehicle.first_wheelset..] {
         let ws = body.wheelset.as_ref().expect("wheelset");
+        let geometry = provider.geometry(ws, track)?;
+        geometries.push(geometry.clone());
         contacts.push(Arc::new(ProfileContact {
-            geometry: provider.geometry(ws, track)?,
+            geometry,
             normal: normal.clone(),
             creep: creep.clone(),
         }));
     }
     let mut model = Model::new(vehicle, track, contacts);
-    let mut q = initial_guess(&model, normal.as_ref(), &*provider, track)?;
+    let mut q = initial_guess(&model, normal.as_ref(), &geometries)?;
     let target = Curve {
         curvature: track.curvature(),
         cant_angle: track.cant_angle(),
@@ -268,16 +296,14 @@ pub fn solve(
 fn initial_guess(
     model: &Model,
     normal: &dyn NormalLaw,
-    provider: &dyn GeometryProvider,
-    track: &Track,
+    geometries: &[Arc<dyn ContactGeometry>],
 ) -> Result<Vec<f64>> {
     let v = model.vehicle;
     let mut q = vec![0.0; model.size()];
     let w = model.wheel_load;
     let mut pts = Vec::new();
     for b in v.first_wheelset..v.bodies.len() {
-        let ws = v.bodies[b].wheelset.as_ref().expect("wheelset");
-        let g = provider.geometry(ws, track)?;
+        let g = &geometries[b - v.first_wheelset];
         pts.clear();
         g.points(&WheelsetPose::default(), &mut pts)?;
         let p = pts
@@ -290,7 +316,8 @@ fn initial_guess(
             pen *= (w / n).powf(2.0 / 3.0);
         }
         if let Some(i) = model.index[b][2] {
-            q[i] = -(pen / p.contact_angle.cos() - p.gap);
+            // Lower by the gap at the nominal pose, then by the static penetration.
+            q[i] = -(pen + p.gap) / p.contact_angle.cos();
         }
     }
     Ok(q)

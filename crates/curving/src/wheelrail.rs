@@ -3,8 +3,8 @@
 //! The solver only needs [`WheelRailContact`]: for a wheelset pose in its local track
 //! frame and the kinematics of the curve, the contact patches and the resultant force and
 //! moment on the wheelset. [`ProfileContact`] builds it from three pluggable parts, so the
-//! real S1002/60E1 geometry and the SHE/FASTSIM/Polach laws of `contact::mechanics` plug
-//! in through small adapters:
+//! S1002/60E1 geometry ([`crate::profile_geometry`]) and the laws of `contact::mechanics`
+//! ([`crate::laws`]) plug in through small adapters:
 //! * [`ContactGeometry`]: pose → candidate contact points (local minima of the gap);
 //! * [`NormalLaw`]: penetration and curvatures → normal force and semi-axes;
 //! * [`CreepLaw`]: patch and creepages → `Fx, Fy, Mz`.
@@ -113,7 +113,7 @@ pub struct CreepInput {
 
 /// Tangential contact: creepages → `[Fx, Fy, Mz]` on the wheel.
 pub trait CreepLaw: Send + Sync {
-    fn forces(&self, input: &CreepInput) -> [f64; 3];
+    fn forces(&self, input: &CreepInput) -> Result<[f64; 3]>;
 }
 
 /// A contact patch with its creepages and forces.
@@ -253,7 +253,7 @@ impl WheelRailContact for ProfileContact {
                 xi,
                 eta,
                 phi,
-            });
+            })?;
             let f = [
                 fx * ex[0] + fy * ey[0] + np.force * en[0],
                 fx * ex[1] + fy * ey[1] + np.force * en[1],

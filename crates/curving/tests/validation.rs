@@ -1,7 +1,7 @@
 //! Validation of the steady curving solver against closed forms and exact balances.
 
+use contact::mechanics::CreepStiffness;
 use curving::cone::TwoConeParams;
-use curving::creep::KalkerLinear;
 use curving::*;
 
 const G: f64 = contact::frames::GRAVITY;
@@ -24,6 +24,16 @@ fn options(geometry: TwoConeParams, creep: CreepModel) -> SolveOptions {
     SolveOptions {
         creep,
         geometry: GeometryModel::TwoCone(geometry),
+        ..SolveOptions::default()
+    }
+}
+
+/// The two-cone stand-in geometry with SHE. The x60 and the Manchester car on R = 300 m do
+/// not converge yet with the S1002/60E1 profiles (see docs/curving.md), so the checks of
+/// balances, symmetry and suspension forces on those cases run on the stand-in geometry.
+fn stand_in() -> SolveOptions {
+    SolveOptions {
+        geometry: GeometryModel::TwoCone(TwoConeParams::default()),
         ..SolveOptions::default()
     }
 }
@@ -52,7 +62,7 @@ fn free_wheelset_settles_on_the_pure_rolling_line() {
         &v,
         &track,
         speed,
-        &options(flangeless(lambda), CreepModel::Linear),
+        &options(flangeless(lambda), CreepModel::LINEAR),
     )
     .unwrap();
     let (r0, l0) = (0.46, 0.75);
@@ -74,7 +84,8 @@ fn free_wheelset_settles_on_the_pure_rolling_line() {
         "the knife-edge correction is real"
     );
     let p = &s.patches[0].patch;
-    let [_, f22, f23, _] = KalkerLinear::default().coefficients(p.a, p.b);
+    let k = CreepStiffness::new(p.a, p.b, 2.1e11 / 2.56, 0.28).unwrap();
+    let (f22, f23) = (k.f22, k.f23);
     let weight = v.mass() * G;
     let bound = f23 / (radius * f22) + weight * lambda / l0 * w.lateral.abs() / (2.0 * f22);
     assert!(
@@ -215,7 +226,7 @@ fn global_lateral_balance() {
     for (name, radius) in [("bogie", 600.0), ("manchester-v1", 300.0)] {
         let v = builtin::vehicle(name).unwrap();
         let track = Track::new(radius, Direction::Left, 0.05).unwrap();
-        let s = solve(&v, &track, 20.0, &SolveOptions::default()).unwrap();
+        let s = solve(&v, &track, 20.0, &stand_in()).unwrap();
         let (c, i) = (s.lateral_contact_force, s.lateral_inertial_force);
         assert!(i.abs() > 1e3, "{name}: the case must have cant deficiency");
         assert!(
@@ -233,7 +244,7 @@ fn left_right_mirror_symmetry() {
     let v = builtin::vehicle("manchester-v1").unwrap();
     let left = Track::new(300.0, Direction::Left, 0.1).unwrap();
     let right = Track::new(300.0, Direction::Right, 0.1).unwrap();
-    let o = SolveOptions::default();
+    let o = stand_in();
     let (l, r) = (
         solve(&v, &left, 18.0, &o).unwrap(),
         solve(&v, &right, 18.0, &o).unwrap(),
@@ -304,7 +315,7 @@ fn x60_reference_trends() {
     let case = |speed_kmh: f64, mu: f64| {
         let mut t = Track::new(300.0, Direction::Left, 0.14).unwrap();
         t.friction = [mu, mu];
-        let s = solve(&v, &t, speed_kmh / 3.6, &SolveOptions::default()).unwrap();
+        let s = solve(&v, &t, speed_kmh / 3.6, &stand_in()).unwrap();
         let inner: Vec<_> = s
             .patches
             .iter()
@@ -412,13 +423,13 @@ fn builtins() {
     assert!((axle_load / 150e3 - 1.0).abs() < 0.01, "{axle_load}");
 }
 
-/// The plug-in path the S1002/60E1 and `contact::mechanics` adapters will take: a custom
-/// geometry provider and a custom creep law give, when they wrap the built-in ones, the
-/// same solution to the last bit.
+/// The plug-in path: a custom geometry provider and a custom creep law give, when they
+/// wrap the built-in ones (S1002/60E1 profiles, SHE of `contact::mechanics`), the same
+/// solution to the last bit.
 #[test]
 fn pluggable_geometry_and_creep_law() {
-    use curving::cone::TwoCone;
-    use curving::creep::She;
+    use curving::laws::MechanicsCreep;
+    use curving::profile_geometry::{ProfileGeometry, rail_profile, wheel_profile};
     use curving::vehicle::WheelsetData;
     use curving::wheelrail::{ContactGeometry, CreepInput, CreepLaw};
     use std::sync::Arc;
@@ -427,29 +438,31 @@ fn pluggable_geometry_and_creep_law() {
         fn geometry(&self, ws: &WheelsetData, track: &Track) -> Result<Arc<dyn ContactGeometry>> {
             assert_eq!(ws.profile, "S1002");
             assert_eq!(track.rail, "60E1");
-            Ok(Arc::new(TwoCone::new(
-                TwoConeParams::default(),
+            Ok(Arc::new(ProfileGeometry::new(
+                &wheel_profile(&ws.profile)?,
+                &rail_profile(&track.rail)?,
+                track,
+                ws.back_to_back,
                 ws.nominal_radius,
             )?))
         }
     }
-    struct Law(She);
+    struct Law(MechanicsCreep);
     impl CreepLaw for Law {
-        fn forces(&self, c: &CreepInput) -> [f64; 3] {
+        fn forces(&self, c: &CreepInput) -> Result<[f64; 3]> {
             self.0.forces(c)
         }
     }
-    let v = builtin::vehicle("manchester-v1").unwrap();
+    let v = builtin::vehicle("bogie").unwrap();
     let t = Track::new(300.0, Direction::Left, 0.1).unwrap();
     let reference = solve(&v, &t, 18.0, &SolveOptions::default()).unwrap();
     let o = SolveOptions {
         geometry: GeometryModel::Provider(Arc::new(Provider)),
-        // The shear modulus the solver derives from the Hertz constants, G = E/(2(1+ν)).
-        creep: CreepModel::Custom(Arc::new(Law(She {
-            kalker: KalkerLinear {
-                shear_modulus: 2.1e11 / 2.56,
-                poisson: 0.28,
-            },
+        // The shear modulus the solver derives from the material, G = E/(2(1+ν)).
+        creep: CreepModel::Custom(Arc::new(Law(MechanicsCreep {
+            model: contact::mechanics::CreepModel::ShenHedrickElkins,
+            shear_modulus: 2.1e11 / 2.56,
+            poisson: 0.28,
         }))),
         ..SolveOptions::default()
     };
@@ -475,7 +488,7 @@ fn secondary_forces_and_bump_stops() {
     assert!(without.len() < with.len());
     let lateral = |text: &str| {
         let v = Vehicle::from_toml_str(text, "m").unwrap();
-        let s = solve(&v, &track, speed, &SolveOptions::default()).unwrap();
+        let s = solve(&v, &track, speed, &stand_in()).unwrap();
         let sec: Vec<_> = s
             .elements
             .iter()
@@ -508,4 +521,32 @@ fn secondary_forces_and_bump_stops() {
         d_with < d_without && d_with > 0.025,
         "{d_with} vs {d_without}"
     );
+}
+
+/// The S1002/60E1 profiles (the default geometry) on the two-axle bogie, R = 300 m, cant
+/// 0.14 m, 60 km/h (cant deficiency 0.01 m/s², near balance), and on a tight uncanted
+/// curve (R = 300 m, 15 m/s, 0.75 m/s²): the solve converges, the lateral contact forces
+/// balance the inertial ones (0.5 %, as `global_lateral_balance`), and on the tight curve
+/// the leading outer (right) wheel touches its flange (|δ| > 1 rad, the S1002 flange is
+/// at 70°) while the leading inner wheel rolls on its tread (|δ| < 0.1 rad).
+#[test]
+fn real_profiles_bogie_in_a_curve() {
+    let v = builtin::vehicle("bogie").unwrap();
+    for (cant, speed) in [(0.14, 60.0 / 3.6), (0.0, 15.0)] {
+        let t = Track::new(300.0, Direction::Left, cant).unwrap();
+        let s = solve(&v, &t, speed, &SolveOptions::default()).unwrap();
+        let (c, i) = (s.lateral_contact_force, s.lateral_inertial_force);
+        assert!((c + i).abs() < 5e-3 * i.abs().max(1e3), "{c} vs {i}");
+        if cant == 0.0 {
+            let lead = |inner: bool| {
+                s.patches
+                    .iter()
+                    .filter(|p| p.axle == 1 && p.inner == inner && p.patch.normal_force > 1e3)
+                    .map(|p| p.patch.point.contact_angle.abs())
+                    .fold(0.0f64, f64::max)
+            };
+            assert!(lead(false) > 1.0, "outer flange: {}", lead(false));
+            assert!(lead(true) < 0.1, "inner tread: {}", lead(true));
+        }
+    }
 }
