@@ -18,7 +18,10 @@ CONTACT_COLUMNS = ["axle", "side", "inner", "contact", "normal_force", "angle_of
 
 @pytest.fixture(scope="module")
 def x60_case1():
-    return curving.solve(curving.Vehicle.builtin("x60"), curving.Track(300.0, 0.14), 60 / 3.6)
+    # Stand-in geometry: the x60 on R = 300 m does not converge yet with the S1002/60E1
+    # profiles (docs/curving.md); test_real_profiles covers the default geometry.
+    return curving.solve(curving.Vehicle.builtin("x60"), curving.Track(300.0, 0.14), 60 / 3.6,
+                         geometry=curving.TwoCone())
 
 
 def test_builtins():
@@ -76,8 +79,9 @@ def test_balance_speed():
 
 def test_mirror_symmetry():
     v = curving.Vehicle.builtin("manchester-v1")
-    left = curving.solve(v, curving.Track(300.0, 0.1, direction="left"), 18.0)
-    right = curving.solve(v, curving.Track(300.0, 0.1, direction="right"), 18.0)
+    g = curving.TwoCone()  # see x60_case1
+    left = curving.solve(v, curving.Track(300.0, 0.1, direction="left"), 18.0, geometry=g)
+    right = curving.solve(v, curving.Track(300.0, 0.1, direction="right"), 18.0, geometry=g)
     assert left.wheelsets["lateral"].to_list() == pytest.approx((-right.wheelsets["lateral"]).to_list(), abs=1e-8)
     assert left.wheelsets["angle_of_attack"].to_list() == pytest.approx(
         right.wheelsets["angle_of_attack"].to_list(), abs=1e-8)
@@ -91,7 +95,8 @@ def test_mirror_symmetry():
 def test_global_lateral_balance():
     # Sum of lateral contact forces = -(gravity + centrifugal) in the track plane, 0.5 %
     # (frame-rotation terms over the car length, see the Rust test).
-    r = curving.solve(curving.Vehicle.builtin("manchester-v1"), curving.Track(300.0, 0.05), 20.0)
+    r = curving.solve(curving.Vehicle.builtin("manchester-v1"), curving.Track(300.0, 0.05), 20.0,
+                      geometry=curving.TwoCone())
     assert abs(r.lateral_inertial_force) > 1e3
     assert r.lateral_contact_force == pytest.approx(-r.lateral_inertial_force, rel=5e-3)
 
@@ -159,3 +164,16 @@ def test_levelling_keeps_the_equilibrium_forces():
     assert a.contacts["normal_force"].to_list() == pytest.approx(b.contacts["normal_force"].to_list(), rel=1e-6)
     assert abs(a.bodies.filter(pl.col("name") == "body")["z"][0]) < 1e-9
     assert b.bodies.filter(pl.col("name") == "body")["z"][0] < -0.05  # unloaded springs: sag
+
+
+@pytest.mark.parametrize("model", ["she", "fastsim", "polach"])
+def test_real_profiles(model):
+    # Default geometry (S1002 on 60E1 1:40): the bogie on R = 300 m without cant at 15 m/s;
+    # the leading outer (right) wheel touches its flange (|δ| > 1 rad, S1002 flange 70°),
+    # the leading inner wheel rolls on its tread; lateral forces balance (0.5 %).
+    r = curving.solve(curving.Vehicle.builtin("bogie"), curving.Track(300.0, 0.0), 15.0, creep_model=model)
+    lead = r.contacts.filter((pl.col("axle") == 1) & (pl.col("normal_force") > 1e3))
+    outer = lead.filter(~pl.col("inner"))["contact_angle"].abs().max()
+    inner = lead.filter(pl.col("inner"))["contact_angle"].abs().max()
+    assert outer > 1.0 and inner < 0.1
+    assert r.lateral_contact_force == pytest.approx(-r.lateral_inertial_force, rel=5e-3)

@@ -121,6 +121,7 @@ def curving_solve(
     gauge_face_friction: float | None,
     speed: float,
     creep_model: str,
+    two_cone: bool,
     conicity: float,
     flange_angle: float,
     flange_clearance: float,

@@ -10,9 +10,9 @@ the canted plane; contact frame rotated by the contact angle about ``x`` with th
 into the wheel; forces on the wheel; creepages of the wheel relative to the rail. The
 angle of attack is the wheelset yaw towards the outer rail. All quantities are SI.
 
-Contact geometry: until the S1002/60E1 geometry is plugged in, every wheel is a two-cone
-wheel (tread cone + flange cone) on knife-edge rails (:class:`TwoCone`), whatever the
-profile names in the vehicle say.
+Contact geometry: by default the vehicle's wheel profiles (S1002) on the track's rails
+(60E1) from :mod:`squeal.contact` (multi-Hertzian zones at every gap minimum); the
+two-cone stand-in (:class:`TwoCone`) stays selectable for closed-form checks.
 """
 
 from __future__ import annotations
@@ -254,7 +254,7 @@ class CurvingResult:
     """Sum of gravity + centrifugal force along the bodies' lateral axes (N)."""
 
 
-_CREEP_MODELS = ("she", "linear")
+_CREEP_MODELS = ("she", "linear", "fastsim", "polach")
 
 
 def solve(vehicle: Vehicle, track: Track, speed: float, *, creep_model: str = "she",
@@ -262,8 +262,11 @@ def solve(vehicle: Vehicle, track: Track, speed: float, *, creep_model: str = "s
           level: bool = True) -> CurvingResult:
     """Steady curving of ``vehicle`` on ``track`` at ``speed`` (m/s).
 
-    ``creep_model``: ``"she"`` (Kalker linear with Shen–Hedrick–Elkins saturation) or
-    ``"linear"`` (Kalker). ``level``: preload the springs so that every body sits at its
+    ``creep_model`` (laws of :mod:`squeal.contact`): ``"she"`` (Shen–Hedrick–Elkins),
+    ``"linear"`` (Kalker), ``"fastsim"`` (20 × 20, parabolic bound) or ``"polach"``
+    (Polach 1999). ``geometry``: ``None`` for the wheelsets' profiles (S1002) on the
+    track's rail (60E1/UIC60) at its gauge and inclination, or a :class:`TwoCone`
+    stand-in (closed-form validations). ``level``: preload the springs so that every body sits at its
     nominal height in the tangent-track static equilibrium (air-spring levelling); body
     displacements are then counted from that equilibrium. ``tolerance`` is relative to the
     mean wheel load, ``max_iterations`` per Newton solve. Raises :class:`squeal.ConvergenceError` with the residual,
@@ -275,6 +278,7 @@ def solve(vehicle: Vehicle, track: Track, speed: float, *, creep_model: str = "s
     speed = _real("speed", speed, positive=True)
     if creep_model not in _CREEP_MODELS:
         raise _bad("creep_model", f"must be one of {_CREEP_MODELS}, got {creep_model!r}")
+    two_cone = geometry is not None
     g = geometry if geometry is not None else TwoCone()
     if not isinstance(g, TwoCone):
         raise _bad("geometry", f"must be a TwoCone or None, got {type(g).__name__}")
@@ -287,7 +291,7 @@ def solve(vehicle: Vehicle, track: Track, speed: float, *, creep_model: str = "s
     r = _squeal.curving_solve(
         vehicle._text, vehicle._source, track.radius, track.direction, track.cant, track.gauge,
         track.rail_distance, track.rail, track.inclination, track.friction, track.gauge_face_friction,
-        speed, creep_model, _real("conicity", g.conicity, non_negative=True),
+        speed, creep_model, two_cone, _real("conicity", g.conicity, non_negative=True),
         _real("flange_angle", g.flange_angle, positive=True), float(flange), tolerance, max_iterations,
         bool(level))
     side = pl.col("side").replace_strict({0: "left", 1: "right"}, return_dtype=pl.String)

@@ -60,7 +60,7 @@ fn iarr<'py>(py: Python<'py>, v: Vec<i64>) -> Bound<'py, PyArray1<i64>> {
 /// Solve; every argument is SI and already type-checked by `squeal.curving`.
 #[pyfunction]
 #[pyo3(signature = (text, file, radius, direction, cant, gauge, rail_distance, rail, inclination,
-    friction, gauge_face_friction, speed, creep_model, conicity, flange_angle, flange_clearance,
+    friction, gauge_face_friction, speed, creep_model, two_cone, conicity, flange_angle, flange_clearance,
     tolerance, max_iterations, level))]
 #[allow(clippy::too_many_arguments)]
 fn curving_solve<'py>(
@@ -78,6 +78,7 @@ fn curving_solve<'py>(
     gauge_face_friction: Option<f64>,
     speed: f64,
     creep_model: &str,
+    two_cone: bool,
     conicity: f64,
     flange_angle: f64,
     flange_clearance: f64,
@@ -104,12 +105,16 @@ fn curving_solve<'py>(
         track.validate()?;
         let mut o = SolveOptions {
             creep: CreepModel::parse(&creep_model)?,
-            geometry: GeometryModel::TwoCone(TwoConeParams {
-                conicity,
-                flange_angle,
-                flange_clearance,
-                ..TwoConeParams::default()
-            }),
+            geometry: if two_cone {
+                GeometryModel::TwoCone(TwoConeParams {
+                    conicity,
+                    flange_angle,
+                    flange_clearance,
+                    ..TwoConeParams::default()
+                })
+            } else {
+                GeometryModel::Profiles
+            },
             ..SolveOptions::default()
         };
         contact::error::positive("tolerance", tolerance)?;
