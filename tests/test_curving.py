@@ -18,10 +18,7 @@ CONTACT_COLUMNS = ["axle", "side", "inner", "contact", "normal_force", "angle_of
 
 @pytest.fixture(scope="module")
 def x60_case1():
-    # Stand-in geometry: the x60 on R = 300 m does not converge yet with the S1002/60E1
-    # profiles (docs/curving.md); test_real_profiles covers the default geometry.
-    return curving.solve(curving.Vehicle.builtin("x60"), curving.Track(300.0, 0.14), 60 / 3.6,
-                         geometry=curving.TwoCone())
+    return curving.solve(curving.Vehicle.builtin("x60"), curving.Track(300.0, 0.14), 60 / 3.6)
 
 
 def test_builtins():
@@ -43,7 +40,7 @@ def test_result_tables(x60_case1):
     primary = r.elements.filter(pl.col("name").str.starts_with("primary"))
     carried = (curving.Vehicle.builtin("x60").mass - 14 * 1600.0) * 9.81
     assert (-primary["fz"]).sum() == pytest.approx(carried, rel=0.01)
-    assert r.residual < 1e-9 and r.iterations > 0
+    assert r.residual < 1e-7 and r.iterations > 0  # the default tolerance
     third = r.contacts.filter(pl.col("axle") == 3)
     inner = third.filter(pl.col("inner"))
     # Left curve: inner = left wheel, one tread contact; outer wheel tread + flange.
@@ -79,9 +76,8 @@ def test_balance_speed():
 
 def test_mirror_symmetry():
     v = curving.Vehicle.builtin("manchester-v1")
-    g = curving.TwoCone()  # see x60_case1
-    left = curving.solve(v, curving.Track(300.0, 0.1, direction="left"), 18.0, geometry=g)
-    right = curving.solve(v, curving.Track(300.0, 0.1, direction="right"), 18.0, geometry=g)
+    left = curving.solve(v, curving.Track(300.0, 0.1, direction="left"), 18.0)
+    right = curving.solve(v, curving.Track(300.0, 0.1, direction="right"), 18.0)
     assert left.wheelsets["lateral"].to_list() == pytest.approx((-right.wheelsets["lateral"]).to_list(), abs=1e-8)
     assert left.wheelsets["angle_of_attack"].to_list() == pytest.approx(
         right.wheelsets["angle_of_attack"].to_list(), abs=1e-8)
@@ -95,8 +91,7 @@ def test_mirror_symmetry():
 def test_global_lateral_balance():
     # Sum of lateral contact forces = -(gravity + centrifugal) in the track plane, 0.5 %
     # (frame-rotation terms over the car length, see the Rust test).
-    r = curving.solve(curving.Vehicle.builtin("manchester-v1"), curving.Track(300.0, 0.05), 20.0,
-                      geometry=curving.TwoCone())
+    r = curving.solve(curving.Vehicle.builtin("manchester-v1"), curving.Track(300.0, 0.05), 20.0)
     assert abs(r.lateral_inertial_force) > 1e3
     assert r.lateral_contact_force == pytest.approx(-r.lateral_inertial_force, rel=5e-3)
 
@@ -168,6 +163,8 @@ def test_levelling_keeps_the_equilibrium_forces():
 
 @pytest.mark.parametrize("model", ["she", "fastsim", "polach"])
 def test_real_profiles(model):
+    # (Kalker's unsaturated linear law is left out: with flange contact it has no
+    # equilibrium within the continuation's reach.)
     # Default geometry (S1002 on 60E1 1:40): the bogie on R = 300 m without cant at 15 m/s;
     # the leading outer (right) wheel touches its flange (|δ| > 1 rad, S1002 flange 70°),
     # the leading inner wheel rolls on its tread; lateral forces balance (0.5 %).

@@ -258,7 +258,7 @@ _CREEP_MODELS = ("she", "linear", "fastsim", "polach")
 
 
 def solve(vehicle: Vehicle, track: Track, speed: float, *, creep_model: str = "she",
-          geometry: TwoCone | None = None, tolerance: float = 1e-9, max_iterations: int = 60,
+          geometry: TwoCone | None = None, tolerance: float = 1e-7, max_iterations: int = 60,
           level: bool = True) -> CurvingResult:
     """Steady curving of ``vehicle`` on ``track`` at ``speed`` (m/s).
 

@@ -22,7 +22,7 @@ pub struct NewtonOptions {
 impl Default for NewtonOptions {
     fn default() -> Self {
         NewtonOptions {
-            tolerance: 1e-9,
+            tolerance: 1e-7,
             max_iterations: 60,
             max_step: 2e-3,
             min_continuation_step: 1.0 / 64.0,

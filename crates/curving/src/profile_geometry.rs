@@ -97,6 +97,47 @@ impl ProfileGeometry {
         Ok(ProfileGeometry { geometry })
     }
 
+    /// Flange minima the geometry's 1 mm scan can miss: a narrow minimum on the steep
+    /// flange is bracketed only once it is well formed, so it would appear with a finite
+    /// penetration (a force jump that stalls Newton). When the wheel touches in its flange
+    /// region, that region is rescanned every [`FLANGE_SCAN_STEP`] and new minima are
+    /// refined (golden section on the geometry's own gap function, `gap_at`).
+    fn add_flange_minima(&self, pose: &Pose, side: Side, minima: &mut Vec<GapMinimum>) {
+        let (lo, hi) = FLANGE_REGION;
+        if !minima
+            .iter()
+            .any(|m| m.gap < 0.0 && m.wheel_y < hi + 5e-3 && m.wheel_y > lo - 5e-3)
+        {
+            return;
+        }
+        let gap = |y: f64| {
+            self.geometry
+                .gap_at(pose, side, y)
+                .map_or(f64::INFINITY, |m| m.gap)
+        };
+        let n = ((hi - lo) / FLANGE_SCAN_STEP) as usize;
+        let y = |i: usize| lo + i as f64 * FLANGE_SCAN_STEP;
+        let (mut g0, mut g1) = (gap(y(0)), gap(y(1)));
+        for i in 1..n {
+            let g2 = gap(y(i + 1));
+            if g1 <= g0 && g1 < g2 && g1 <= MAX_REPORTED_GAP && minima.len() < MAX_MINIMA {
+                let (a, b) = (y(i - 1), y(i + 1));
+                if !minima
+                    .iter()
+                    .any(|m| m.wheel_y > a - 1e-4 && m.wheel_y < b + 1e-4)
+                {
+                    let ym = golden(|x| -gap(x), a, b).0;
+                    if let Some(m) = self.geometry.gap_at(pose, side, ym) {
+                        if !minima.iter().any(|o| (o.wheel_y - m.wheel_y).abs() < 1e-4) {
+                            minima.push(m);
+                        }
+                    }
+                }
+            }
+            (g0, g1) = (g1, g2);
+        }
+    }
+
     /// Highest gap (m, along the rail's vertical) between two neighbouring minima: golden
     /// section on the gap function (unimodal between two neighbouring minima).
     fn saddle(&self, pose: &Pose, side: Side, a: &GapMinimum, b: &GapMinimum) -> f64 {
@@ -105,24 +146,7 @@ impl ProfileGeometry {
                 .gap_at(pose, side, y)
                 .map_or(f64::INFINITY, |m| m.gap)
         };
-        let (mut lo, mut hi) = (b.wheel_y.min(a.wheel_y), b.wheel_y.max(a.wheel_y));
-        let r = 0.618_033_988_749_894_9;
-        let (mut x1, mut x2) = (hi - r * (hi - lo), lo + r * (hi - lo));
-        let (mut f1, mut f2) = (gap(x1), gap(x2));
-        for _ in 0..48 {
-            if f1 > f2 {
-                hi = x2;
-                (x2, f2) = (x1, f1);
-                x1 = hi - r * (hi - lo);
-                f1 = gap(x1);
-            } else {
-                lo = x1;
-                (x1, f1) = (x2, f2);
-                x2 = lo + r * (hi - lo);
-                f2 = gap(x2);
-            }
-        }
-        f1.max(f2)
+        golden(gap, a.wheel_y.min(b.wheel_y), a.wheel_y.max(b.wheel_y)).1
     }
 
     /// The underlying geometry of `contact::geometry`.
@@ -162,6 +186,7 @@ impl ContactGeometry for ProfileGeometry {
             for side in Side::BOTH {
                 self.geometry
                     .gap_minima_below(&pose, side, MAX_REPORTED_GAP, scratch, minima)?;
+                self.add_flange_minima(&pose, side, minima);
                 // Geometry order along the wheel (tread first, flange last), so that the
                 // contact index of a patch does not change with which one is deeper.
                 minima.sort_by(|a, b| b.wheel_y.total_cmp(&a.wheel_y));
@@ -233,6 +258,33 @@ impl GeometryProvider for ProfileProvider {
         cache.push((key.0, key.1, key.2, key.3, key.4, key.5, g.clone()));
         Ok(g)
     }
+}
+
+/// Wheel profile range of the flange root and flange of S1002 (m, wheel coordinate).
+pub const FLANGE_REGION: (f64, f64) = (-0.044, -0.026);
+
+/// Rescan step of [`FLANGE_REGION`] (m).
+pub const FLANGE_SCAN_STEP: f64 = 0.25e-3;
+
+/// Maximum of a unimodal `f` on `[lo, hi]` by golden section: `(x, f(x))`.
+fn golden(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> (f64, f64) {
+    let r = 0.618_033_988_749_894_9;
+    let (mut x1, mut x2) = (hi - r * (hi - lo), lo + r * (hi - lo));
+    let (mut f1, mut f2) = (f(x1), f(x2));
+    for _ in 0..48 {
+        if f1 > f2 {
+            hi = x2;
+            (x2, f2) = (x1, f1);
+            x1 = hi - r * (hi - lo);
+            f1 = f(x1);
+        } else {
+            lo = x1;
+            (x1, f1) = (x2, f2);
+            x2 = lo + r * (hi - lo);
+            f2 = f(x2);
+        }
+    }
+    if f1 > f2 { (x1, f1) } else { (x2, f2) }
 }
 
 /// Penetrations of the zones of one wheel (`depth`, m, ≥ 0; along the rail's vertical),

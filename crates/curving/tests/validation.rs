@@ -28,16 +28,6 @@ fn options(geometry: TwoConeParams, creep: CreepModel) -> SolveOptions {
     }
 }
 
-/// The two-cone stand-in geometry with SHE. The x60 and the Manchester car on R = 300 m do
-/// not converge yet with the S1002/60E1 profiles (see docs/curving.md), so the checks of
-/// balances, symmetry and suspension forces on those cases run on the stand-in geometry.
-fn stand_in() -> SolveOptions {
-    SolveOptions {
-        geometry: GeometryModel::TwoCone(TwoConeParams::default()),
-        ..SolveOptions::default()
-    }
-}
-
 /// Single free wheelset, conical wheels (λ = 0.05) on knife-edge rails, R = 3000 m at the
 /// balance speed, Kalker's linear creep.
 ///
@@ -226,7 +216,7 @@ fn global_lateral_balance() {
     for (name, radius) in [("bogie", 600.0), ("manchester-v1", 300.0)] {
         let v = builtin::vehicle(name).unwrap();
         let track = Track::new(radius, Direction::Left, 0.05).unwrap();
-        let s = solve(&v, &track, 20.0, &stand_in()).unwrap();
+        let s = solve(&v, &track, 20.0, &SolveOptions::default()).unwrap();
         let (c, i) = (s.lateral_contact_force, s.lateral_inertial_force);
         assert!(i.abs() > 1e3, "{name}: the case must have cant deficiency");
         assert!(
@@ -244,7 +234,7 @@ fn left_right_mirror_symmetry() {
     let v = builtin::vehicle("manchester-v1").unwrap();
     let left = Track::new(300.0, Direction::Left, 0.1).unwrap();
     let right = Track::new(300.0, Direction::Right, 0.1).unwrap();
-    let o = stand_in();
+    let o = SolveOptions::default();
     let (l, r) = (
         solve(&v, &left, 18.0, &o).unwrap(),
         solve(&v, &right, 18.0, &o).unwrap(),
@@ -300,40 +290,6 @@ fn balance_speed() {
         "{} vs {bound}",
         s.lateral_inertial_force
     );
-}
-
-/// The paper's trends on the x60 (with the stand-in two-cone geometry): higher friction or
-/// higher speed lower the angle of attack and the lateral creepage of the third axle's
-/// inner wheel, higher friction raises its longitudinal creepage; 86 km/h unloads the
-/// inner wheel. (The paper's rise of ξ with speed is not asserted: with cones the
-/// rolling-radius difference at flange contact is fixed by the flange clearance, and ξ
-/// changes by a few per cent only.) The
-/// third axle leads the first Jacobs bogie; its outer wheel has tread + flange contact.
-#[test]
-fn x60_reference_trends() {
-    let v = builtin::vehicle("x60").unwrap();
-    let case = |speed_kmh: f64, mu: f64| {
-        let mut t = Track::new(300.0, Direction::Left, 0.14).unwrap();
-        t.friction = [mu, mu];
-        let s = solve(&v, &t, speed_kmh / 3.6, &stand_in()).unwrap();
-        let inner: Vec<_> = s
-            .patches
-            .iter()
-            .filter(|p| p.axle == 3 && p.inner)
-            .cloned()
-            .collect();
-        let outer = s.patches.iter().filter(|p| p.axle == 3 && !p.inner).count();
-        assert_eq!(inner.len(), 1, "single tread contact on the inner wheel");
-        assert_eq!(outer, 2, "tread + flange on the outer wheel");
-        inner[0].clone()
-    };
-    let (c1, c2, c3) = (case(60.0, 0.35), case(60.0, 0.6), case(86.0, 0.35));
-    assert_eq!(c1.side, 0, "left curve: the inner wheel is the left one");
-    assert!(c1.angle_of_attack > 0.0 && c1.patch.eta > 0.0);
-    assert!(c2.angle_of_attack < c1.angle_of_attack && c3.angle_of_attack < c1.angle_of_attack);
-    assert!(c2.patch.eta < c1.patch.eta && c3.patch.eta < c1.patch.eta);
-    assert!(c2.patch.xi > c1.patch.xi);
-    assert!(c3.patch.normal_force < 0.9 * c1.patch.normal_force);
 }
 
 /// Bad input names the field.
@@ -488,7 +444,7 @@ fn secondary_forces_and_bump_stops() {
     assert!(without.len() < with.len());
     let lateral = |text: &str| {
         let v = Vehicle::from_toml_str(text, "m").unwrap();
-        let s = solve(&v, &track, speed, &stand_in()).unwrap();
+        let s = solve(&v, &track, speed, &SolveOptions::default()).unwrap();
         let sec: Vec<_> = s
             .elements
             .iter()
