@@ -1,8 +1,7 @@
 //! Full steady-curving solves. The x60 train (6 bodies, 7 bogies, 14 wheelsets: 149
 //! unknowns), the paper's Case 1: R = 300 m left, cant 0.14 m, 60 km/h, μ = 0.35, SHE
-//! creep, on the two-cone stand-in geometry (it does not converge yet on the S1002/60E1
-//! profiles, see docs/curving.md); the x60 on R = 600 m and the two-axle bogie on
-//! R = 300 m with the real profiles (the default geometry).
+//! creep, on the S1002/60E1 profiles (the default) and on the two-cone stand-in; the
+//! Manchester vehicle and the two-axle bogie on R = 300 m with the real profiles.
 use criterion::{Criterion, criterion_group, criterion_main};
 use curving::cone::TwoConeParams;
 use curving::{Direction, GeometryModel, SolveOptions, Track, builtin, solve};
@@ -18,9 +17,12 @@ fn x60_case1(c: &mut Criterion) {
     c.bench_function("curving/x60_case1_two_cone", |b| {
         b.iter(|| std::hint::black_box(solve(&v, &t, 60.0 / 3.6, &cone).unwrap().iterations))
     });
-    let t600 = Track::new(600.0, Direction::Left, 0.0).unwrap();
-    c.bench_function("curving/x60_r600_s1002_60e1", |b| {
-        b.iter(|| std::hint::black_box(solve(&v, &t600, 10.0, &real).unwrap().iterations))
+    c.bench_function("curving/x60_case1_s1002_60e1", |b| {
+        b.iter(|| std::hint::black_box(solve(&v, &t, 60.0 / 3.6, &real).unwrap().iterations))
+    });
+    let m = builtin::vehicle("manchester-v1").unwrap();
+    c.bench_function("curving/manchester_v1_case1_s1002_60e1", |b| {
+        b.iter(|| std::hint::black_box(solve(&m, &t, 60.0 / 3.6, &real).unwrap().iterations))
     });
     let bogie = builtin::vehicle("bogie").unwrap();
     let t0 = Track::new(300.0, Direction::Left, 0.0).unwrap();

@@ -229,8 +229,11 @@ impl ContactGeometry for ProfileGeometry {
 /// [`ProfileGeometry`]; wheelsets with the same profile, radius and back-to-back share one.
 #[derive(Default)]
 pub struct ProfileProvider {
-    cache: Mutex<Vec<(String, String, f64, f64, f64, f64, Arc<ProfileGeometry>)>>,
+    cache: Mutex<Vec<(Key, Arc<ProfileGeometry>)>>,
 }
+
+/// Wheel profile, rail profile, gauge, inclination, back-to-back, nominal radius.
+type Key = (String, String, f64, f64, f64, f64);
 
 impl GeometryProvider for ProfileProvider {
     fn geometry(&self, ws: &WheelsetData, track: &Track) -> Result<Arc<dyn ContactGeometry>> {
@@ -243,10 +246,8 @@ impl GeometryProvider for ProfileProvider {
             ws.nominal_radius,
         );
         let mut cache = self.cache.lock().unwrap_or_else(|e| e.into_inner());
-        for c in cache.iter() {
-            if (&c.0, &c.1, c.2, c.3, c.4, c.5) == (&key.0, &key.1, key.2, key.3, key.4, key.5) {
-                return Ok(c.6.clone());
-            }
+        if let Some((_, g)) = cache.iter().find(|(k, _)| *k == key) {
+            return Ok(g.clone());
         }
         let g = Arc::new(ProfileGeometry::new(
             &wheel_profile(&ws.profile)?,
@@ -255,7 +256,7 @@ impl GeometryProvider for ProfileProvider {
             ws.back_to_back,
             ws.nominal_radius,
         )?);
-        cache.push((key.0, key.1, key.2, key.3, key.4, key.5, g.clone()));
+        cache.push((key, g.clone()));
         Ok(g)
     }
 }
@@ -266,12 +267,14 @@ pub const FLANGE_REGION: (f64, f64) = (-0.044, -0.026);
 /// Rescan step of [`FLANGE_REGION`] (m).
 pub const FLANGE_SCAN_STEP: f64 = 0.25e-3;
 
-/// Maximum of a unimodal `f` on `[lo, hi]` by golden section: `(x, f(x))`.
+/// Maximum of a unimodal `f` on `[lo, hi]` by golden section: `(x, f(x))`. 32 steps
+/// shrink a 10 mm bracket to 2 nm; the value at a smooth extremum is then exact to
+/// `κ dx² ≈ 1e-15` m, far below the gap resolution that matters.
 fn golden(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> (f64, f64) {
     let r = 0.618_033_988_749_894_9;
     let (mut x1, mut x2) = (hi - r * (hi - lo), lo + r * (hi - lo));
     let (mut f1, mut f2) = (f(x1), f(x2));
-    for _ in 0..48 {
+    for _ in 0..32 {
         if f1 > f2 {
             hi = x2;
             (x2, f2) = (x1, f1);
@@ -459,6 +462,60 @@ mod tests {
             l.position[0]
         );
         assert!((r.position[0] + l.position[0]).abs() < 1e-6);
+    }
+
+    /// The zone forces are continuous in the pose across the flange onset, where gap
+    /// minima are born and merge inside overlapping regions: a wheelset lowered 80 µm
+    /// below its rigid pose at 6.3 mm shift (yaw 0 and ±6 mrad) is swept laterally
+    /// ±0.5 mm in 1 µm steps with vertical and roll held. Without the merge-tree depths and
+    /// the flange rescan the total normal force of the right wheel jumps by up to 40 % of
+    /// itself in one step (a minimum reported with 40 µm penetration at birth); with them
+    /// the largest step change is bounded by the steepest physical variation, the flange
+    /// root contact running across the throat (~2 %/µm here), and a zone growing from
+    /// zero (`N ∝ δ^1.5`, ~0.3 kN/µm at its onset here). Bound: 5 % + 1.5 kN per µm.
+    #[test]
+    fn zone_forces_are_continuous_through_the_flange_onset() {
+        use crate::laws::{Material, MultiHertz};
+        use crate::wheelrail::NormalLaw;
+        let g = geometry();
+        let law = MultiHertz::new(&Material::default()).unwrap();
+        let mut pts = Vec::new();
+        for yaw in [-6e-3, 0.0, 6e-3] {
+            let p0 = geom::RigidSolver::new(g.inner())
+                .solve(6.3e-3, yaw)
+                .unwrap()
+                .pose;
+            let mut last: Option<f64> = None;
+            let mut loaded = 0;
+            for i in 0..1000 {
+                let shift = 5.8e-3 + i as f64 * 1e-6;
+                pts.clear();
+                g.points(
+                    &WheelsetPose {
+                        y: -shift,
+                        z: p0.vertical - 8e-5,
+                        roll: p0.roll,
+                        yaw,
+                    },
+                    &mut pts,
+                )
+                .unwrap();
+                let n: f64 = pts
+                    .iter()
+                    .filter(|p| p.side == 1 && p.gap < 0.0)
+                    .map(|p| law.patch(-p.gap, &p.curvatures).unwrap().force)
+                    .sum();
+                if let Some(l) = last.filter(|&l| l > 1e3) {
+                    assert!(
+                        (n - l).abs() < 0.05 * l + 1.5e3,
+                        "yaw {yaw} shift {shift}: {l} -> {n}"
+                    );
+                    loaded += 1;
+                }
+                last = Some(n);
+            }
+            assert!(loaded > 500, "the sweep must load the wheel: {loaded}");
+        }
     }
 
     #[test]
