@@ -22,6 +22,7 @@ use contact::geometry::{self as geom, GapMinimum, GapScratch, MAX_MINIMA, Pose, 
 use contact::profiles::Profile;
 use contact::{Error, Result};
 use std::cell::RefCell;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 
 /// Gap minima farther apart than this (m) are not reported: they carry no force and are
@@ -62,12 +63,20 @@ pub fn rail_profile(name: &str) -> Result<Profile> {
 #[derive(Debug, Clone)]
 pub struct ProfileGeometry {
     geometry: geom::ContactGeometry,
+    /// Unique per construction (never reused, unlike an address): the key of [`LAST`].
+    id: usize,
 }
+
+static NEXT_ID: AtomicUsize = AtomicUsize::new(1);
 
 thread_local! {
     /// Scratch of the gap scan, per thread (the trait takes `&self`; no allocation once grown).
     static SCRATCH: RefCell<(GapScratch, Vec<GapMinimum>)> =
         RefCell::new((GapScratch::new(), Vec::new()));
+    /// The last pose evaluated on this thread, its geometry and its points: the Jacobian's
+    /// longitudinal and spin columns repeat the pose exactly (2 of a wheelset's 7).
+    static LAST: RefCell<(usize, Pose, Vec<GeometryPoint>)> =
+        RefCell::new((0, Pose { lateral: f64::NAN, ..Pose::default() }, Vec::new()));
 }
 
 impl ProfileGeometry {
@@ -94,7 +103,10 @@ impl ProfileGeometry {
                 wheel_radius: nominal_radius,
             },
         )?;
-        Ok(ProfileGeometry { geometry })
+        Ok(ProfileGeometry {
+            geometry,
+            id: NEXT_ID.fetch_add(1, Ordering::Relaxed),
+        })
     }
 
     /// Flange minima the geometry's 1 mm scan can miss: a narrow minimum on the steep
@@ -185,6 +197,15 @@ impl ContactGeometry for ProfileGeometry {
             roll: pose.roll,
             yaw: pose.yaw,
         };
+        let id = self.id;
+        let hit = LAST.with(|l| {
+            let l = l.borrow();
+            (l.0 == id && l.1 == pose).then(|| out.extend_from_slice(&l.2))
+        });
+        if hit.is_some() {
+            return Ok(());
+        }
+        let start = out.len();
         SCRATCH.with(|s| {
             let (scratch, minima) = &mut *s.borrow_mut();
             for side in Side::BOTH {
@@ -220,8 +241,15 @@ impl ContactGeometry for ProfileGeometry {
                     p
                 }));
             }
-            Ok(())
-        })
+            Ok::<_, Error>(())
+        })?;
+        LAST.with(|l| {
+            let l = &mut *l.borrow_mut();
+            (l.0, l.1) = (id, pose);
+            l.2.clear();
+            l.2.extend_from_slice(&out[start..]);
+        });
+        Ok(())
     }
 
     fn nominal_radius(&self) -> f64 {
