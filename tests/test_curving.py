@@ -40,7 +40,7 @@ def test_result_tables(x60_case1):
     primary = r.elements.filter(pl.col("name").str.starts_with("primary"))
     carried = (curving.Vehicle.builtin("x60").mass - 14 * 1600.0) * 9.81
     assert (-primary["fz"]).sum() == pytest.approx(carried, rel=0.01)
-    assert r.residual < 1e-9 and r.iterations > 0
+    assert r.residual < 1e-7 and r.iterations > 0  # the default tolerance
     third = r.contacts.filter(pl.col("axle") == 3)
     inner = third.filter(pl.col("inner"))
     # Left curve: inner = left wheel, one tread contact; outer wheel tread + flange.
@@ -159,3 +159,18 @@ def test_levelling_keeps_the_equilibrium_forces():
     assert a.contacts["normal_force"].to_list() == pytest.approx(b.contacts["normal_force"].to_list(), rel=1e-6)
     assert abs(a.bodies.filter(pl.col("name") == "body")["z"][0]) < 1e-9
     assert b.bodies.filter(pl.col("name") == "body")["z"][0] < -0.05  # unloaded springs: sag
+
+
+@pytest.mark.parametrize("model", ["she", "fastsim", "polach"])
+def test_real_profiles(model):
+    # (Kalker's unsaturated linear law is left out: with flange contact it has no
+    # equilibrium within the continuation's reach.)
+    # Default geometry (S1002 on 60E1 1:40): the bogie on R = 300 m without cant at 15 m/s;
+    # the leading outer (right) wheel touches its flange (|δ| > 1 rad, S1002 flange 70°),
+    # the leading inner wheel rolls on its tread; lateral forces balance (0.5 %).
+    r = curving.solve(curving.Vehicle.builtin("bogie"), curving.Track(300.0, 0.0), 15.0, creep_model=model)
+    lead = r.contacts.filter((pl.col("axle") == 1) & (pl.col("normal_force") > 1e3))
+    outer = lead.filter(~pl.col("inner"))["contact_angle"].abs().max()
+    inner = lead.filter(pl.col("inner"))["contact_angle"].abs().max()
+    assert outer > 1.0 and inner < 0.1
+    assert r.lateral_contact_force == pytest.approx(-r.lateral_inertial_force, rel=5e-3)

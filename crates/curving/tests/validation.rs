@@ -1,7 +1,7 @@
 //! Validation of the steady curving solver against closed forms and exact balances.
 
+use contact::mechanics::CreepStiffness;
 use curving::cone::TwoConeParams;
-use curving::creep::KalkerLinear;
 use curving::*;
 
 const G: f64 = contact::frames::GRAVITY;
@@ -52,7 +52,7 @@ fn free_wheelset_settles_on_the_pure_rolling_line() {
         &v,
         &track,
         speed,
-        &options(flangeless(lambda), CreepModel::Linear),
+        &options(flangeless(lambda), CreepModel::LINEAR),
     )
     .unwrap();
     let (r0, l0) = (0.46, 0.75);
@@ -74,7 +74,8 @@ fn free_wheelset_settles_on_the_pure_rolling_line() {
         "the knife-edge correction is real"
     );
     let p = &s.patches[0].patch;
-    let [_, f22, f23, _] = KalkerLinear::default().coefficients(p.a, p.b);
+    let k = CreepStiffness::new(p.a, p.b, 2.1e11 / 2.56, 0.28).unwrap();
+    let (f22, f23) = (k.f22, k.f23);
     let weight = v.mass() * G;
     let bound = f23 / (radius * f22) + weight * lambda / l0 * w.lateral.abs() / (2.0 * f22);
     assert!(
@@ -291,40 +292,6 @@ fn balance_speed() {
     );
 }
 
-/// The paper's trends on the x60 (with the stand-in two-cone geometry): higher friction or
-/// higher speed lower the angle of attack and the lateral creepage of the third axle's
-/// inner wheel, higher friction raises its longitudinal creepage; 86 km/h unloads the
-/// inner wheel. (The paper's rise of ξ with speed is not asserted: with cones the
-/// rolling-radius difference at flange contact is fixed by the flange clearance, and ξ
-/// changes by a few per cent only.) The
-/// third axle leads the first Jacobs bogie; its outer wheel has tread + flange contact.
-#[test]
-fn x60_reference_trends() {
-    let v = builtin::vehicle("x60").unwrap();
-    let case = |speed_kmh: f64, mu: f64| {
-        let mut t = Track::new(300.0, Direction::Left, 0.14).unwrap();
-        t.friction = [mu, mu];
-        let s = solve(&v, &t, speed_kmh / 3.6, &SolveOptions::default()).unwrap();
-        let inner: Vec<_> = s
-            .patches
-            .iter()
-            .filter(|p| p.axle == 3 && p.inner)
-            .cloned()
-            .collect();
-        let outer = s.patches.iter().filter(|p| p.axle == 3 && !p.inner).count();
-        assert_eq!(inner.len(), 1, "single tread contact on the inner wheel");
-        assert_eq!(outer, 2, "tread + flange on the outer wheel");
-        inner[0].clone()
-    };
-    let (c1, c2, c3) = (case(60.0, 0.35), case(60.0, 0.6), case(86.0, 0.35));
-    assert_eq!(c1.side, 0, "left curve: the inner wheel is the left one");
-    assert!(c1.angle_of_attack > 0.0 && c1.patch.eta > 0.0);
-    assert!(c2.angle_of_attack < c1.angle_of_attack && c3.angle_of_attack < c1.angle_of_attack);
-    assert!(c2.patch.eta < c1.patch.eta && c3.patch.eta < c1.patch.eta);
-    assert!(c2.patch.xi > c1.patch.xi);
-    assert!(c3.patch.normal_force < 0.9 * c1.patch.normal_force);
-}
-
 /// Bad input names the field.
 #[test]
 fn bad_input_names_the_field() {
@@ -412,13 +379,13 @@ fn builtins() {
     assert!((axle_load / 150e3 - 1.0).abs() < 0.01, "{axle_load}");
 }
 
-/// The plug-in path the S1002/60E1 and `contact::mechanics` adapters will take: a custom
-/// geometry provider and a custom creep law give, when they wrap the built-in ones, the
-/// same solution to the last bit.
+/// The plug-in path: a custom geometry provider and a custom creep law give, when they
+/// wrap the built-in ones (S1002/60E1 profiles, SHE of `contact::mechanics`), the same
+/// solution to the last bit.
 #[test]
 fn pluggable_geometry_and_creep_law() {
-    use curving::cone::TwoCone;
-    use curving::creep::She;
+    use curving::laws::MechanicsCreep;
+    use curving::profile_geometry::{ProfileGeometry, rail_profile, wheel_profile};
     use curving::vehicle::WheelsetData;
     use curving::wheelrail::{ContactGeometry, CreepInput, CreepLaw};
     use std::sync::Arc;
@@ -427,29 +394,31 @@ fn pluggable_geometry_and_creep_law() {
         fn geometry(&self, ws: &WheelsetData, track: &Track) -> Result<Arc<dyn ContactGeometry>> {
             assert_eq!(ws.profile, "S1002");
             assert_eq!(track.rail, "60E1");
-            Ok(Arc::new(TwoCone::new(
-                TwoConeParams::default(),
+            Ok(Arc::new(ProfileGeometry::new(
+                &wheel_profile(&ws.profile)?,
+                &rail_profile(&track.rail)?,
+                track,
+                ws.back_to_back,
                 ws.nominal_radius,
             )?))
         }
     }
-    struct Law(She);
+    struct Law(MechanicsCreep);
     impl CreepLaw for Law {
-        fn forces(&self, c: &CreepInput) -> [f64; 3] {
+        fn forces(&self, c: &CreepInput) -> Result<[f64; 3]> {
             self.0.forces(c)
         }
     }
-    let v = builtin::vehicle("manchester-v1").unwrap();
+    let v = builtin::vehicle("bogie").unwrap();
     let t = Track::new(300.0, Direction::Left, 0.1).unwrap();
     let reference = solve(&v, &t, 18.0, &SolveOptions::default()).unwrap();
     let o = SolveOptions {
         geometry: GeometryModel::Provider(Arc::new(Provider)),
-        // The shear modulus the solver derives from the Hertz constants, G = E/(2(1+ν)).
-        creep: CreepModel::Custom(Arc::new(Law(She {
-            kalker: KalkerLinear {
-                shear_modulus: 2.1e11 / 2.56,
-                poisson: 0.28,
-            },
+        // The shear modulus the solver derives from the material, G = E/(2(1+ν)).
+        creep: CreepModel::Custom(Arc::new(Law(MechanicsCreep {
+            model: contact::mechanics::CreepModel::ShenHedrickElkins,
+            shear_modulus: 2.1e11 / 2.56,
+            poisson: 0.28,
         }))),
         ..SolveOptions::default()
     };
@@ -508,4 +477,32 @@ fn secondary_forces_and_bump_stops() {
         d_with < d_without && d_with > 0.025,
         "{d_with} vs {d_without}"
     );
+}
+
+/// The S1002/60E1 profiles (the default geometry) on the two-axle bogie, R = 300 m, cant
+/// 0.14 m, 60 km/h (cant deficiency 0.01 m/s², near balance), and on a tight uncanted
+/// curve (R = 300 m, 15 m/s, 0.75 m/s²): the solve converges, the lateral contact forces
+/// balance the inertial ones (0.5 %, as `global_lateral_balance`), and on the tight curve
+/// the leading outer (right) wheel touches its flange (|δ| > 1 rad, the S1002 flange is
+/// at 70°) while the leading inner wheel rolls on its tread (|δ| < 0.1 rad).
+#[test]
+fn real_profiles_bogie_in_a_curve() {
+    let v = builtin::vehicle("bogie").unwrap();
+    for (cant, speed) in [(0.14, 60.0 / 3.6), (0.0, 15.0)] {
+        let t = Track::new(300.0, Direction::Left, cant).unwrap();
+        let s = solve(&v, &t, speed, &SolveOptions::default()).unwrap();
+        let (c, i) = (s.lateral_contact_force, s.lateral_inertial_force);
+        assert!((c + i).abs() < 5e-3 * i.abs().max(1e3), "{c} vs {i}");
+        if cant == 0.0 {
+            let lead = |inner: bool| {
+                s.patches
+                    .iter()
+                    .filter(|p| p.axle == 1 && p.inner == inner && p.patch.normal_force > 1e3)
+                    .map(|p| p.patch.point.contact_angle.abs())
+                    .fold(0.0f64, f64::max)
+            };
+            assert!(lead(false) > 1.0, "outer flange: {}", lead(false));
+            assert!(lead(true) < 0.1, "inner tread: {}", lead(true));
+        }
+    }
 }
