@@ -11,7 +11,7 @@ use pyo3::types::PyDict;
 use stability::beam::{BeamSupport, BeamTheory};
 use stability::coupling::{Contact, Model};
 use stability::montecarlo::{MonteCarlo, Nominal, Ranges, RunResult, SampledInputs, WheelSource};
-use stability::nyquist::{NyquistOptions, Scratch, nyquist};
+use stability::nyquist::{Instability, NyquistOptions, Scratch, nyquist};
 use stability::poles::closed_loop_poles;
 use stability::rail::{FrfTable, M4, Rail, uic60_concrete};
 use stability::wheel::WheelModes;
@@ -195,6 +195,24 @@ fn model(
     Ok(Model::new(w, rail(rail_spec)?, cs)?)
 }
 
+/// The columns of an instability table (shared by the sweep and the Monte Carlo).
+fn set_instabilities(py: Python<'_>, d: &Bound<'_, PyDict>, inst: &[&Instability]) -> PyResult<()> {
+    let col = |f: fn(&Instability) -> f64| PyArray1::from_iter(py, inst.iter().map(|i| f(i)));
+    let idx =
+        |f: fn(&Instability) -> usize| PyArray1::from_iter(py, inst.iter().map(|i| f(i) as i64));
+    d.set_item("frequency", col(|i| i.frequency))?;
+    d.set_item("margin", col(|i| i.margin))?;
+    d.set_item("branch", idx(|i| i.branch))?;
+    d.set_item("mode", idx(|i| i.mode))?;
+    d.set_item("mode_frequency", col(|i| i.mode_frequency))?;
+    d.set_item("effective_damping", col(|i| i.effective_damping))?;
+    d.set_item(
+        "mechanism",
+        inst.iter().map(|i| i.mechanism.name()).collect::<Vec<_>>(),
+    )?;
+    Ok(())
+}
+
 /// Nyquist sweep: dict of arrays (instabilities and all crossings) plus counts.
 #[allow(clippy::too_many_arguments)]
 #[pyfunction]
@@ -221,35 +239,8 @@ fn _stability_nyquist<'py>(
         )?)
     })?;
     let d = PyDict::new(py);
-    let inst = &r.instabilities;
-    d.set_item(
-        "frequency",
-        PyArray1::from_iter(py, inst.iter().map(|i| i.frequency)),
-    )?;
-    d.set_item(
-        "margin",
-        PyArray1::from_iter(py, inst.iter().map(|i| i.margin)),
-    )?;
-    d.set_item(
-        "branch",
-        PyArray1::from_iter(py, inst.iter().map(|i| i.branch as i64)),
-    )?;
-    d.set_item(
-        "mode",
-        PyArray1::from_iter(py, inst.iter().map(|i| i.mode as i64)),
-    )?;
-    d.set_item(
-        "mode_frequency",
-        PyArray1::from_iter(py, inst.iter().map(|i| i.mode_frequency)),
-    )?;
-    d.set_item(
-        "effective_damping",
-        PyArray1::from_iter(py, inst.iter().map(|i| i.effective_damping)),
-    )?;
-    d.set_item(
-        "mechanism",
-        inst.iter().map(|i| i.mechanism.name()).collect::<Vec<_>>(),
-    )?;
+    let inst: Vec<&Instability> = r.instabilities.iter().collect();
+    set_instabilities(py, &d, &inst)?;
     let c = &r.crossings;
     d.set_item(
         "crossing_frequency",
@@ -475,32 +466,14 @@ fn _stability_monte_carlo<'py>(
             }),
         ),
     )?;
-    let mut run = Vec::new();
-    let mut cols: [Vec<f64>; 4] = Default::default();
-    let mut mode = Vec::new();
-    let mut mech = Vec::new();
-    for r in &res {
-        if let Ok(o) = &r.outcome {
-            for i in &o.instabilities {
-                run.push(r.inputs.run as i64);
-                cols[0].push(i.frequency);
-                cols[1].push(i.margin);
-                cols[2].push(i.mode_frequency);
-                cols[3].push(i.effective_damping);
-                mode.push(i.mode as i64);
-                mech.push(i.mechanism.name());
-            }
-        }
-    }
+    let (run, found): (Vec<i64>, Vec<&Instability>) = res
+        .iter()
+        .filter_map(|r| r.outcome.as_ref().ok().map(|o| (r.inputs.run as i64, o)))
+        .flat_map(|(run, o)| o.instabilities.iter().map(move |i| (run, i)))
+        .unzip();
     let inst = PyDict::new(py);
     inst.set_item("run", PyArray1::from_vec(py, run))?;
-    let [f, m, mf, ed] = cols;
-    inst.set_item("frequency", PyArray1::from_vec(py, f))?;
-    inst.set_item("margin", PyArray1::from_vec(py, m))?;
-    inst.set_item("mode", PyArray1::from_vec(py, mode))?;
-    inst.set_item("mode_frequency", PyArray1::from_vec(py, mf))?;
-    inst.set_item("effective_damping", PyArray1::from_vec(py, ed))?;
-    inst.set_item("mechanism", mech)?;
+    set_instabilities(py, &inst, &found)?;
     d.set_item("instabilities", inst)?;
     Ok(d)
 }
