@@ -78,6 +78,18 @@ pub fn non_negative(name: &str, value: f64) -> Result<f64> {
     }
 }
 
+/// Check that `value` is finite and in `[0, 1]`.
+pub fn unit_interval(name: &str, value: f64) -> Result<f64> {
+    if value.is_finite() && (0.0..=1.0).contains(&value) {
+        Ok(value)
+    } else {
+        Err(Error::input(
+            name,
+            format!("must be in [0, 1], got {value}"),
+        ))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -89,5 +101,13 @@ mod tests {
         assert!(finite("eta", f64::NAN).is_err());
         assert!(non_negative("mu", 0.0).is_ok());
         assert!(non_negative("mu", -0.1).is_err());
+        assert!(unit_interval("lambda", 1.0).is_ok());
+        assert!(
+            unit_interval("lambda", 1.5)
+                .unwrap_err()
+                .to_string()
+                .contains("lambda")
+        );
+        assert!(unit_interval("lambda", f64::NAN).is_err());
     }
 }

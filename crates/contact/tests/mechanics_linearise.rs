@@ -109,6 +109,21 @@ fn fd_jacobian(
 
 /// SHE: the analytic Jacobian (chain rule through ε(β) and μ(c)) against finite differences,
 /// in the partial-slip (β < 3) and the saturated (β > 3) branch, for every friction law.
+/// Every Jacobian entry within `rtol` of the largest finite-difference entry.
+fn assert_jacobian_close(j: &[[f64; 3]; 3], fd: &[[f64; 3]; 3], rtol: f64, what: &str) {
+    let scale = fd.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
+    for i in 0..3 {
+        for j_ in 0..3 {
+            assert!(
+                (j[i][j_] - fd[i][j_]).abs() <= rtol * scale,
+                "{what} J{i}{j_}: {} vs {}",
+                j[i][j_],
+                fd[i][j_]
+            );
+        }
+    }
+}
+
 #[test]
 fn jacobian_she_analytic_matches_fd() {
     let p = patch();
@@ -132,18 +147,8 @@ fn jacobian_she_analytic_matches_fd() {
         for c in [[1.5e-3, 4e-3, -0.05], [0.01, -0.02, 0.3]] {
             let lc = linearise(&CreepModel::ShenHedrickElkins, &p, 20.0, c, law).unwrap();
             let fd = fd_jacobian(&CreepModel::ShenHedrickElkins, &p, c, law, 20.0, 1e-8);
-            let scale = fd.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
-            for i in 0..3 {
-                for j in 0..3 {
-                    // FD truncation (h/κ)² and round-off ~1e-16 κ/h: 1e-6 of the largest entry
-                    assert!(
-                        (lc.jacobian[i][j] - fd[i][j]).abs() <= 1e-6 * scale,
-                        "{law:?} {c:?} J{i}{j}: {} vs {}",
-                        lc.jacobian[i][j],
-                        fd[i][j]
-                    );
-                }
-            }
+            // FD truncation (h/κ)² and round-off ~1e-16 κ/h: 1e-6 of the largest entry
+            assert_jacobian_close(&lc.jacobian, &fd, 1e-6, &format!("{law:?} {c:?}"));
         }
     }
 }
@@ -214,17 +219,8 @@ fn jacobian_fastsim_matches_fd() {
                 assert!((f[i] - plain[i]).abs() <= tol, "forces {f:?} {plain:?}");
             }
             let fd = fd_jacobian(&model, &p, c, &flat, v, 1e-7);
-            let scale = fd.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
-            for i in 0..3 {
-                for j in 0..3 {
-                    let e = jac[i][j] / n;
-                    assert!(
-                        (e - fd[i][j]).abs() <= 1e-5 * scale,
-                        "{bound:?} {c:?} J{i}{j}: {e} vs {}",
-                        fd[i][j]
-                    );
-                }
-            }
+            let normalised = jac.map(|row| row.map(|e| e / n));
+            assert_jacobian_close(&normalised, &fd, 1e-5, &format!("{bound:?} {c:?}"));
             let law = FrictionLaw::Falling {
                 mu0: 0.35,
                 lambda: 0.65,
@@ -241,17 +237,7 @@ fn jacobian_fastsim_matches_fd() {
                 "fast and general entry agree"
             );
             let fd = fd_jacobian(&model, &p, c, &law, v, 1e-7);
-            let scale = fd.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
-            for i in 0..3 {
-                for j in 0..3 {
-                    assert!(
-                        (lc.jacobian[i][j] - fd[i][j]).abs() <= 1e-5 * scale,
-                        "falling {bound:?} {c:?} J{i}{j}: {} vs {}",
-                        lc.jacobian[i][j],
-                        fd[i][j]
-                    );
-                }
-            }
+            assert_jacobian_close(&lc.jacobian, &fd, 1e-5, &format!("falling {bound:?} {c:?}"));
         }
     }
 }

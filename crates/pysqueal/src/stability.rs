@@ -415,40 +415,23 @@ fn _stability_monte_carlo<'py>(
     })?;
     let d = PyDict::new(py);
     let inp: Vec<&SampledInputs> = res.iter().map(|r| &r.inputs).collect();
+    let col = |f: fn(&SampledInputs) -> f64| PyArray1::from_iter(py, inp.iter().map(|i| f(i)));
     d.set_item(
         "run",
         PyArray1::from_iter(py, inp.iter().map(|i| i.run as i64)),
     )?;
-    d.set_item(
-        "normal_load",
-        PyArray1::from_iter(py, inp.iter().map(|i| i.normal_load)),
-    )?;
-    d.set_item(
-        "speed",
-        PyArray1::from_iter(py, inp.iter().map(|i| i.speed)),
-    )?;
-    d.set_item(
-        "kappa",
-        PyArray1::from_iter(py, inp.iter().map(|i| i.kappa)),
-    )?;
-    d.set_item(
-        "lambda",
-        PyArray1::from_iter(py, inp.iter().map(|i| i.lambda)),
-    )?;
-    d.set_item(
-        "contact_angle",
-        PyArray1::from_iter(py, inp.iter().map(|i| i.contact_angle)),
-    )?;
+    d.set_item("normal_load", col(|i| i.normal_load))?;
+    d.set_item("speed", col(|i| i.speed))?;
+    d.set_item("kappa", col(|i| i.kappa))?;
+    d.set_item("lambda", col(|i| i.lambda))?;
+    d.set_item("contact_angle", col(|i| i.contact_angle))?;
     for (k, name) in ["xi", "eta", "phi"].iter().enumerate() {
         d.set_item(
             *name,
             PyArray1::from_iter(py, inp.iter().map(|i| i.creepage[k])),
         )?;
     }
-    d.set_item(
-        "lateral_position",
-        PyArray1::from_iter(py, inp.iter().map(|i| i.lateral_position)),
-    )?;
+    d.set_item("lateral_position", col(|i| i.lateral_position))?;
     d.set_item(
         "error",
         res.iter()

@@ -9,7 +9,7 @@
 //! `γ_tot = √(ξ² + η²)`, or with the spin included `γ_tot = √(ξ² + η² + (c φ)²)` with
 //! Kalker's characteristic length `c = √(ab)` (which makes `c φ` dimensionless).
 
-use crate::error::{Error, Result, finite, non_negative, positive};
+use crate::error::{Result, finite, non_negative, positive, unit_interval};
 
 /// `γ_tot` as stated in the module doc.
 pub fn total_creepage(creepage: [f64; 3], a: f64, b: f64, include_spin: bool) -> f64 {
@@ -68,12 +68,7 @@ impl FrictionLaw {
                 mu0, lambda, kappa, ..
             } => {
                 non_negative("mu0", mu0)?;
-                if !(lambda.is_finite() && (0.0..=1.0).contains(&lambda)) {
-                    return Err(Error::input(
-                        "lambda",
-                        format!("must be in [0, 1], got {lambda}"),
-                    ));
-                }
+                unit_interval("lambda", lambda)?;
                 positive("kappa", kappa)?;
             }
             FrictionLaw::Exponential {
@@ -83,12 +78,7 @@ impl FrictionLaw {
                 ..
             } => {
                 non_negative("mu0", mu0)?;
-                if !(a_ratio.is_finite() && (0.0..=1.0).contains(&a_ratio)) {
-                    return Err(Error::input(
-                        "a_ratio",
-                        format!("must be in [0, 1], got {a_ratio}"),
-                    ));
-                }
+                unit_interval("a_ratio", a_ratio)?;
                 non_negative("b_decay", b_decay)?;
             }
         }
