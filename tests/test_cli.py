@@ -18,6 +18,10 @@ def test_example_is_the_paper_study():
     assert s.radius == 300.0 and s.cant == 0.14 and s.direction == "left" and s.axle == 3
     assert s.ranges["normal_load"] == 0.05 and s.ranges["creepage"] == (0.1, 0.1, 0.1)
     assert s.lambda_ == 0.65 and s.runs == 50
+    # The paper's model: axial and radial receptances (Fig. 2), no longitudinal coupling.
+    assert s.directions == ("lateral", "normal", "spin")
+    no_key = case.example_text().replace('directions = ["lateral", "normal", "spin"]', "")
+    assert case.parse(no_key).directions == case.DIRECTIONS
 
 
 @pytest.mark.parametrize(
@@ -29,6 +33,9 @@ def test_example_is_the_paper_study():
         (("friction = 0.6", "friction = \"high\""), "cases[1].friction"),
         (("name = \"Case 3\"", "name = \"Case 3\"\nsped = 3.0"), "cases[2].sped"),
         (("model = \"timoshenko\"", "model = \"steel\""), "rail.model"),
+        (("directions = [\"lateral\", \"normal\", \"spin\"]", "directions = [\"lateral\", \"up\"]"),
+         "squeal.directions"),
+        (("directions = [\"lateral\", \"normal\", \"spin\"]", "directions = []"), "squeal.directions"),
     ],
 )
 def test_case_errors_name_the_key(edit, key):

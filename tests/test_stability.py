@@ -135,6 +135,31 @@ def test_no_friction_stable_on_timoshenko_rail():
         st.crossings(w, c, rail=st.TimoshenkoRail()).filter(~pl.col("downward")).height
 
 
+def test_directions_leave_out_longitudinal_coupling():
+    """A cos/sin pair (lateral / longitudinal members, equal frequency) under an isotropic
+    falling-friction law: unstable along the creep direction with all four directions,
+    stable without the longitudinal one, which equals a wheel with no longitudinal motion
+    (the closed form is in crates/stability/tests/degenerate_pair.rs)."""
+    g, mu0, lam, kap = math.hypot(0.0058, 0.0074), 0.35, 0.65, 0.009
+    e = math.exp(-kap / g)
+    mu, dmu = mu0 * (1 - lam * e), -mu0 * lam * e * kap / g**2
+    u = np.array([0.0058, 0.0074]) / g
+    j = np.zeros((3, 3))
+    j[:2, :2] = -(mu / g) * (np.eye(2) - np.outer(u, u)) - dmu * np.outer(u, u)
+    c = st.LinearContact(36.7e3, 23.9, 1e9, j, [-0.2, -0.25, 0.0])
+    pair = lambda b: st.WheelModes([1121.0] * 2, [6e-4] * 2, [[b, 0, 0, 0], [0, 0.12, 0, 0]])  # noqa: E731
+    full = st.analyse(pair(0.07), c)
+    assert full.height == 1 and full["mechanism"][0] == "falling_friction"
+    assert st.analyse(pair(0.07), c, method="poles").height == 1
+    paper = st.analyse(pair(0.07), c, directions=st.PAPER_DIRECTIONS)
+    assert paper.height == 0
+    assert st.analyse(pair(0.07), c, method="poles", directions=st.PAPER_DIRECTIONS).height == 0
+    assert st.analyse(pair(0.0), c).height == 0
+    for bad in (["vertical"], "lateral", ["lateral", "lateral"], []):
+        with pytest.raises(squeal.InputError, match="directions"):
+            st.analyse(pair(0.07), c, directions=bad)
+
+
 def test_bad_input():
     good = dict(frequency=[1000.0], damping=[1e-4], shapes=[[0, 0.1, 0, 0]])
     for bad, name in (

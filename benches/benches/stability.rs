@@ -5,7 +5,7 @@
 //! `benches/numpy_baseline.py` (same formulas), so the NumPy speed baseline sweeps the same
 //! open loop.
 use criterion::{Criterion, criterion_group, criterion_main};
-use stability::coupling::{Contact, Model};
+use stability::coupling::{Contact, Directions, Model};
 use stability::eig::ComplexEig;
 use stability::montecarlo::{MonteCarlo, Nominal, Ranges, SampledInputs, WheelSource};
 use stability::nyquist::{NyquistOptions, Scratch, nyquist};
@@ -109,6 +109,7 @@ fn bench(c: &mut Criterion) {
         wheel: WheelSource::Modes(wheel()),
         rail: Rail::uic60_timoshenko(),
         options: o,
+        directions: Directions::ALL,
     };
     let mut g = c.benchmark_group("stability/monte_carlo");
     g.sample_size(10);

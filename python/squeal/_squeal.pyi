@@ -163,17 +163,18 @@ def _stability_rail_mobility(
 def _stability_nyquist(
     frequency: list[float], damping: list[float], n_contacts: int, shapes: list[float],
     contacts: list[_ContactSpec], rail_spec: _RailSpec, f_min: float, f_max: float, base_points: int,
+    directions: list[str],
 ) -> dict[str, _Any]: ...
 def _stability_poles(
     frequency: list[float], damping: list[float], n_contacts: int, shapes: list[float],
-    contacts: list[_ContactSpec], rail_spec: _RailSpec,
+    contacts: list[_ContactSpec], rail_spec: _RailSpec, directions: list[str],
 ) -> tuple[_NDArray[_np.float64], _NDArray[_np.float64]]: ...
 def _stability_monte_carlo(
     frequency: list[float], damping: list[float], shapes: list[float],
     linearise: _Callable[[dict[str, _Any]], tuple[float, float, float, list[float], list[float]]],
     nominal: list[float], ranges: list[float], rail_spec: _RailSpec, f_min: float, f_max: float,
     base_points: int, seed: int, start: int, stop: int, threads: int,
-    table: tuple[str, str, str, float] | None,
+    table: tuple[str, str, str, float] | None, directions: list[str],
 ) -> dict[str, _Any]: ...
 def _stability_modes_from_table(
     path: str, y: list[float], angle: list[float], side: str, damping: str, low_damping: float,

@@ -16,6 +16,10 @@ from typing import Any
 
 from squeal.errors import InputError
 
+# The contact directions the squeal model can couple, in the order of its 4-DOF contact vector
+# (crates/stability coupling::Directions).
+DIRECTIONS = ("longitudinal", "lateral", "normal", "spin")
+
 
 @dataclass(frozen=True)
 class PaperInputs:
@@ -59,6 +63,7 @@ class Study:
     ranges: dict[str, Any]
     cases: list[OperatingPoint] = field(default_factory=list)
     source: str = "<built-in>"
+    directions: tuple[str, ...] = DIRECTIONS
 
 
 _SCHEMA: dict[str, dict[str, tuple[type, Any]]] = {
@@ -67,7 +72,8 @@ _SCHEMA: dict[str, dict[str, tuple[type, Any]]] = {
     "track": {"radius": (float, None), "cant": (float, 0.0), "direction": (str, "left"),
               "inclination": (float, 0.025)},
     "squeal": {"axle": (int, 3), "wheel": (str, "inner"), "lambda": (float, 0.65), "kappa_method": (str, "she"),
-               "fastsim_grid": (int, 40), "f_min": (float, 50.0), "f_max": (float, 10000.0)},
+               "fastsim_grid": (int, 40), "f_min": (float, 50.0), "f_max": (float, 10000.0),
+               "directions": (list, list(DIRECTIONS))},
     "wheel": {"builtin": (str, "x60"), "modal_table": (str, "")},
     "rail": {"model": (str, "timoshenko")},
     "monte_carlo": {"runs": (int, 50), "seed": (int, 0), "normal_load": (float, 0.05), "speed": (float, 0.05),
@@ -171,6 +177,9 @@ def parse(text: str, source: str = "<string>") -> Study:
         (mc["runs"] >= 1, "monte_carlo.runs", "must be >= 1"),
         (mc["seed"] >= 0, "monte_carlo.seed", "must be >= 0"),
         (len(mc["creepage"]) == 3, "monte_carlo.creepage", "must be [xi, eta, phi] half-widths"),
+        (bool(q["directions"]) and all(d in DIRECTIONS for d in q["directions"])
+         and len(set(q["directions"])) == len(q["directions"]), "squeal.directions",
+         f"must be distinct names from {list(DIRECTIONS)}, got {q['directions']!r}"),
     ]
     for ok, key, why in checks:
         if not ok:
@@ -183,6 +192,7 @@ def parse(text: str, source: str = "<string>") -> Study:
         kappa_method=q["kappa_method"], fastsim_grid=q["fastsim_grid"], f_min=q["f_min"], f_max=q["f_max"],
         wheel=s["wheel"]["builtin"], modal_table=s["wheel"]["modal_table"] or None, rail=s["rail"]["model"],
         runs=mc["runs"], seed=mc["seed"], ranges=ranges, cases=cases, source=source,
+        directions=tuple(q["directions"]),
     )
 
 

@@ -23,6 +23,7 @@ import polars as pl
 
 from squeal import _squeal
 from squeal._linear import LinearContact
+from squeal.case import DIRECTIONS
 from squeal.errors import InputError
 
 __all__ = [
@@ -278,6 +279,22 @@ def _band(f_min, f_max):
     return a, b
 
 
+PAPER_DIRECTIONS = ("lateral", "normal", "spin")
+"""The paper's model: axial and radial receptances (its Fig. 2), no longitudinal coupling."""
+
+
+def _directions(directions) -> list[str]:
+    """Validated direction names (``None``: all four); Rust checks names and repeats again."""
+    if directions is None:
+        return list(DIRECTIONS)
+    if isinstance(directions, str) or not all(isinstance(d, str) for d in directions):
+        raise _bad("directions", f"must be a sequence of names from {DIRECTIONS}, got {directions!r}")
+    bad = [d for d in directions if d not in DIRECTIONS]
+    if bad:
+        raise _bad("directions", f"unknown direction(s) {bad}; expected some of {DIRECTIONS}")
+    return list(directions)
+
+
 def _label_modes(df: pl.DataFrame, wheel: WheelModes) -> pl.DataFrame:
     idx = df["mode"].to_numpy()
     nd = [None] * idx.size if wheel.nodal_diameters is None else wheel.nodal_diameters[idx]
@@ -298,14 +315,18 @@ def analyse(
     method: str = "nyquist",
     contact_angle: float | Sequence[float] = 0.0,
     base_points: int = 400,
+    directions: Sequence[str] | None = None,
 ) -> pl.DataFrame:
     """Stability of the wheel/rail/contact loop.
 
     ``method="nyquist"``: one row per predicted instability — ``frequency`` (Hz, crossing of
     the real axis beyond +1), ``margin`` (real part of the eigenvalue there, > 1), ``mode``
     (index of the dominant wheel mode), ``mode_frequency``, ``nodal_diameters``,
-    ``mode_type``, ``effective_damping`` (ζ − ψᵀA_vψ/2ω of that mode) and ``mechanism``
-    (``falling_friction`` if that mode alone is negatively damped, else ``mode_coupling``).
+    ``mode_type``, ``effective_damping`` (ζ − ψᵀA_vψ/2ω of that mode, or of the most
+    negatively damped combination of its degenerate cos/sin pair) and ``mechanism``
+    (``falling_friction`` if that is negative, else ``mode_coupling``).
+    ``directions``: the contact directions coupled (:data:`DIRECTIONS`, default all four;
+    :data:`PAPER_DIRECTIONS` is the paper's model without longitudinal coupling).
     ``method="poles"`` (rigid rail only): unstable closed-loop eigenvalues as ``frequency``
     (Hz) and ``growth_rate`` (1/s). ``contact`` may be a list (two contacts on one wheel).
     """
@@ -314,15 +335,16 @@ def analyse(
     rail = _rail(rail)
     a, b = _band(f_min, f_max)
     cs = _contacts(contact, contact_angle, wheel.n_contacts)
+    dirs = _directions(directions)
     if method == "poles":
-        f, g = _squeal._stability_poles(*wheel._args(), cs, rail._spec())
+        f, g = _squeal._stability_poles(*wheel._args(), cs, rail._spec(), dirs)
         keep = (np.asarray(g) > 0) & (np.asarray(f) >= 0)
         return pl.DataFrame({"frequency": np.asarray(f)[keep], "growth_rate": np.asarray(g)[keep]})
     if method != "nyquist":
         raise _bad("method", f'must be "nyquist" or "poles", got {method!r}')
     if not isinstance(base_points, int) or base_points < 2:
         raise _bad("base_points", "must be an integer >= 2")
-    d = _squeal._stability_nyquist(*wheel._args(), cs, rail._spec(), a, b, base_points)
+    d = _squeal._stability_nyquist(*wheel._args(), cs, rail._spec(), a, b, base_points, dirs)
     df = pl.DataFrame(
         {k: d[k] for k in ("frequency", "margin", "mode", "mode_frequency", "effective_damping", "mechanism", "branch")},
         schema={"frequency": pl.Float64, "margin": pl.Float64, "mode": pl.Int64, "mode_frequency": pl.Float64,
@@ -332,14 +354,14 @@ def analyse(
 
 
 def crossings(wheel: WheelModes, contact, *, rail=None, f_min=50.0, f_max=10000.0, contact_angle=0.0,
-              base_points: int = 400) -> pl.DataFrame:
+              base_points: int = 400, directions: Sequence[str] | None = None) -> pl.DataFrame:
     """Every crossing of the real axis beyond +1 by a tracked eigenvalue branch
     (``downward`` destabilising, upward stabilising); their net count is the number of
     unstable closed-loop pairs."""
     rail = _rail(rail)
     a, b = _band(f_min, f_max)
     cs = _contacts(contact, contact_angle, wheel.n_contacts)
-    d = _squeal._stability_nyquist(*wheel._args(), cs, rail._spec(), a, b, base_points)
+    d = _squeal._stability_nyquist(*wheel._args(), cs, rail._spec(), a, b, base_points, _directions(directions))
     return pl.DataFrame(
         {"frequency": d["crossing_frequency"], "real": d["crossing_real"], "branch": d["crossing_branch"],
          "downward": d["crossing_downward"]},
@@ -455,6 +477,7 @@ def monte_carlo(
     base_points: int = 400,
     progress: bool = True,
     chunk: int | None = None,
+    directions: Sequence[str] | None = None,
 ) -> MonteCarloResult:
     """Monte Carlo of the Nyquist analysis over the Table 4 inputs.
 
@@ -464,6 +487,7 @@ def monte_carlo(
     (0 = all cores). Runs go in chunks with a tqdm progress bar; Ctrl-C stops after the
     current chunk and raises KeyboardInterrupt. ``wheel``: fixed modes at the contact point
     (:class:`WheelModes`), or a :class:`TableWheel` whose contact point follows each run.
+    ``directions``: the coupled contact directions, as in :func:`analyse`.
     """
     table = None
     if isinstance(wheel, TableWheel):
@@ -480,6 +504,7 @@ def monte_carlo(
             raise _bad(name, f"must be a non-negative integer, got {v!r}")
     rail = _rail(rail)
     a, b = _band(f_min, f_max)
+    dirs = _directions(directions)
     nom, rng = nominal._list(), (ranges or Ranges())._list()
     chunk = chunk or max(4, 2 * (threads or 2))
     fn = _adapter(linearise)
@@ -494,7 +519,7 @@ def monte_carlo(
             stop = min(runs, start + chunk)
             parts.append(_squeal._stability_monte_carlo(
                 wheel.frequency.tolist(), wheel.damping.tolist(), wheel.shapes.ravel().tolist(), fn, nom, rng,
-                rail._spec(), a, b, base_points, seed, start, stop, threads, table))
+                rail._spec(), a, b, base_points, seed, start, stop, threads, table, dirs))
             if bar is not None:
                 bar.update(stop - start)
     finally:

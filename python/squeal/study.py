@@ -152,7 +152,7 @@ def squeal_case(study: Study, op: OperatingPoint, s: Steady, table: Path, *, thr
     res = stability.monte_carlo(modes, linearisation(study, op, s), nominal, rail=_rail(study),
                                 runs=study.runs if runs is None else runs, seed=study.seed if seed is None else seed,
                                 threads=threads, ranges=ranges, f_min=study.f_min, f_max=study.f_max,
-                                progress=progress)
+                                progress=progress, directions=study.directions)
     labels = wheel.read_modal_table(table)
     inst = res.instabilities.with_columns(
         pl.Series("mode_label", [labels.label(int(m)) for m in res.instabilities["mode"]], dtype=pl.Utf8))

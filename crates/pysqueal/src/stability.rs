@@ -9,7 +9,7 @@ use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use stability::beam::{BeamSupport, BeamTheory};
-use stability::coupling::{Contact, Model};
+use stability::coupling::{Contact, Directions, Model};
 use stability::montecarlo::{MonteCarlo, Nominal, Ranges, RunResult, SampledInputs, WheelSource};
 use stability::nyquist::{Instability, NyquistOptions, Scratch, nyquist};
 use stability::poles::closed_loop_poles;
@@ -186,13 +186,14 @@ fn model(
     shapes: &[f64],
     contacts: &[ContactSpec],
     rail_spec: &RailSpec,
+    directions: &[String],
 ) -> BindResult<Model> {
     let w = wheel(freq, damping, n_contacts, shapes)?;
     let cs = contacts
         .iter()
         .map(linear)
         .collect::<BindResult<Vec<_>>>()?;
-    Ok(Model::new(w, rail(rail_spec)?, cs)?)
+    Ok(Model::new(w, rail(rail_spec)?, cs)?.with_directions(Directions::from_names(directions)?))
 }
 
 /// The columns of an instability table (shared by the sweep and the Monte Carlo).
@@ -227,10 +228,17 @@ fn _stability_nyquist<'py>(
     f_min: f64,
     f_max: f64,
     base_points: usize,
+    directions: Vec<String>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let r = detached(py, move || {
         let m = model(
-            &frequency, &damping, n_contacts, &shapes, &contacts, &rail_spec,
+            &frequency,
+            &damping,
+            n_contacts,
+            &shapes,
+            &contacts,
+            &rail_spec,
+            &directions,
         )?;
         Ok(nyquist(
             &m,
@@ -274,10 +282,17 @@ fn _stability_poles<'py>(
     shapes: Vec<f64>,
     contacts: Vec<ContactSpec>,
     rail_spec: RailSpec,
+    directions: Vec<String>,
 ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>)> {
     let p = detached(py, move || {
         let m = model(
-            &frequency, &damping, n_contacts, &shapes, &contacts, &rail_spec,
+            &frequency,
+            &damping,
+            n_contacts,
+            &shapes,
+            &contacts,
+            &rail_spec,
+            &directions,
         )?;
         Ok(closed_loop_poles(&m)?)
     })?;
@@ -366,6 +381,7 @@ fn _stability_monte_carlo<'py>(
     stop: usize,
     threads: usize,
     table: Option<(std::path::PathBuf, String, String, f64)>,
+    directions: Vec<String>,
 ) -> PyResult<Bound<'py, PyDict>> {
     if nominal.len() != 9 || ranges.len() != 8 {
         return Err(BindError::from(Error::input(
@@ -406,6 +422,7 @@ fn _stability_monte_carlo<'py>(
             },
             rail: rail(&rail_spec)?,
             options: options(f_min, f_max, base_points),
+            directions: Directions::from_names(&directions)?,
         };
         Ok(mc.run(
             &|i: &SampledInputs| py_linearise(&linearise, i),

@@ -8,6 +8,11 @@
 //! and `A_tz = f0·A_zz` (steady force ratios times ΔN). The open loop is
 //! `G(ω) = A(ω)·Y(ω) = −K_c·Y(ω)` and the closed loop is unstable where `det(I − G) = 0`
 //! has roots in the right half plane.
+//!
+//! [`Directions`] selects which of the four contact directions are dynamically coupled; an
+//! excluded direction keeps its steady force and its relative velocity does not feed back
+//! (its row and column of `A` are zero), which is the same as a wheel and rail that are rigid
+//! in that direction at the contact.
 
 use crate::rail::{M4, Rail, rotate};
 use crate::wheel::{DOF, WheelModes};
@@ -28,17 +33,93 @@ pub struct Contact {
     pub angle: f64,
 }
 
+/// The contact directions `[x, y, z, spin]` that take part in the vibration.
+///
+/// All four by default. The paper's model (Alfi et al., after Huang 2007) works with the
+/// wheel's axial and radial receptances (its Fig. 2) and the lateral creep curve (its Fig. 4):
+/// [`Directions::WITHOUT_LONGITUDINAL`] is that model; the difference matters where a
+/// degenerate (cos/sin) mode pair can align its motion with the creep direction
+/// (docs/stability.md, "Coupled directions").
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Directions {
+    pub longitudinal: bool,
+    pub lateral: bool,
+    pub normal: bool,
+    pub spin: bool,
+}
+
+impl Default for Directions {
+    fn default() -> Self {
+        Self::ALL
+    }
+}
+
+impl Directions {
+    pub const ALL: Self = Self {
+        longitudinal: true,
+        lateral: true,
+        normal: true,
+        spin: true,
+    };
+    pub const WITHOUT_LONGITUDINAL: Self = Self {
+        longitudinal: false,
+        ..Self::ALL
+    };
+    /// Names in DOF order, as accepted by [`Directions::from_names`].
+    pub const NAMES: [&'static str; DOF] = ["longitudinal", "lateral", "normal", "spin"];
+
+    /// Coupled flag per DOF `[x, y, z, spin]`.
+    pub fn mask(self) -> [bool; DOF] {
+        [self.longitudinal, self.lateral, self.normal, self.spin]
+    }
+
+    /// From direction names (each of [`Directions::NAMES`] at most once, at least one).
+    pub fn from_names<S: AsRef<str>>(names: &[S]) -> Result<Self> {
+        let mut m = [false; DOF];
+        for n in names {
+            let n = n.as_ref();
+            let k = Self::NAMES.iter().position(|&x| x == n).ok_or_else(|| {
+                Error::input(
+                    "directions",
+                    format!(
+                        "unknown direction {n:?} (expected some of {:?})",
+                        Self::NAMES
+                    ),
+                )
+            })?;
+            if m[k] {
+                return Err(Error::input("directions", format!("{n:?} given twice")));
+            }
+            m[k] = true;
+        }
+        if !m.contains(&true) {
+            return Err(Error::input(
+                "directions",
+                "at least one direction must be coupled",
+            ));
+        }
+        Ok(Self {
+            longitudinal: m[0],
+            lateral: m[1],
+            normal: m[2],
+            spin: m[3],
+        })
+    }
+}
+
 /// Wheel, rail and contacts.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Model {
     pub wheel: WheelModes,
     pub rail: Rail,
     pub contacts: Vec<Contact>,
+    pub directions: Directions,
 }
 
 /// Velocity-proportional (`A_v`) and displacement-proportional (`A_u`) parts of the contact
-/// law of one contact: `F = A_v Δv + A_u Δu`, 4×4 each.
-pub fn contact_law(c: &LinearContact) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
+/// law of one contact: `F = A_v Δv + A_u Δu`, 4×4 each; rows and columns of the directions
+/// that are not coupled are zero.
+pub fn contact_law(c: &LinearContact, directions: Directions) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
     let mut av = [[0.0; 4]; 4];
     let mut au = [[0.0; 4]; 4];
     let g = c.normal_load / c.speed;
@@ -49,6 +130,16 @@ pub fn contact_law(c: &LinearContact) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
         au[i][2] = -c.normal_stiffness * c.steady_force[a];
     }
     au[2][2] = -c.normal_stiffness;
+    for (k, on) in directions.mask().into_iter().enumerate() {
+        if !on {
+            for i in 0..DOF {
+                av[k][i] = 0.0;
+                av[i][k] = 0.0;
+                au[k][i] = 0.0;
+                au[i][k] = 0.0;
+            }
+        }
+    }
     (av, au)
 }
 
@@ -79,7 +170,19 @@ impl Model {
             wheel,
             rail,
             contacts,
+            directions: Directions::ALL,
         })
+    }
+
+    /// The same model with only `directions` coupled.
+    pub fn with_directions(mut self, directions: Directions) -> Self {
+        self.directions = directions;
+        self
+    }
+
+    /// Contact law of contact `c` with this model's directions.
+    pub fn law(&self, c: usize) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
+        contact_law(&self.contacts[c].linear, self.directions)
     }
 
     /// Size of the open loop: 4 per contact.
@@ -123,8 +226,8 @@ impl Model {
         let w = TAU * frequency;
         let inv_iw = C64::new(0.0, -1.0 / w);
         g[..m * m].fill(C64::new(0.0, 0.0));
-        for (c, cc) in self.contacts.iter().enumerate() {
-            let (av, au) = contact_law(&cc.linear);
+        for c in 0..self.contacts.len() {
+            let (av, au) = self.law(c);
             for i in 0..DOF {
                 let row = c * DOF + i;
                 for k in 0..DOF {

@@ -5,7 +5,7 @@
 //! so every run is reproducible on its own and the whole result is bit-identical for any
 //! number of threads or any chunking of the run range.
 
-use crate::coupling::{Contact, Model};
+use crate::coupling::{Contact, Directions, Model};
 use crate::modal::ModalTable;
 use crate::nyquist::{GridCache, NyquistOptions, NyquistResult, Scratch, nyquist_cached};
 use crate::rail::Rail;
@@ -105,6 +105,8 @@ pub struct MonteCarlo {
     pub wheel: WheelSource,
     pub rail: Rail,
     pub options: NyquistOptions,
+    /// Contact directions coupled in every run.
+    pub directions: Directions,
 }
 
 /// Outcome of one run: its inputs and either its sweep or why it failed.
@@ -218,7 +220,8 @@ impl MonteCarlo {
             linear,
             angle: inputs.contact_angle,
         };
-        let model = Model::new(wheel, self.rail.clone(), vec![contact])?;
+        let model =
+            Model::new(wheel, self.rail.clone(), vec![contact])?.with_directions(self.directions);
         nyquist_cached(&model, &self.options, s, cache)
     }
 

@@ -8,8 +8,8 @@
 //! pass close and creates crossings that do not exist), and crossings of one branch that
 //! cancel are paired off; the remaining downward crossings are the instabilities.
 
-use crate::coupling::{Model, contact_law};
-use crate::eig::ComplexEig;
+use crate::coupling::Model;
+use crate::eig::{ComplexEig, RealEig};
 use crate::grid::{GridOptions, frequency_grid};
 use crate::rail::{M4, Rail};
 use crate::wheel::{DOF, WheelModes};
@@ -97,11 +97,12 @@ pub struct Crossing {
 /// Objective mechanism classification of an instability.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Mechanism {
-    /// The dominant wheel mode alone is negatively damped by the contact:
-    /// `ψᵀ A_v ψ > 2 ζ ω` (its effective damping ratio is negative).
+    /// The dominant wheel mode is negatively damped by the contact: `ψᵀ A_v ψ > 2 ζ ω` (its
+    /// effective damping ratio is negative); for a degenerate cos/sin pair, its most
+    /// fed-back combination is (see `group_feedback`).
     FallingFriction,
-    /// The dominant mode alone is stable: the instability needs two or more modes
-    /// exchanging energy through the contact coupling.
+    /// The dominant mode (or degenerate group) alone is stable: the instability needs modes
+    /// of different frequencies exchanging energy through the contact coupling.
     ModeCoupling,
 }
 
@@ -126,7 +127,8 @@ pub struct Instability {
     pub mode: usize,
     /// Its natural frequency (Hz).
     pub mode_frequency: f64,
-    /// Its damping ratio including the contact's velocity feedback, `ζ − ψᵀA_vψ/(2ω)`.
+    /// Its damping ratio including the contact's velocity feedback, `ζ − ψᵀA_vψ/(2ω)`; for a
+    /// degenerate pair, of its most negatively damped combination.
     pub effective_damping: f64,
     pub mechanism: Mechanism,
 }
@@ -521,15 +523,57 @@ fn refine(
     Ok(chord(fa, la, fb, lb))
 }
 
+/// Relative frequency difference below which two modes are one degenerate group (the cos and
+/// sin members of an axisymmetric wheel's (n, m) mode have equal frequencies by symmetry).
+const DEGENERATE: f64 = 1e-6;
+
+/// Largest velocity feedback `cᵀ(ΨᵀA_vΨ)c` over unit combinations `c` of the modes degenerate
+/// with mode `r` (itself alone: `ψᵀA_vψ`). Any combination of a degenerate group is a mode, so
+/// the group is negatively damped when its most fed-back combination is — e.g. the
+/// combination whose contact motion lies along the creep direction.
+fn group_feedback(wheel: &WheelModes, laws: &[([[f64; 4]; 4], [[f64; 4]; 4])], r: usize) -> f64 {
+    let fr = wheel.frequency()[r];
+    let group: Vec<usize> = (0..wheel.n_modes())
+        .filter(|&k| (wheel.frequency()[k] - fr).abs() <= DEGENERATE * fr)
+        .collect();
+    let g = group.len();
+    let mut m = vec![0.0; g * g];
+    for (p, &k) in group.iter().enumerate() {
+        for (q, &l) in group.iter().enumerate() {
+            for (ci, (av, _)) in laws.iter().enumerate() {
+                let (pk, pl) = (wheel.shape(k, ci), wheel.shape(l, ci));
+                for i in 0..DOF {
+                    for j in 0..DOF {
+                        // symmetric part: only it enters the energy balance cᵀ S c
+                        m[p * g + q] += 0.5 * (pk[i] * av[i][j] * pl[j] + pl[i] * av[i][j] * pk[j]);
+                    }
+                }
+            }
+        }
+    }
+    let own = group.iter().position(|&k| k == r).unwrap_or(0);
+    if g == 1 {
+        return m[0];
+    }
+    let mut eig = RealEig::new(g);
+    for p in 0..g {
+        for q in 0..g {
+            eig.matrix()[(p, q)] = m[p * g + q];
+        }
+    }
+    // Symmetric: real eigenvalues. A solver failure (not seen for g = 2) falls back to the
+    // dominant mode alone.
+    match eig.eigenvalues() {
+        Ok(l) => l.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max),
+        Err(_) => m[own * g + own],
+    }
+}
+
 /// Dominant mode, effective damping and mechanism at a crossing.
 fn describe(model: &Model, c: &Crossing) -> Instability {
     let w = TAU * c.frequency;
     let wheel = &model.wheel;
-    let laws: Vec<_> = model
-        .contacts
-        .iter()
-        .map(|k| contact_law(&k.linear))
-        .collect();
+    let laws: Vec<_> = (0..model.contacts.len()).map(|c| model.law(c)).collect();
     let inv_iw = C64::new(0.0, -1.0 / w);
     let mut best = (0usize, -1.0f64);
     for r in 0..wheel.n_modes() {
@@ -555,16 +599,7 @@ fn describe(model: &Model, c: &Crossing) -> Instability {
     }
     let r = best.0;
     let wr = TAU * wheel.frequency()[r];
-    let mut feedback = 0.0;
-    for (ci, (av, _)) in laws.iter().enumerate() {
-        let p = wheel.shape(r, ci);
-        for i in 0..DOF {
-            for j in 0..DOF {
-                feedback += p[i] * av[i][j] * p[j];
-            }
-        }
-    }
-    let effective_damping = wheel.damping()[r] - feedback / (2.0 * wr);
+    let effective_damping = wheel.damping()[r] - group_feedback(wheel, &laws, r) / (2.0 * wr);
     Instability {
         frequency: c.frequency,
         margin: c.real,

@@ -5,7 +5,7 @@
 //! (see [`crate::coupling::contact_law`]):
 //! `q̈ + C q̇ + K q = Ψᵀ F`, i.e. `ẋ = [[0, I], [−K + ΨᵀA_uΨ, −C + ΨᵀA_vΨ]] x`.
 
-use crate::coupling::{Model, contact_law};
+use crate::coupling::Model;
 use crate::eig::RealEig;
 use crate::wheel::DOF;
 use contact::{Error, Result};
@@ -33,11 +33,7 @@ pub fn closed_loop_poles(model: &Model) -> Result<Vec<Pole>> {
     if n == 0 {
         return Ok(Vec::new());
     }
-    let laws: Vec<_> = model
-        .contacts
-        .iter()
-        .map(|k| contact_law(&k.linear))
-        .collect();
+    let laws: Vec<_> = (0..model.contacts.len()).map(|c| model.law(c)).collect();
     let mut eig = RealEig::new(2 * n);
     let a = eig.matrix();
     for r in 0..n {

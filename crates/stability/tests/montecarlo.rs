@@ -3,6 +3,7 @@
 
 mod common;
 use common::lateral_slope;
+use stability::coupling::Directions;
 use stability::montecarlo::{MonteCarlo, Nominal, Ranges, SampledInputs, WheelSource};
 use stability::nyquist::NyquistOptions;
 use stability::rail::Rail;
@@ -57,6 +58,7 @@ fn study(wheel: WheelModes, seed: u64) -> MonteCarlo {
         wheel: WheelSource::Modes(wheel),
         rail: Rail::Rigid,
         options: NyquistOptions::default(),
+        directions: Directions::ALL,
     }
 }
 
