@@ -206,6 +206,7 @@ def run(study: Study, out: str | Path, *, paper_inputs: bool = False, threads: i
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     echo(f"wheel modes: {study.modal_table or 'built-in ' + study.wheel + ' wheel (axisymmetric FE, cached)'}")
+    echo(f"coupled contact directions: {', '.join(study.directions)}")
     table = modal_table(study, out)
     steadies: dict[str, Steady] = {}
     all_runs, all_inst = [], []
