@@ -9,6 +9,7 @@ pub mod beam;
 pub mod coupling;
 pub mod eig;
 pub mod grid;
+pub mod mechanism;
 pub mod modal;
 pub mod modal_io;
 pub mod montecarlo;
