@@ -4,42 +4,51 @@
 
 The system (150 wheel modes, 50 Hz–10 kHz, Case-1-like contact) is defined by closed-form
 formulas identical to ``benches/benches/stability.rs``. The uniform grid resolves the
-sharpest peak (half-bandwidth ζf ≈ 0.07 Hz for ζ = 1e-4 at ~700 Hz) with 4 points per
-half-bandwidth, about 6e5 frequencies. Eigenvalues are matched between neighbouring
-frequencies (vectorised greedy nearest-neighbour assignment); each matched segment that
-crosses the real axis beyond +1 is a crossing, down (+1) or up (−1). The script prints
-both crossing lists, the net counts and the timings of this baseline and of
-``squeal.stability`` (Rust) on the same system.
+sharpest peak in the band (half-bandwidth ζf ≈ 0.07 Hz for ζ = 1e-4 at ~700 Hz) with 4
+points per half-bandwidth, about 6e5 frequencies. Eigenvalues are matched between
+neighbouring frequencies (vectorised greedy nearest-neighbour assignment) and carried as
+branches across the whole band; each branch segment that crosses the real axis beyond +1 is
+a crossing, down (+1) or up (−1). Opposite crossings adjacent on one branch cancel (as in
+``crates/stability/src/nyquist.rs``); the remaining downward ones are the instabilities.
+The script prints both crossing lists, the net counts and the timings of this baseline and
+of ``squeal.stability`` (Rust) on the same system.
+
+The functions take a general :class:`System` (any modes, contact, rail, contact angle) so
+that ``benches/montecarlo_baseline.py`` reuses them on the paper's real system.
 """
 
 from __future__ import annotations
 
 import argparse
-import math
 import time
+from dataclasses import dataclass
 
 import numpy as np
 
 N_MODES = 150
 F_MIN, F_MAX = 50.0, 10000.0
+POINTS_PER_HALF_BANDWIDTH = 4
 
 
-def bench_system():
-    """(frequency, damping, shapes (150, 4), N, V, k_N, J (3, 3), f0 (3,))."""
-    r = np.arange(N_MODES, dtype=float)
-    f = 80.0 + 65.0 * r + 25.0 * np.sin(1.7 * r)
-    z = np.where(r < 8, 1e-3, 1e-4)
-    s = 1.0 / np.sqrt(1.0 + r / 20.0)
-    psi = s[:, None] * np.stack(
-        [0.03 * np.sin(2.1 * r + 0.3), 0.2 * np.cos(1.3 * r), 0.15 * np.sin(0.7 * r + 1.1), 0.4 * np.cos(2.9 * r + 0.5)],
-        axis=1,
-    )
-    jac = np.array([[-45.0, 0.0, 0.0], [0.0, 5.0, -0.2], [0.0, 0.2, -0.004]])
-    f0 = np.array([-0.1, -0.3, 0.002])
-    return f, z, psi, 69.7e3, 60.0 / 3.6, 1.1e9, jac, f0
+@dataclass(frozen=True)
+class System:
+    """One contact: wheel modes at the contact point (contact frame), contact law, rail.
+
+    ``rail``: None (rigid) or ``(vertical, lateral)`` Timoshenko parameter lists in the
+    order of ``squeal.stability.BeamParameters``. ``contact_angle`` (rad) rotates the rail
+    mobility from the track frame into the contact frame."""
+
+    frequency: np.ndarray  # (n,) Hz
+    damping: np.ndarray  # (n,) viscous ratio
+    shapes: np.ndarray  # (n, 4) mass-normalised [u_x, u_y, u_z, θ_z]
+    av: np.ndarray  # (4, 4) velocity part of the contact law
+    au: np.ndarray  # (4, 4) displacement part
+    rail: tuple | None = None
+    contact_angle: float = 0.0
 
 
 def contact_law(n, v, kn, jac, f0):
+    """A_v, A_u of ``crates/stability/src/coupling.rs``: F = A_v Δv + A_u Δu."""
     av, au = np.zeros((4, 4)), np.zeros((4, 4))
     t = [0, 1, 3]
     for a, i in enumerate(t):
@@ -48,6 +57,48 @@ def contact_law(n, v, kn, jac, f0):
         au[i, 2] = -kn * f0[a]
     au[2, 2] = -kn
     return av, au
+
+
+def rail_params(rail):
+    """``squeal.stability`` rail (None, ``RigidRail``, ``TimoshenkoRail``) -> ``System.rail``."""
+    from squeal import stability as st
+
+    if rail is None or isinstance(rail, st.RigidRail):
+        return None
+    if isinstance(rail, st.TimoshenkoRail):
+        return (rail.vertical._list(), rail.lateral._list())
+    raise ValueError(f"baseline rail must be rigid or Timoshenko, got {type(rail).__name__}")
+
+
+def system(wheel, contact, rail=None, contact_angle=0.0) -> System:
+    """From ``squeal.stability`` objects: ``WheelModes`` (one contact), ``LinearContact``, rail."""
+    av, au = contact_law(contact.normal_load, contact.speed, contact.normal_stiffness, contact.jacobian,
+                         contact.steady_force)
+    return System(wheel.frequency, wheel.damping, wheel.shapes.reshape(wheel.n_modes, 4), av, au,
+                  rail_params(rail), float(contact_angle))
+
+
+# Case-1-like contact of the synthetic system: N (N), V (m/s), k_N (N/m), J, f0.
+BENCH_CONTACT = (69.7e3, 60.0 / 3.6, 1.1e9, np.array([[-45.0, 0.0, 0.0], [0.0, 5.0, -0.2], [0.0, 0.2, -0.004]]),
+                 np.array([-0.1, -0.3, 0.002]))
+
+
+def bench_modes():
+    """The synthetic 150 modes of ``benches/benches/stability.rs``: frequency, damping, shapes."""
+    r = np.arange(N_MODES, dtype=float)
+    f = 80.0 + 65.0 * r + 25.0 * np.sin(1.7 * r)
+    z = np.where(r < 8, 1e-3, 1e-4)
+    s = 1.0 / np.sqrt(1.0 + r / 20.0)
+    psi = s[:, None] * np.stack(
+        [0.03 * np.sin(2.1 * r + 0.3), 0.2 * np.cos(1.3 * r), 0.15 * np.sin(0.7 * r + 1.1), 0.4 * np.cos(2.9 * r + 0.5)],
+        axis=1,
+    )
+    return f, z, psi
+
+
+def bench_system(rail=None) -> System:
+    """The synthetic system; ``rail`` as in :class:`System`."""
+    return System(*bench_modes(), *contact_law(*BENCH_CONTACT), rail)
 
 
 def timoshenko_mobility(f, p):
@@ -74,17 +125,33 @@ def timoshenko_mobility(f, p):
     return 1j * w * alpha
 
 
-def open_loop(f, system, rail):
-    fr, z, psi, n, v, kn, jac, f0 = system
-    w, wr = 2 * np.pi * f[:, None], 2 * np.pi * fr[None, :]
-    h = 1j * w / (wr**2 - w**2 + 2j * z * wr * w)
-    y = np.einsum("fr,ri,rj->fij", h, psi, psi)
-    if rail is not None:
-        vert, lat = rail
-        y[:, 1, 1] += timoshenko_mobility(f, lat)
-        y[:, 2, 2] += timoshenko_mobility(f, vert)
-    av, au = contact_law(n, v, kn, jac, f0)
-    a = av[None] + au[None] / (1j * 2 * np.pi * f[:, None, None])
+def rotation(angle):
+    """R(δ) of ``crates/stability/src/rail.rs``: contact to track components (about x)."""
+    c, s = np.cos(angle), np.sin(angle)
+    return np.array([[1.0, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1.0]])
+
+
+def rail_mobility(f, rail, contact_angle=0.0):
+    """Rail point mobility in the contact frame, ``R(δ)ᵀ Y_track R(δ)``, complex (n, 4, 4)."""
+    y = np.zeros((f.size, 4, 4), dtype=complex)
+    if rail is None:
+        return y
+    vert, lat = rail
+    y[:, 1, 1] = timoshenko_mobility(f, lat)
+    y[:, 2, 2] = timoshenko_mobility(f, vert)
+    r = rotation(contact_angle)
+    return r.T @ y @ r
+
+
+def open_loop(f, sys: System):
+    """G(ω) = A(ω)·(Y_wheel + Y_rail), complex (n, 4, 4)."""
+    w, wr = 2 * np.pi * f[:, None], 2 * np.pi * sys.frequency[None, :]
+    h = 1j * w / (wr**2 - w**2 + 2j * sys.damping * wr * w)
+    outer = (sys.shapes[:, :, None] * sys.shapes[:, None, :]).reshape(-1, 16)
+    y = (h @ outer).reshape(-1, 4, 4)  # Σ_r h_r ψ_r ψ_rᵀ as one BLAS product
+    if sys.rail is not None:
+        y += rail_mobility(f, sys.rail, sys.contact_angle)
+    a = sys.av[None] + sys.au[None] / (1j * 2 * np.pi * f[:, None, None])
     return a @ y
 
 
@@ -103,22 +170,42 @@ def match(prev, cur):
     return perm
 
 
-def sweep(system, rail=None, df=None, chunk=40000):
-    fr, z = system[0], system[1]
-    df = df or 0.25 * float(np.min(z * fr))
-    grid = np.arange(F_MIN, F_MAX + df, df)
+def _compose_prefix(perm):
+    """X[k] = perm[k] ∘ … ∘ perm[0] (as index maps) by a Hillis–Steele scan, log2(m) steps."""
+    x = perm.copy()
+    d = 1
+    while d < x.shape[0]:
+        x[d:] = np.take_along_axis(x[d:], x[:-d], axis=1)
+        d *= 2
+    return x
+
+
+def resolution(sys: System, f_min=F_MIN, f_max=F_MAX) -> float:
+    """Grid step: 4 points per half-bandwidth ζf of the sharpest mode inside the band."""
+    inside = (sys.frequency >= f_min) & (sys.frequency <= f_max)
+    h = sys.damping * sys.frequency
+    return float(np.min(h[inside] if inside.any() else h)) / POINTS_PER_HALF_BANDWIDTH
+
+
+def sweep(sys: System, f_min=F_MIN, f_max=F_MAX, df=None, chunk=40000):
+    """Crossings (frequency, real part, +1 down / −1 up, branch) beyond +1, and the grid size.
+
+    Branch b is the eigenvalue in column b at f_min, followed through the matches."""
+    df = df or resolution(sys, f_min, f_max)
+    grid = np.arange(f_min, f_max + df, df)
     crossings = []
-    last = None
+    last = None  # (frequency, eigenvalues in branch order) at the end of the previous chunk
     for start in range(0, grid.size, chunk):
         f = grid[start : start + chunk]
-        lam = np.linalg.eigvals(open_loop(f, system, rail))
+        lam = np.linalg.eigvals(open_loop(f, sys))
         ff = f
         if last is not None:
             lam = np.concatenate([last[1][None], lam])
             ff = np.concatenate([[last[0]], f])
         perm = match(lam[:-1], lam[1:])
-        a = lam[:-1]
-        c = np.take_along_axis(lam[1:], perm, axis=1)
+        cols = np.concatenate([np.arange(lam.shape[1])[None], _compose_prefix(perm)])
+        lam = np.take_along_axis(lam, cols, axis=1)  # column b = branch b (row 0 already ordered)
+        a, c = lam[:-1], lam[1:]
         down = (a.imag >= 0) & (c.imag < 0)
         up = (a.imag < 0) & (c.imag >= 0)
         t = a.imag / np.where(a.imag == c.imag, 1.0, a.imag - c.imag)
@@ -126,10 +213,38 @@ def sweep(system, rail=None, df=None, chunk=40000):
         fc = ff[:-1, None] + t * (ff[1:, None] - ff[:-1, None])
         for mask, sign in ((down & (re > 1), 1), (up & (re > 1), -1)):
             for k, b in zip(*np.nonzero(mask)):
-                crossings.append((float(fc[k, b]), float(re[k, b]), sign))
-        last = (f[-1], lam[-1])
+                crossings.append((float(fc[k, b]), float(re[k, b]), sign, int(b)))
+        last = (ff[-1], lam[-1])
     crossings.sort()
     return crossings, grid.size
+
+
+def instabilities(crossings):
+    """Uncancelled downward crossings: on each branch, in frequency order, a crossing opposite
+    to the last uncancelled one cancels it (the pairing of nyquist.rs)."""
+    out = []
+    for b in sorted({c[3] for c in crossings}):
+        stack = []
+        for c in sorted(x for x in crossings if x[3] == b):
+            if stack and stack[-1][2] != c[2]:
+                stack.pop()
+            else:
+                stack.append(c)
+        out += [c for c in stack if c[2] > 0]
+    return sorted(out)
+
+
+def match_frequencies(a, b, tol):
+    """Pair two sorted frequency lists within ``tol(f)`` Hz (greedy, nearest first);
+    returns (pairs, unmatched in a, unmatched in b)."""
+    cand = sorted((abs(x - y), i, j) for i, x in enumerate(a) for j, y in enumerate(b) if abs(x - y) <= tol(x))
+    used_a, used_b, pairs = set(), set(), []
+    for _, i, j in cand:
+        if i not in used_a and j not in used_b:
+            used_a.add(i)
+            used_b.add(j)
+            pairs.append((i, j))
+    return sorted(pairs), [i for i in range(len(a)) if i not in used_a], [j for j in range(len(b)) if j not in used_b]
 
 
 def main():
@@ -138,18 +253,13 @@ def main():
     args = ap.parse_args()
     from squeal import stability as st
 
-    system = bench_system()
-    fr, z, psi, n, v, kn, jac, f0 = system
-    rail_np, rail_sq = None, None
-    if args.rail == "timoshenko":
-        vert, lat = st.BeamParameters.uic60_vertical(), st.BeamParameters.uic60_lateral()
-        rail_np = (vert._list(), lat._list())
-        rail_sq = st.TimoshenkoRail(vert, lat)
+    rail_sq = st.TimoshenkoRail() if args.rail == "timoshenko" else None
+    sys = bench_system(rail_params(rail_sq))
     t0 = time.perf_counter()
-    cr, n_f = sweep(system, rail_np)
+    cr, n_f = sweep(sys)
     t_np = time.perf_counter() - t0
-    wheel = st.WheelModes(fr, z, psi)
-    contact = st.LinearContact(n, v, kn, jac, f0)
+    wheel = st.WheelModes(*bench_modes())
+    contact = st.LinearContact(*BENCH_CONTACT)
     st.analyse(wheel, contact, rail=rail_sq)  # warm-up
     reps = 5
     t0 = time.perf_counter()
@@ -158,7 +268,8 @@ def main():
     t_rs = (time.perf_counter() - t0) / reps
     xs = st.crossings(wheel, contact, rail=rail_sq)
     print(f"rail: {args.rail}")
-    print(f"numpy: {n_f} uniform frequencies, {t_np:.2f} s, net count {sum(c[2] for c in cr)}")
+    print(f"numpy: {n_f} uniform frequencies, {t_np:.2f} s, net count {sum(c[2] for c in cr)}, "
+          f"{len(instabilities(cr))} instabilities")
     for c in cr:
         print(f"   {'down' if c[2] > 0 else 'up  '} {c[0]:10.3f} Hz  Re {c[1]:.4g}")
     print(f"squeal: {t_rs * 1e3:.1f} ms per sweep (Python call), net count "
