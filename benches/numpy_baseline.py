@@ -10,8 +10,9 @@ neighbouring frequencies (vectorised greedy nearest-neighbour assignment) and ca
 branches across the whole band; each branch segment that crosses the real axis beyond +1 is
 a crossing, down (+1) or up (−1). Opposite crossings adjacent on one branch cancel (as in
 ``crates/stability/src/nyquist.rs``); the remaining downward ones are the instabilities.
-The script prints both crossing lists, the net counts and the timings of this baseline and
-of ``squeal.stability`` (Rust) on the same system.
+The script prints both crossing lists, the net counts, the timings of this baseline and of
+``squeal.stability`` (Rust) on the same system, and pairs the two sets of instabilities
+within one grid step (exit status 1 if they differ).
 
 The functions take a general :class:`System` (any modes, contact, rail, contact angle) so
 that ``benches/montecarlo_baseline.py`` reuses them on the paper's real system.
@@ -143,16 +144,19 @@ def rail_mobility(f, rail, contact_angle=0.0):
     return r.T @ y @ r
 
 
-def open_loop(f, sys: System):
+def open_loop(f, model: System):
     """G(ω) = A(ω)·(Y_wheel + Y_rail), complex (n, 4, 4)."""
-    w, wr = 2 * np.pi * f[:, None], 2 * np.pi * sys.frequency[None, :]
-    h = 1j * w / (wr**2 - w**2 + 2j * sys.damping * wr * w)
-    outer = (sys.shapes[:, :, None] * sys.shapes[:, None, :]).reshape(-1, 16)
-    y = (h @ outer).reshape(-1, 4, 4)  # Σ_r h_r ψ_r ψ_rᵀ as one BLAS product
-    if sys.rail is not None:
-        y += rail_mobility(f, sys.rail, sys.contact_angle)
-    a = sys.av[None] + sys.au[None] / (1j * 2 * np.pi * f[:, None, None])
-    return a @ y
+    w, wr = 2 * np.pi * f[:, None], 2 * np.pi * model.frequency[None, :]
+    # h_r = iω/(a + ib) = ω(b + ia)/(a² + b²), a = ω_r² − ω², b = 2ζω_rω: real arrays, real BLAS.
+    a = wr**2 - w**2
+    b = (2 * model.damping * wr) * w
+    k = w / (a * a + b * b)
+    outer = (model.shapes[:, :, None] * model.shapes[:, None, :]).reshape(-1, 16)
+    y = ((k * b) @ outer + 1j * ((k * a) @ outer)).reshape(-1, 4, 4)  # Σ_r h_r ψ_r ψ_rᵀ
+    if model.rail is not None:
+        y += rail_mobility(f, model.rail, model.contact_angle)
+    law = model.av[None] + model.au[None] / (1j * 2 * np.pi * f[:, None, None])
+    return law @ y
 
 
 def match(prev, cur):
@@ -180,24 +184,24 @@ def _compose_prefix(perm):
     return x
 
 
-def resolution(sys: System, f_min=F_MIN, f_max=F_MAX) -> float:
+def resolution(model: System, f_min=F_MIN, f_max=F_MAX) -> float:
     """Grid step: 4 points per half-bandwidth ζf of the sharpest mode inside the band."""
-    inside = (sys.frequency >= f_min) & (sys.frequency <= f_max)
-    h = sys.damping * sys.frequency
+    inside = (model.frequency >= f_min) & (model.frequency <= f_max)
+    h = model.damping * model.frequency
     return float(np.min(h[inside] if inside.any() else h)) / POINTS_PER_HALF_BANDWIDTH
 
 
-def sweep(sys: System, f_min=F_MIN, f_max=F_MAX, df=None, chunk=40000):
+def sweep(model: System, f_min=F_MIN, f_max=F_MAX, df=None, chunk=40000):
     """Crossings (frequency, real part, +1 down / −1 up, branch) beyond +1, and the grid size.
 
     Branch b is the eigenvalue in column b at f_min, followed through the matches."""
-    df = df or resolution(sys, f_min, f_max)
+    df = df or resolution(model, f_min, f_max)
     grid = np.arange(f_min, f_max + df, df)
     crossings = []
     last = None  # (frequency, eigenvalues in branch order) at the end of the previous chunk
     for start in range(0, grid.size, chunk):
         f = grid[start : start + chunk]
-        lam = np.linalg.eigvals(open_loop(f, sys))
+        lam = np.linalg.eigvals(open_loop(f, model))
         ff = f
         if last is not None:
             lam = np.concatenate([last[1][None], lam])
@@ -254,9 +258,9 @@ def main():
     from squeal import stability as st
 
     rail_sq = st.TimoshenkoRail() if args.rail == "timoshenko" else None
-    sys = bench_system(rail_params(rail_sq))
+    model = bench_system(rail_params(rail_sq))
     t0 = time.perf_counter()
-    cr, n_f = sweep(sys)
+    cr, n_f = sweep(model)
     t_np = time.perf_counter() - t0
     wheel = st.WheelModes(*bench_modes())
     contact = st.LinearContact(*BENCH_CONTACT)
@@ -277,7 +281,16 @@ def main():
     for row in xs.sort("frequency").iter_rows(named=True):
         print(f"   {'down' if row['downward'] else 'up  '} {row['frequency']:10.3f} Hz  Re {row['real']:.4g}")
     print(f"speed-up: {t_np / t_rs:.0f}x")
+    # Same instabilities: one to one within a grid step (both bracket the same root of Im λ).
+    mine, theirs = [c[0] for c in instabilities(cr)], sorted(res["frequency"].to_list())
+    df = resolution(model)
+    pairs, only_np, only_rs = match_frequencies(mine, theirs, lambda f: df)
+    dmax = max((abs(mine[i] - theirs[j]) for i, j in pairs), default=0.0)
+    print(f"instabilities: {len(mine)} NumPy, {len(theirs)} squeal, {len(pairs)} paired within df = {df:.4f} Hz "
+          f"(max |Δf| {dmax:.1e} Hz); NumPy only {[round(mine[i], 3) for i in only_np]}, "
+          f"squeal only {[round(theirs[j], 3) for j in only_rs]}")
+    return 0 if not only_np and not only_rs else 1
 
 
 if __name__ == "__main__":
-    main()
+    raise SystemExit(main())
