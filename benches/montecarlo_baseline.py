@@ -23,12 +23,12 @@ are compared with the Rust instabilities of that run.
 Agreement: the same count, and the frequencies paired one to one within one NumPy grid step
 ``df``. Both methods locate the same root of Im λ_b(f) = 0 of the same matrix: Rust refines it
 by false position, NumPy interpolates linearly inside the grid interval that brackets it, so a
-correct pair differs by less than ``df`` (≈ 0.01 Hz here, 2e-5 relative at 500 Hz), while
-distinct instabilities of one run are Hz apart (the script prints the smallest spacing), so the
-pairing is unambiguous. The real part at the crossing (the margin) is printed for information
-only: NumPy interpolates it along the chord of a locus that turns by ~30° per grid step near
-a resonance, an error of order 1 %. The exit status is 1 on any
-disagreement.
+correct pair differs by less than ``df`` (0.011 Hz here: ζf = 0.045 Hz of the (2,0) mode at
+446 Hz, ζ = 1e-4), while distinct instabilities of one run are several Hz apart (≥ 3 Hz over
+the 50 runs of Case 1; the script prints the smallest spacing), so the pairing is
+unambiguous. The real part at the crossing (the margin) is printed for information only:
+NumPy interpolates it along the chord of a locus that turns by ~30° per grid step near a
+resonance, an error of order 1 %. The exit status is 1 on any disagreement.
 """
 
 from __future__ import annotations
