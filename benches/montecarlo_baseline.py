@@ -1,7 +1,7 @@
 """Speed and agreement baseline of the Monte Carlo: Rust vs plain NumPy on the same runs.
 
     PYTHONPATH=python python3 benches/montecarlo_baseline.py [--case "Case 1"] [--runs 50]
-        [--numpy-runs 3] [--threads 2] [--paper-inputs] [--repeat 5]
+        [--numpy-runs 3] [--threads 2] [--paper-inputs] [--repeat 5] [--unstable-first]
 
 The paper's study is set up exactly as ``squeal reproduce`` does (``squeal.study``): the
 built-in x60 wheel's FE modal table, the steady state (curving, or the paper's Table 3 with
@@ -40,6 +40,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+import polars as pl
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import numpy_baseline as nb  # noqa: E402
@@ -82,7 +83,7 @@ def run_system(sd, op, s, table, row: dict) -> nb.System:
     wheel = st.TableWheel(str(table), side=study._wheel_side(sd), damping="paper").at(x.lateral_position,
                                                                                       x.contact_angle)
     contact = study.linearisation(sd, op, s)(x)
-    return nb.system(wheel, contact, study._rail(sd), x.contact_angle)
+    return nb.system(wheel, contact, study._rail(sd), x.contact_angle, sd.directions)
 
 
 def check_rail(sd, angle: float) -> float:
@@ -141,6 +142,8 @@ def main() -> int:
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--paper-inputs", action="store_true")
     ap.add_argument("--repeat", type=int, default=5, help="timed repetitions of the Rust Monte Carlo")
+    ap.add_argument("--unstable-first", action="store_true",
+                    help="compare the first runs in which Rust finds an instability (then the stable ones)")
     args = ap.parse_args()
     if not 1 <= args.numpy_runs <= args.runs:
         raise SystemExit("--numpy-runs must be in [1, --runs]")
@@ -161,7 +164,8 @@ def main() -> int:
     print(f"rail mobility, NumPy R(δ)ᵀYR(δ) vs Rust: max relative difference {rail_err:.1e}")
 
     ok = rail_err < 1e-12  # same formula in double precision
-    rows = [compare_run(sd, op, s, table, row, inst) for row in runs.head(args.numpy_runs).iter_rows(named=True)]
+    chosen = runs.sort(pl.col("n_unstable") <= 0, "run") if args.unstable_first else runs
+    rows = [compare_run(sd, op, s, table, row, inst) for row in chosen.head(args.numpy_runs).iter_rows(named=True)]
     for r in rows:
         ok &= r.agree
         for f in r.numpy_only:

@@ -48,8 +48,12 @@ class System:
     contact_angle: float = 0.0
 
 
-def contact_law(n, v, kn, jac, f0):
-    """A_v, A_u of ``crates/stability/src/coupling.rs``: F = A_v Δv + A_u Δu."""
+DIRECTIONS = ("longitudinal", "lateral", "normal", "spin")  # order of the 4-DOF contact vector
+
+
+def contact_law(n, v, kn, jac, f0, directions=DIRECTIONS):
+    """A_v, A_u of ``crates/stability/src/coupling.rs``: F = A_v Δv + A_u Δu; the rows and
+    columns of directions that are not coupled are zero."""
     av, au = np.zeros((4, 4)), np.zeros((4, 4))
     t = [0, 1, 3]
     for a, i in enumerate(t):
@@ -57,6 +61,9 @@ def contact_law(n, v, kn, jac, f0):
             av[i, j] = n / v * jac[a, b]
         au[i, 2] = -kn * f0[a]
     au[2, 2] = -kn
+    for k, name in enumerate(DIRECTIONS):
+        if name not in directions:
+            av[k, :] = av[:, k] = au[k, :] = au[:, k] = 0.0
     return av, au
 
 
@@ -71,10 +78,11 @@ def rail_params(rail):
     raise ValueError(f"baseline rail must be rigid or Timoshenko, got {type(rail).__name__}")
 
 
-def system(wheel, contact, rail=None, contact_angle=0.0) -> System:
-    """From ``squeal.stability`` objects: ``WheelModes`` (one contact), ``LinearContact``, rail."""
+def system(wheel, contact, rail=None, contact_angle=0.0, directions=DIRECTIONS) -> System:
+    """From ``squeal.stability`` objects: ``WheelModes`` (one contact), ``LinearContact``, rail,
+    and the coupled contact directions."""
     av, au = contact_law(contact.normal_load, contact.speed, contact.normal_stiffness, contact.jacobian,
-                         contact.steady_force)
+                         contact.steady_force, directions)
     return System(wheel.frequency, wheel.damping, wheel.shapes.reshape(wheel.n_modes, 4), av, au,
                   rail_params(rail), float(contact_angle))
 

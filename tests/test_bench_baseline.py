@@ -13,7 +13,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def test_numpy_sweep_finds_the_rust_monte_carlo_instabilities(tmp_path, monkeypatch):
-    """Two Monte Carlo runs (their own sampled contact angle, position and linearisation): the
+    """Four Monte Carlo runs (their own sampled contact angle, position and linearisation): the
     NumPy baseline's uncancelled downward crossings equal the Rust instabilities one to one,
     each within one NumPy grid step df (both bracket the same root of Im λ; df is a quarter of
     the sharpest half-bandwidth, 0.011 Hz), and the NumPy rail mobility rotated by the
@@ -25,11 +25,15 @@ def test_numpy_sweep_finds_the_rust_monte_carlo_instabilities(tmp_path, monkeypa
     mb = importlib.import_module("montecarlo_baseline")
     sd, op, s, table = mb.setup("Case 1", paper_inputs=True)
     sd = dataclasses.replace(sd, f_min=200.0, f_max=1200.0)  # (1,0), (2,0) and (3,0) axial modes
-    runs, inst = study.squeal_case(sd, op, s, table, runs=2, threads=1, progress=False)
+    runs, inst = study.squeal_case(sd, op, s, table, runs=4, threads=1, progress=False)
+    found = 0
     for row in runs.iter_rows(named=True):
         assert mb.check_rail(sd, row["contact_angle"]) < 1e-12
         r = mb.compare_run(sd, op, s, table, row, inst)
-        assert r.n_rust >= 2, "the band must hold instabilities for the comparison to mean something"
-        assert r.agree, (r.numpy_only, r.rust_only)
+        assert r.agree, (row["run"], r.numpy_only, r.rust_only)
         assert r.n_paired == r.n_rust == r.n_numpy
         assert r.max_df < r.df
+        found += r.n_rust
+    # Stable runs agree too (both find nothing); the band must hold instabilities for the
+    # comparison to mean something.
+    assert found >= 4, found
