@@ -110,6 +110,7 @@ fn bench(c: &mut Criterion) {
         rail: Rail::uic60_timoshenko(),
         options: o,
         directions: Directions::ALL,
+        rotation: false,
     };
     let mut g = c.benchmark_group("stability/monte_carlo");
     g.sample_size(10);

@@ -155,6 +155,8 @@ from typing import Any as _Any, Callable as _Callable
 _RailSpec = tuple[str, list[float], list[float], list[float], list[float], list[float]]
 # Contact spec: (N, V, k_N, jacobian[9] row-major, steady_force[3], contact_angle)
 _ContactSpec = tuple[float, float, float, list[float], list[float], float]
+# degenerate pairs (cos, sin, n), angular speed (rad/s), rolling radius (m)
+_RotationSpec = tuple[list[tuple[int, int, int]], float, float | None]
 
 def _stability_rail_defaults() -> tuple[list[float], list[float]]: ...
 def _stability_rail_mobility(
@@ -163,23 +165,24 @@ def _stability_rail_mobility(
 def _stability_nyquist(
     frequency: list[float], damping: list[float], n_contacts: int, shapes: list[float],
     contacts: list[_ContactSpec], rail_spec: _RailSpec, f_min: float, f_max: float, base_points: int,
-    directions: list[str],
+    directions: list[str], rot: _RotationSpec,
 ) -> dict[str, _Any]: ...
 def _stability_poles(
     frequency: list[float], damping: list[float], n_contacts: int, shapes: list[float],
-    contacts: list[_ContactSpec], rail_spec: _RailSpec, directions: list[str],
+    contacts: list[_ContactSpec], rail_spec: _RailSpec, directions: list[str], rot: _RotationSpec,
 ) -> tuple[_NDArray[_np.float64], _NDArray[_np.float64]]: ...
 def _stability_monte_carlo(
     frequency: list[float], damping: list[float], shapes: list[float],
     linearise: _Callable[[dict[str, _Any]], tuple[float, float, float, list[float], list[float]]],
     nominal: list[float], ranges: list[float], rail_spec: _RailSpec, f_min: float, f_max: float,
     base_points: int, seed: int, start: int, stop: int, threads: int,
-    table: tuple[str, str, str, float] | None, directions: list[str],
+    table: tuple[str, str, str, float] | None, directions: list[str], rot: _RotationSpec, rotation: bool,
 ) -> dict[str, _Any]: ...
 def _stability_modes_from_table(
     path: str, y: list[float], angle: list[float], side: str, damping: str, low_damping: float,
     per_mode: list[float],
-) -> tuple[list[float], list[float], list[float], list[int], list[str]]: ...
+) -> tuple[list[float], list[float], list[float], list[int], list[str], list[tuple[int, int, int]],
+           float | None]: ...
 
 # --- curving --------------------------------------------------------------------------
 

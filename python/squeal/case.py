@@ -64,6 +64,7 @@ class Study:
     cases: list[OperatingPoint] = field(default_factory=list)
     source: str = "<built-in>"
     directions: tuple[str, ...] = DIRECTIONS
+    rotation: bool = False
 
 
 _SCHEMA: dict[str, dict[str, tuple[type, Any]]] = {
@@ -73,7 +74,7 @@ _SCHEMA: dict[str, dict[str, tuple[type, Any]]] = {
               "inclination": (float, 0.025)},
     "squeal": {"axle": (int, 3), "wheel": (str, "inner"), "lambda": (float, 0.65), "kappa_method": (str, "she"),
                "fastsim_grid": (int, 40), "f_min": (float, 50.0), "f_max": (float, 10000.0),
-               "directions": (list, list(DIRECTIONS))},
+               "directions": (list, list(DIRECTIONS)), "rotation": (bool, False)},
     "wheel": {"builtin": (str, "x60"), "modal_table": (str, "")},
     "rail": {"model": (str, "timoshenko")},
     "monte_carlo": {"runs": (int, 50), "seed": (int, 0), "normal_load": (float, 0.05), "speed": (float, 0.05),
@@ -192,7 +193,7 @@ def parse(text: str, source: str = "<string>") -> Study:
         kappa_method=q["kappa_method"], fastsim_grid=q["fastsim_grid"], f_min=q["f_min"], f_max=q["f_max"],
         wheel=s["wheel"]["builtin"], modal_table=s["wheel"]["modal_table"] or None, rail=s["rail"]["model"],
         runs=mc["runs"], seed=mc["seed"], ranges=ranges, cases=cases, source=source,
-        directions=tuple(q["directions"]),
+        directions=tuple(q["directions"]), rotation=q["rotation"],
     )
 
 

@@ -82,9 +82,14 @@ class WheelModes:
     ``shapes`` mass-normalised ``[u_x, u_y, u_z, θ_z]`` (1/√kg, rad/(m·√kg)) in the contact
     frame, ``(n_modes, 4)`` for one contact or ``(n_modes, n_contacts, 4)``. Optional
     ``nodal_diameters`` and ``mode_type`` (axial/radial/circumferential) label the results.
+    ``pairs``: the degenerate cos/sin pairs as ``(cos, sin, n)`` mode indices (the sin member
+    is the cos member turned by π/(2n) in the direction of rotation), needed for a rotating
+    wheel (``rotation=`` of :func:`analyse`); ``rolling_radius`` (m) for the Monte Carlo's
+    ``rotation=True``. Both are filled in by :meth:`from_table`.
     """
 
-    def __init__(self, frequency, damping, shapes, *, nodal_diameters=None, mode_type=None):
+    def __init__(self, frequency, damping, shapes, *, nodal_diameters=None, mode_type=None, pairs=(),
+                 rolling_radius=None):
         f = _finite_array("frequency", frequency, 1)
         z = _finite_array("damping", damping, 1)
         s = _finite_array("shapes", shapes, (2, 3))
@@ -103,6 +108,12 @@ class WheelModes:
         self.nodal_diameters = None if nodal_diameters is None else np.asarray(nodal_diameters, dtype=np.int64)
         if self.nodal_diameters is not None and self.nodal_diameters.shape != (n,):
             raise _bad("nodal_diameters", f"must have shape ({n},)")
+        try:
+            self.pairs = [(int(c), int(s_), int(k)) for c, s_, k in pairs]
+        except (TypeError, ValueError):
+            raise _bad("pairs", f"must be (cos, sin, n) index triples, got {pairs!r}") from None
+        self.rolling_radius = None if rolling_radius is None else _scalar("rolling_radius", rolling_radius,
+                                                                          positive=True)
         self.mode_type = None if mode_type is None else [str(t) for t in mode_type]
         if self.mode_type is not None:
             if len(self.mode_type) != n or any(t not in MODE_TYPES for t in self.mode_type):
@@ -123,9 +134,10 @@ class WheelModes:
         per_mode: list[float] = []
         if not isinstance(damping, str):
             per_mode, damping = _finite_array("damping", damping, 1).tolist(), "per_mode"
-        f, z, s, nd, kind = _squeal._stability_modes_from_table(
+        f, z, s, nd, kind, pairs, radius = _squeal._stability_modes_from_table(
             str(path), ys, angles, side, damping, _scalar("low_damping", low_damping), per_mode)
-        return cls(f, z, np.asarray(s).reshape(len(f), len(ys), 4), nodal_diameters=nd, mode_type=kind)
+        return cls(f, z, np.asarray(s).reshape(len(f), len(ys), 4), nodal_diameters=nd, mode_type=kind,
+                   pairs=pairs, rolling_radius=radius)
 
     @property
     def n_modes(self) -> int:
@@ -137,6 +149,9 @@ class WheelModes:
 
     def _args(self):
         return self.frequency.tolist(), self.damping.tolist(), self.n_contacts, self.shapes.ravel().tolist()
+
+    def _rot(self, rotation: float = 0.0):
+        return self.pairs, _scalar("rotation", rotation), self.rolling_radius
 
     def mobility(self, frequency) -> np.ndarray:
         """Y(ω) = Σ iω ψψᵀ/(ω_r² − ω² + 2iζω_rω), complex ``(n, 4·n_contacts, 4·n_contacts)``."""
@@ -316,6 +331,7 @@ def analyse(
     contact_angle: float | Sequence[float] = 0.0,
     base_points: int = 400,
     directions: Sequence[str] | None = None,
+    rotation: float = 0.0,
 ) -> pl.DataFrame:
     """Stability of the wheel/rail/contact loop.
 
@@ -327,6 +343,8 @@ def analyse(
     (``falling_friction`` if that is negative, else ``mode_coupling``).
     ``directions``: the contact directions coupled (:data:`DIRECTIONS`, default all four;
     :data:`PAPER_DIRECTIONS` is the paper's model without longitudinal coupling).
+    ``rotation``: angular speed of the wheel (rad/s, V/r; > 0 rolling forward; default 0, at
+    rest): its cos/sin pairs (``wheel.pairs``) split into waves at f ∓ nΩ/2π.
     ``method="poles"`` (rigid rail only): unstable closed-loop eigenvalues as ``frequency``
     (Hz) and ``growth_rate`` (1/s). ``contact`` may be a list (two contacts on one wheel).
     """
@@ -337,14 +355,14 @@ def analyse(
     cs = _contacts(contact, contact_angle, wheel.n_contacts)
     dirs = _directions(directions)
     if method == "poles":
-        f, g = _squeal._stability_poles(*wheel._args(), cs, rail._spec(), dirs)
+        f, g = _squeal._stability_poles(*wheel._args(), cs, rail._spec(), dirs, wheel._rot(rotation))
         keep = (np.asarray(g) > 0) & (np.asarray(f) >= 0)
         return pl.DataFrame({"frequency": np.asarray(f)[keep], "growth_rate": np.asarray(g)[keep]})
     if method != "nyquist":
         raise _bad("method", f'must be "nyquist" or "poles", got {method!r}')
     if not isinstance(base_points, int) or base_points < 2:
         raise _bad("base_points", "must be an integer >= 2")
-    d = _squeal._stability_nyquist(*wheel._args(), cs, rail._spec(), a, b, base_points, dirs)
+    d = _squeal._stability_nyquist(*wheel._args(), cs, rail._spec(), a, b, base_points, dirs, wheel._rot(rotation))
     df = pl.DataFrame(
         {k: d[k] for k in ("frequency", "margin", "mode", "mode_frequency", "effective_damping", "mechanism", "branch")},
         schema={"frequency": pl.Float64, "margin": pl.Float64, "mode": pl.Int64, "mode_frequency": pl.Float64,
@@ -354,14 +372,16 @@ def analyse(
 
 
 def crossings(wheel: WheelModes, contact, *, rail=None, f_min=50.0, f_max=10000.0, contact_angle=0.0,
-              base_points: int = 400, directions: Sequence[str] | None = None) -> pl.DataFrame:
+              base_points: int = 400, directions: Sequence[str] | None = None,
+              rotation: float = 0.0) -> pl.DataFrame:
     """Every crossing of the real axis beyond +1 by a tracked eigenvalue branch
     (``downward`` destabilising, upward stabilising); their net count is the number of
     unstable closed-loop pairs."""
     rail = _rail(rail)
     a, b = _band(f_min, f_max)
     cs = _contacts(contact, contact_angle, wheel.n_contacts)
-    d = _squeal._stability_nyquist(*wheel._args(), cs, rail._spec(), a, b, base_points, _directions(directions))
+    d = _squeal._stability_nyquist(*wheel._args(), cs, rail._spec(), a, b, base_points, _directions(directions),
+                                   wheel._rot(rotation))
     return pl.DataFrame(
         {"frequency": d["crossing_frequency"], "real": d["crossing_real"], "branch": d["crossing_branch"],
          "downward": d["crossing_downward"]},
@@ -478,6 +498,7 @@ def monte_carlo(
     progress: bool = True,
     chunk: int | None = None,
     directions: Sequence[str] | None = None,
+    rotation: bool = False,
 ) -> MonteCarloResult:
     """Monte Carlo of the Nyquist analysis over the Table 4 inputs.
 
@@ -487,7 +508,9 @@ def monte_carlo(
     (0 = all cores). Runs go in chunks with a tqdm progress bar; Ctrl-C stops after the
     current chunk and raises KeyboardInterrupt. ``wheel``: fixed modes at the contact point
     (:class:`WheelModes`), or a :class:`TableWheel` whose contact point follows each run.
-    ``directions``: the coupled contact directions, as in :func:`analyse`.
+    ``directions``: the coupled contact directions, as in :func:`analyse`. ``rotation``: the
+    wheel turns at each run's speed over the rolling radius (``WheelModes.rolling_radius``;
+    a :class:`TableWheel` knows it).
     """
     table = None
     if isinstance(wheel, TableWheel):
@@ -519,7 +542,7 @@ def monte_carlo(
             stop = min(runs, start + chunk)
             parts.append(_squeal._stability_monte_carlo(
                 wheel.frequency.tolist(), wheel.damping.tolist(), wheel.shapes.ravel().tolist(), fn, nom, rng,
-                rail._spec(), a, b, base_points, seed, start, stop, threads, table, dirs))
+                rail._spec(), a, b, base_points, seed, start, stop, threads, table, dirs, wheel._rot(), bool(rotation)))
             if bar is not None:
                 bar.update(stop - start)
     finally:

@@ -152,7 +152,7 @@ def squeal_case(study: Study, op: OperatingPoint, s: Steady, table: Path, *, thr
     res = stability.monte_carlo(modes, linearisation(study, op, s), nominal, rail=_rail(study),
                                 runs=study.runs if runs is None else runs, seed=study.seed if seed is None else seed,
                                 threads=threads, ranges=ranges, f_min=study.f_min, f_max=study.f_max,
-                                progress=progress, directions=study.directions)
+                                progress=progress, directions=study.directions, rotation=study.rotation)
     labels = wheel.read_modal_table(table)
     inst = res.instabilities.with_columns(
         pl.Series("mode_label", [labels.label(int(m)) for m in res.instabilities["mode"]], dtype=pl.Utf8))
@@ -206,7 +206,8 @@ def run(study: Study, out: str | Path, *, paper_inputs: bool = False, threads: i
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     echo(f"wheel modes: {study.modal_table or 'built-in ' + study.wheel + ' wheel (axisymmetric FE, cached)'}")
-    echo(f"coupled contact directions: {', '.join(study.directions)}")
+    echo(f"coupled contact directions: {', '.join(study.directions)}; wheel rotation: "
+         f"{'on' if study.rotation else 'off'}")
     table = modal_table(study, out)
     steadies: dict[str, Steady] = {}
     all_runs, all_inst = [], []

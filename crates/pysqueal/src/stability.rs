@@ -14,6 +14,7 @@ use stability::montecarlo::{MonteCarlo, Nominal, Ranges, RunResult, SampledInput
 use stability::nyquist::{Instability, NyquistOptions, Scratch, nyquist};
 use stability::poles::closed_loop_poles;
 use stability::rail::{FrfTable, M4, Rail, uic60_concrete};
+use stability::rotation::Pair;
 use stability::wheel::WheelModes;
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -119,18 +120,39 @@ fn linear(c: &ContactSpec) -> BindResult<Contact> {
     })
 }
 
+/// Frequencies, damping, shapes, nodal diameters, mode types, pairs and rolling radius.
+type FromTable = (
+    Vec<f64>,
+    Vec<f64>,
+    Vec<f64>,
+    Vec<i64>,
+    Vec<String>,
+    Vec<(usize, usize, u32)>,
+    Option<f64>,
+);
+
+/// Degenerate pairs `(cos, sin, n)`, angular speed (rad/s) and rolling radius of a wheel.
+type RotationSpec = (Vec<(usize, usize, u32)>, f64, Option<f64>);
+
 fn wheel(
     freq: &[f64],
     damping: &[f64],
     n_contacts: usize,
     shapes: &[f64],
+    rot: &RotationSpec,
 ) -> BindResult<WheelModes> {
-    Ok(WheelModes::new(
-        freq.to_vec(),
-        damping.to_vec(),
-        n_contacts,
-        shapes.to_vec(),
-    )?)
+    let pairs = rot
+        .0
+        .iter()
+        .map(|&(cos, sin, n)| Pair { cos, sin, n })
+        .collect();
+    let mut w = WheelModes::new(freq.to_vec(), damping.to_vec(), n_contacts, shapes.to_vec())?
+        .with_pairs(pairs)?
+        .with_rotation(rot.1)?;
+    if let Some(r) = rot.2 {
+        w = w.with_rolling_radius(r)?;
+    }
+    Ok(w)
 }
 
 fn options(f_min: f64, f_max: f64, base_points: usize) -> NyquistOptions {
@@ -187,8 +209,9 @@ fn model(
     contacts: &[ContactSpec],
     rail_spec: &RailSpec,
     directions: &[String],
+    rot: &RotationSpec,
 ) -> BindResult<Model> {
-    let w = wheel(freq, damping, n_contacts, shapes)?;
+    let w = wheel(freq, damping, n_contacts, shapes, rot)?;
     let cs = contacts
         .iter()
         .map(linear)
@@ -229,6 +252,7 @@ fn _stability_nyquist<'py>(
     f_max: f64,
     base_points: usize,
     directions: Vec<String>,
+    rot: RotationSpec,
 ) -> PyResult<Bound<'py, PyDict>> {
     let r = detached(py, move || {
         let m = model(
@@ -239,6 +263,7 @@ fn _stability_nyquist<'py>(
             &contacts,
             &rail_spec,
             &directions,
+            &rot,
         )?;
         Ok(nyquist(
             &m,
@@ -283,6 +308,7 @@ fn _stability_poles<'py>(
     contacts: Vec<ContactSpec>,
     rail_spec: RailSpec,
     directions: Vec<String>,
+    rot: RotationSpec,
 ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>)> {
     let p = detached(py, move || {
         let m = model(
@@ -293,6 +319,7 @@ fn _stability_poles<'py>(
             &contacts,
             &rail_spec,
             &directions,
+            &rot,
         )?;
         Ok(closed_loop_poles(&m)?)
     })?;
@@ -382,6 +409,8 @@ fn _stability_monte_carlo<'py>(
     threads: usize,
     table: Option<(std::path::PathBuf, String, String, f64)>,
     directions: Vec<String>,
+    rot: RotationSpec,
+    rotation: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
     if nominal.len() != 9 || ranges.len() != 8 {
         return Err(BindError::from(Error::input(
@@ -418,11 +447,12 @@ fn _stability_monte_carlo<'py>(
                     side: parse_side(&side)?,
                     damping: parse_damping(&rule, low, Vec::new())?,
                 },
-                None => WheelSource::Modes(wheel(&frequency, &damping, 1, &shapes)?),
+                None => WheelSource::Modes(wheel(&frequency, &damping, 1, &shapes, &rot)?),
             },
             rail: rail(&rail_spec)?,
             options: options(f_min, f_max, base_points),
             directions: Directions::from_names(&directions)?,
+            rotation,
         };
         Ok(mc.run(
             &|i: &SampledInputs| py_linearise(&linearise, i),
@@ -491,7 +521,7 @@ fn _stability_modes_from_table(
     damping: String,
     low_damping: f64,
     per_mode: Vec<f64>,
-) -> PyResult<(Vec<f64>, Vec<f64>, Vec<f64>, Vec<i64>, Vec<String>)> {
+) -> PyResult<FromTable> {
     use stability::modal::ModeType;
     use stability::tread::ContactPoint;
     detached(py, move || {
@@ -528,12 +558,15 @@ fn _stability_modes_from_table(
                 .to_string()
             })
             .collect();
+        let pairs = w.pairs().iter().map(|p| (p.cos, p.sin, p.n)).collect();
         Ok((
             w.frequency().to_vec(),
             w.damping().to_vec(),
             shapes,
             nd,
             kind,
+            pairs,
+            w.rolling_radius(),
         ))
     })
 }

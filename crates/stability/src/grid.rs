@@ -34,7 +34,7 @@ pub fn frequency_grid(wheel: &WheelModes, f_min: f64, f_max: f64, o: &GridOption
     let n = o.base_points.max(2);
     let ratio = (f_max / f_min).ln() / (n - 1) as f64;
     f.extend((0..n).map(|k| f_min * (ratio * k as f64).exp()));
-    for (&fr, &z) in wheel.frequency().iter().zip(wheel.damping()) {
+    for (fr, z) in wheel.peaks() {
         let h = fr * z.max(o.min_relative_halfwidth);
         for &t in &OFFSETS {
             for x in [fr - t * h, fr + t * h] {

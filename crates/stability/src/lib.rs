@@ -16,6 +16,7 @@ pub mod montecarlo;
 pub mod nyquist;
 pub mod poles;
 pub mod rail;
+pub mod rotation;
 pub mod tread;
 pub mod wheel;
 

@@ -37,9 +37,31 @@ const DEGENERATE: f64 = 1e-6;
 /// Largest velocity feedback `cᵀ(ΨᵀA_vΨ)c` over unit combinations `c` of the modes degenerate
 /// with mode `r` (itself alone: `ψᵀA_vψ`). Any combination of a degenerate group is a mode, so
 /// the group is negatively damped when its most fed-back combination is — e.g. the
-/// combination whose contact motion lies along the creep direction.
+/// combination whose contact motion lies along the creep direction. On a rotating wheel the
+/// pair is split and its travelling waves are used instead.
 fn group_feedback(wheel: &WheelModes, laws: &[([[f64; 4]; 4], [[f64; 4]; 4])], r: usize) -> f64 {
     let fr = wheel.frequency()[r];
+    if wheel.is_rotating(r) {
+        // A rotating pair vibrates as two travelling waves (ψ_c ± iψ_s)/√2 of different
+        // frequencies; the feedback of each is the mean of the members' (the symmetric part
+        // gives no cross term for a quadrature combination).
+        let p = wheel.pairs().iter().find(|p| p.cos == r || p.sin == r);
+        if let Some(p) = p {
+            let fb = |k: usize| -> f64 {
+                let mut v = 0.0;
+                for (ci, (av, _)) in laws.iter().enumerate() {
+                    let pk = wheel.shape(k, ci);
+                    for i in 0..DOF {
+                        for j in 0..DOF {
+                            v += pk[i] * av[i][j] * pk[j];
+                        }
+                    }
+                }
+                v
+            };
+            return 0.5 * (fb(p.cos) + fb(p.sin));
+        }
+    }
     let group: Vec<usize> = (0..wheel.n_modes())
         .filter(|&k| (wheel.frequency()[k] - fr).abs() <= DEGENERATE * fr)
         .collect();

@@ -107,6 +107,8 @@ pub struct MonteCarlo {
     pub options: NyquistOptions,
     /// Contact directions coupled in every run.
     pub directions: Directions,
+    /// Wheel rotation at the run's speed over the rolling radius (`crate::rotation`).
+    pub rotation: bool,
 }
 
 /// Outcome of one run: its inputs and either its sweep or why it failed.
@@ -216,6 +218,17 @@ impl MonteCarlo {
                 damping,
             )?,
         };
+        let wheel = if self.rotation {
+            let r = wheel.rolling_radius().ok_or_else(|| {
+                Error::input(
+                    "rotation",
+                    "needs the rolling radius: a modal table, or WheelModes::with_rolling_radius",
+                )
+            })?;
+            wheel.with_rotation(inputs.speed / r)?
+        } else {
+            wheel
+        };
         let contact = Contact {
             linear,
             angle: inputs.contact_angle,
@@ -258,7 +271,12 @@ impl MonteCarlo {
         L: Fn(&SampledInputs) -> Result<LinearContact> + Sync,
     {
         self.validate()?;
-        let cache = self.cache()?;
+        // The grid follows the resonances, which a rotating wheel moves with each run's speed.
+        let cache = if self.rotation {
+            None
+        } else {
+            Some(self.cache()?)
+        };
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
             .build()
@@ -269,7 +287,7 @@ impl MonteCarlo {
                     || Scratch::new(4),
                     |s, i| {
                         let inputs = self.sample(i);
-                        let outcome = self.one(linearise, &inputs, s, Some(&cache));
+                        let outcome = self.one(linearise, &inputs, s, cache.as_ref());
                         RunResult { inputs, outcome }
                     },
                 )

@@ -3,7 +3,8 @@
 //!
 //! With modal coordinates `q`, `u = Ψ q` at the contacts and `F = A_v u̇ + A_u u`
 //! (see [`crate::coupling::contact_law`]):
-//! `q̈ + C q̇ + K q = Ψᵀ F`, i.e. `ẋ = [[0, I], [−K + ΨᵀA_uΨ, −C + ΨᵀA_vΨ]] x`.
+//! `q̈ + C q̇ + K q = Ψᵀ F`, i.e. `ẋ = [[0, I], [−K + ΨᵀA_uΨ, −C + ΨᵀA_vΨ]] x`; a rotating
+//! wheel adds its pairs' gyroscopic and circulatory terms to `C` and `K` ([`crate::rotation`]).
 
 use crate::coupling::Model;
 use crate::eig::RealEig;
@@ -41,6 +42,10 @@ pub fn closed_loop_poles(model: &Model) -> Result<Vec<Pole>> {
         let wr = TAU * wheel.frequency()[r];
         a[(n + r, r)] = -wr * wr;
         a[(n + r, n + r)] = -2.0 * wheel.damping()[r] * wr;
+    }
+    // A rotating wheel's pairs: gyroscopic and circulatory terms (crate::rotation).
+    for (r, k, v, velocity) in wheel.rotation_terms() {
+        a[(n + r, if velocity { n + k } else { k })] += v;
     }
     for (ci, (av, au)) in laws.iter().enumerate() {
         for r in 0..n {

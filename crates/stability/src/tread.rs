@@ -122,6 +122,23 @@ fn carry(s: &Shape, dy: f64, dz: f64) -> Shape {
     ]
 }
 
+/// Radius of the running surface at `y`: linear between the tread points (extrapolated past
+/// the end points), as used to carry the shapes.
+pub fn radius_at(t: &ModalTable, y: f64) -> f64 {
+    let p = &t.points;
+    if p.len() == 1 {
+        return p[0].r;
+    }
+    let k = match p.iter().position(|q| q.y > y) {
+        Some(0) => 0,
+        Some(k) => k - 1,
+        None => p.len() - 1,
+    }
+    .min(p.len() - 2);
+    let (a, b) = (p[k], p[k + 1]);
+    a.r + (b.r - a.r) * (y - a.y) / (b.y - a.y)
+}
+
 /// Shape of mode `r` at lateral position `y`, in the wheel frame (left-wheel convention).
 pub fn shape_at(t: &ModalTable, r: usize, y: f64) -> Shape {
     let p = &t.points;
@@ -136,8 +153,7 @@ pub fn shape_at(t: &ModalTable, r: usize, y: f64) -> Shape {
     let k = k.min(p.len() - 2);
     let (a, b) = (p[k], p[k + 1]);
     let w = ((y - a.y) / (b.y - a.y)).clamp(0.0, 1.0);
-    // Radius of the running surface at y: linear (extrapolated past the end nodes).
-    let rc = a.r + (b.r - a.r) * (y - a.y) / (b.y - a.y);
+    let rc = radius_at(t, y);
     let sa = carry(&t.shapes[r][k], y - a.y, -(rc - a.r));
     let sb = carry(&t.shapes[r][k + 1], y - b.y, -(rc - b.r));
     let mut out = [0.0; 6];
@@ -210,7 +226,9 @@ impl WheelModes {
         }
         let freq = table.modes.iter().map(|m| m.frequency).collect();
         let info: Vec<Mode> = table.modes.clone();
-        WheelModes::new(freq, zeta, contacts.len(), shapes)?.with_info(info)
+        WheelModes::new(freq, zeta, contacts.len(), shapes)?
+            .with_info(info)?
+            .with_rolling_radius(radius_at(table, contacts[0].y))
     }
 }
 

@@ -3,8 +3,10 @@
 //! Mobility (velocity per force, e^{iωt}): `Y(ω) = Σ_r iω ψ_r ψ_rᵀ / (ω_r² − ω² + 2iζ_r ω_r ω)`
 //! with mass-normalised shapes `ψ_r = [u_x, u_y, u_z, θ_z]` per contact (contact frame:
 //! x forward, y lateral left, z normal into the wheel, θ_z the spin rotation about z).
+//! A rotating wheel's degenerate pairs are added pairwise instead ([`crate::rotation`]).
 
 use crate::modal::Mode;
+use crate::rotation::{Pair, pairs_from_info};
 use contact::error::finite;
 use contact::{Error, Result};
 use num_complex::Complex64 as C64;
@@ -25,6 +27,13 @@ pub struct WheelModes {
     info: Vec<Option<Mode>>,
     /// Packed upper triangles of `ψ_r ψ_rᵀ` (`m(m+1)/2` per mode), for the mobility loop.
     outer: Vec<f64>,
+    /// Degenerate cos/sin pairs (from table metadata or declared).
+    pub(crate) pairs: Vec<Pair>,
+    /// Angular speed of the wheel (rad/s), 0 if not rotating.
+    pub(crate) rotation: f64,
+    /// Per mode: member of a pair of a rotating wheel.
+    pub(crate) rotating: Vec<bool>,
+    pub(crate) rolling_radius: Option<f64>,
 }
 
 fn packed_outer(shapes: &[f64], n_modes: usize, m: usize) -> Vec<f64> {
@@ -90,6 +99,10 @@ impl WheelModes {
         Ok(Self {
             info: vec![None; n],
             outer: packed_outer(&shapes, n, n_contacts * DOF),
+            pairs: Vec::new(),
+            rotation: 0.0,
+            rotating: vec![false; n],
+            rolling_radius: None,
             frequency,
             damping,
             n_contacts,
@@ -103,7 +116,13 @@ impl WheelModes {
             return Err(Error::input("info", "one entry per mode required"));
         }
         self.info = info.into_iter().map(Some).collect();
-        Ok(self)
+        // Members with unequal damping (per-mode damping) are not treated as a pair.
+        let z = &self.damping;
+        let pairs = pairs_from_info(&self.info)
+            .into_iter()
+            .filter(|p| (z[p.cos] - z[p.sin]).abs() <= 1e-6 * z[p.cos].max(1e-12))
+            .collect();
+        self.with_pairs(pairs)
     }
 
     pub fn n_modes(&self) -> usize {
@@ -148,6 +167,9 @@ impl WheelModes {
             return self.mobility_into_large(frequency, out);
         };
         for (r, o) in self.outer.chunks_exact(len).enumerate() {
+            if self.rotating[r] {
+                continue;
+            }
             let wr = TAU * self.frequency[r];
             // h = iω / (a + ib) = ω (b + ia) / (a² + b²)
             let a = wr * wr - w * w;
@@ -168,6 +190,7 @@ impl WheelModes {
                 q += 1;
             }
         }
+        self.add_rotating_pairs(w, out);
     }
 
     /// Same for more than two contacts (heap accumulator).
@@ -177,6 +200,9 @@ impl WheelModes {
         let w = TAU * frequency;
         let mut acc = vec![C64::new(0.0, 0.0); len];
         for (r, o) in self.outer.chunks_exact(len).enumerate() {
+            if self.rotating[r] {
+                continue;
+            }
             let wr = TAU * self.frequency[r];
             let h = C64::new(0.0, w) / C64::new(wr * wr - w * w, 2.0 * self.damping[r] * wr * w);
             for q in 0..len {
@@ -191,6 +217,7 @@ impl WheelModes {
                 q += 1;
             }
         }
+        self.add_rotating_pairs(w, out);
     }
 }
 

@@ -59,6 +59,7 @@ fn study(wheel: WheelModes, seed: u64) -> MonteCarlo {
         rail: Rail::Rigid,
         options: NyquistOptions::default(),
         directions: Directions::ALL,
+        rotation: false,
     }
 }
 
