@@ -160,6 +160,33 @@ def test_directions_leave_out_longitudinal_coupling():
             st.analyse(pair(0.07), c, directions=bad)
 
 
+def test_rotation_splits_the_aligned_pair():
+    """The same pair on a wheel turning at 86 km/h over r = 0.43 m (nΩ = 167 rad/s against a
+    growth rate of ~60 1/s at rest): each travelling wave sees only the members' mean
+    feedback, so the aligned-pair instability goes, in the Nyquist sweep and in the exact
+    poles alike (closed forms of the split in crates/stability/tests/rotation.rs)."""
+    g, mu0, lam, kap = math.hypot(0.0058, 0.0074), 0.35, 0.65, 0.009
+    e = math.exp(-kap / g)
+    mu, dmu = mu0 * (1 - lam * e), -mu0 * lam * e * kap / g**2
+    u = np.array([0.0058, 0.0074]) / g
+    j = np.zeros((3, 3))
+    j[:2, :2] = -(mu / g) * (np.eye(2) - np.outer(u, u)) - dmu * np.outer(u, u)
+    c = st.LinearContact(36.7e3, 23.9, 1e9, j, [0.0, 0.0, 0.0])
+    w = st.WheelModes([1121.0] * 2, [6e-4] * 2, [[0, 0.12, 0, 0], [0.07, 0, 0, 0]], pairs=[(0, 1, 3)])
+    omega = 86 / 3.6 / 0.43
+    assert st.analyse(w, c).height == 1 and st.analyse(w, c, method="poles").height == 1
+    assert st.analyse(w, c, rotation=omega).height == 0
+    assert st.analyse(w, c, rotation=omega, method="poles").height == 0
+    # Rotation needs the pairs; the Monte Carlo also the rolling radius.
+    bare = st.WheelModes([1121.0] * 2, [6e-4] * 2, [[0, 0.12, 0, 0], [0.07, 0, 0, 0]])
+    with pytest.raises(squeal.InputError, match="rotation"):
+        st.analyse(bare, c, rotation=omega)
+    with pytest.raises(squeal.InputError, match="pairs"):
+        st.analyse(st.WheelModes([1121.0] * 2, [6e-4] * 2, [[0, 0.12, 0, 0], [0.07, 0, 0, 0]], pairs=[(0, 5, 3)]), c)
+    with pytest.raises(squeal.InputError, match="rotation"):
+        st.monte_carlo(w, falling_law, CASE1, runs=1, progress=False, rotation=True)
+
+
 def test_bad_input():
     good = dict(frequency=[1000.0], damping=[1e-4], shapes=[[0, 0.1, 0, 0]])
     for bad, name in (
@@ -286,6 +313,8 @@ def test_wheel_modes_from_table_csv(tmp_path):
     np.testing.assert_allclose(w.shapes[0, 0], expect, rtol=1e-12, atol=1e-15)
     assert w.damping.tolist() == [1e-4, 1e-4]  # the paper's rule for n >= 2
     assert w.nodal_diameters.tolist() == [2, 2] and w.mode_type == ["axial", "axial"]
+    # The pair and the running-surface radius at the contact, for a rotating wheel.
+    assert w.pairs == [(0, 1, 2)] and abs(w.rolling_radius - rc) < 1e-15
     # Two contacts, table damping.
     w2 = st.WheelModes.from_table(path, [0.0, -0.015], [0.0, 0.5], damping="table")
     assert w2.shapes.shape == (2, 2, 4) and w2.damping.tolist() == [5e-4, 5e-4]

@@ -154,6 +154,15 @@ impl MonteCarlo {
             non_negative("ranges.creepage", c)?;
         }
         if let WheelSource::Modes(w) = &self.wheel
+            && self.rotation
+            && (w.rolling_radius().is_none() || w.pairs().is_empty())
+        {
+            return Err(Error::input(
+                "rotation",
+                "the wheel modes need their cos/sin pairs and rolling radius (a modal table has both)",
+            ));
+        }
+        if let WheelSource::Modes(w) = &self.wheel
             && w.n_contacts() != 1
         {
             return Err(Error::input(
