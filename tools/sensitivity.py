@@ -26,6 +26,8 @@ def variants(base: case.Study):
     yield "κ from FASTSIM instead of SHE", r(base, kappa_method="fastsim"), None
     yield "κ = 0.007 in every case (the paper's Case 1 saturation)", r(base), 0.007
     yield "κ = 0.007, + longitudinal coupling", r(base, directions=ALL), 0.007
+    yield "wheel rotation (pairs split by ±nΩ)", r(base, rotation=True), None
+    yield "+ longitudinal coupling and wheel rotation", r(base, directions=ALL, rotation=True), None
 
 
 def count(s: case.Study, kappa: float | None, paper_inputs: bool) -> list[int]:

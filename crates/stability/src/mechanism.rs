@@ -41,7 +41,7 @@ const DEGENERATE: f64 = 1e-6;
 /// pair is split and its travelling waves are used instead.
 fn group_feedback(wheel: &WheelModes, laws: &[([[f64; 4]; 4], [[f64; 4]; 4])], r: usize) -> f64 {
     let fr = wheel.frequency()[r];
-    if wheel.is_rotating(r) {
+    if wheel.pair_shift(r).is_some() {
         // A rotating pair vibrates as two travelling waves (ψ_c ± iψ_s)/√2 of different
         // frequencies; the feedback of each is the mean of the members' (the symmetric part
         // gives no cross term for a quadrature combination).
@@ -107,7 +107,13 @@ pub(crate) fn describe(model: &Model, c: &Crossing) -> Instability {
     let mut best = (0usize, -1.0f64);
     for r in 0..wheel.n_modes() {
         let wr = TAU * wheel.frequency()[r];
-        let d = C64::new(wr * wr - w * w, 2.0 * wheel.damping()[r] * wr * w).norm();
+        let z = wheel.damping()[r];
+        let den = |v: f64| C64::new(wr * wr - v * v, 2.0 * z * wr * v).norm();
+        // A member of a rotating pair resonates at ω_r ∓ nΩ: the nearer of its two waves.
+        let d = match wheel.pair_shift(r) {
+            Some(shift) => den(w + shift).min(den(w - shift)),
+            None => den(w),
+        };
         let mut apsi = 0.0;
         let mut psi2 = 0.0;
         for (ci, (av, au)) in laws.iter().enumerate() {

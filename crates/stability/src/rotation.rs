@@ -141,9 +141,13 @@ impl WheelModes {
         }
     }
 
-    /// Mode `r` is a member of a rotating pair (its contribution is added pairwise).
-    pub(crate) fn is_rotating(&self, r: usize) -> bool {
-        self.rotating[r]
+    /// `nΩ` (rad/s) of mode `r` if it is a member of a rotating pair.
+    pub(crate) fn pair_shift(&self, r: usize) -> Option<f64> {
+        if !self.rotating[r] {
+            return None;
+        }
+        let p = self.pairs.iter().find(|p| p.cos == r || p.sin == r)?;
+        Some(p.n as f64 * self.rotation)
     }
 
     /// Resonances in the stationary frame, `(Hz, ζ)`: every mode at its frequency, the members
