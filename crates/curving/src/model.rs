@@ -92,6 +92,19 @@ pub struct Model<'a> {
 
 type Contribution = [(usize, [f64; 7]); 2];
 
+/// State of one suspension element at the current poses.
+struct ElementState {
+    /// Attachment points on bodies A and B (level frame).
+    xa: Vector3<f64>,
+    xb: Vector3<f64>,
+    /// Element axes in the level frame.
+    frame: nalgebra::Matrix3<f64>,
+    /// Deflection of B relative to A (element axes).
+    deflection: Vector3<f64>,
+    /// Spring force on A (element axes; B gets the opposite), bump stops included.
+    force: Vector3<f64>,
+}
+
 impl<'a> Model<'a> {
     pub fn new(
         vehicle: &'a Vehicle,
@@ -248,7 +261,13 @@ impl<'a> Model<'a> {
                 let el: &Element = &self.vehicle.elements[e];
                 let (pa, pb) = (&s.poses[el.a], &s.poses[el.b]);
                 let (ba, bb) = (&bodies[el.a], &bodies[el.b]);
-                let (xa, xb, fe, _, fl) = self.element_state(e, curve, s);
+                let ElementState {
+                    xa,
+                    xb,
+                    frame: fe,
+                    force: fl,
+                    ..
+                } = self.element_state(e, curve, s);
                 let f_b = -(fe * fl);
                 let w = pa.rotation.transpose() * pb.rotation;
                 let theta = 0.5
@@ -285,20 +304,8 @@ impl<'a> Model<'a> {
         }
     }
 
-    /// Attachment points (level frame), element frame, deflection `d` (B relative to A,
-    /// element axes) and spring force `fl` (element axes, the force on A; B gets `-fl`).
-    fn element_state(
-        &self,
-        e: usize,
-        curve: &Curve,
-        s: &Scratch,
-    ) -> (
-        Vector3<f64>,
-        Vector3<f64>,
-        nalgebra::Matrix3<f64>,
-        Vector3<f64>,
-        Vector3<f64>,
-    ) {
+    /// Attachment points, element frame, deflection and spring force of element `e`.
+    fn element_state(&self, e: usize, curve: &Curve, s: &Scratch) -> ElementState {
         let el: &Element = &self.vehicle.elements[e];
         let (pa, pb) = (&s.poses[el.a], &s.poses[el.b]);
         let [la, lb] = self.attach[e];
@@ -315,14 +322,20 @@ impl<'a> Model<'a> {
             let x = d[stop.axis];
             fl[stop.axis] += stop.stiffness * rounded_ramp(x.abs() - stop.clearance) * x.signum();
         }
-        (xa, xb, fe, d, fl)
+        ElementState {
+            xa,
+            xb,
+            frame: fe,
+            deflection: d,
+            force: fl,
+        }
     }
 
     /// Deflection (m) and force (N) of element `e` in its track axes at the states in `s`:
     /// deflection of body `b` relative to body `a`, force exerted on `a` (incl. bump stops).
     pub fn element_force(&self, e: usize, curve: &Curve, s: &Scratch) -> ([f64; 3], [f64; 3]) {
-        let (_, _, _, d, fl) = self.element_state(e, curve, s);
-        (d.into(), fl.into())
+        let st = self.element_state(e, curve, s);
+        (st.deflection.into(), st.force.into())
     }
 
     fn bodies_of(&self, t: Term) -> ([usize; 2], usize) {

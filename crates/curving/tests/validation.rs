@@ -461,7 +461,7 @@ fn secondary_forces_and_bump_stops() {
         (on_body, max_defl)
     };
     let load = 32000.0 * speed * speed / 300.0;
-    let (f_with, d_with) = lateral(&with);
+    let (f_with, d_with) = lateral(with);
     let (f_without, d_without) = lateral(&without);
     for f in [f_with, f_without] {
         assert!(

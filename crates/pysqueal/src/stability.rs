@@ -201,6 +201,7 @@ fn _stability_rail_mobility<'py>(
     Ok(PyArray1::from_vec(py, out))
 }
 
+#[allow(clippy::too_many_arguments)]
 fn model(
     freq: &[f64],
     damping: &[f64],
@@ -297,7 +298,7 @@ fn _stability_nyquist<'py>(
 }
 
 /// All closed-loop poles with Im ≥ 0 (rigid rail): `(frequency, growth_rate)`.
-#[allow(clippy::type_complexity)]
+#[allow(clippy::type_complexity, clippy::too_many_arguments)]
 #[pyfunction]
 fn _stability_poles<'py>(
     py: Python<'py>,

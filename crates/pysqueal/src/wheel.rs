@@ -312,13 +312,16 @@ fn wheel_geometry_outline<'py>(
 }
 
 /// Mesh of an outline: (nodes [k, 2], elements [e, 6], min angle in degrees).
+/// Mesh vertices `(n, 2)`, triangles `(m, 3)` and the element size used.
+type MeshArrays<'py> = (Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<u64>>, f64);
+
 #[pyfunction]
 #[pyo3(signature = (outline, mesh_size=None))]
 fn wheel_mesh<'py>(
     py: Python<'py>,
     outline: PyReadonlyArray2<'py, f64>,
     mesh_size: Option<f64>,
-) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<u64>>, f64)> {
+) -> PyResult<MeshArrays<'py>> {
     let pts = outline_points(&outline).map_err(BindError::from)?;
     let mesh: Mesh = detached(py, move || {
         let o = Outline::new(&pts)?;

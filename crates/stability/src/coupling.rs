@@ -116,10 +116,13 @@ pub struct Model {
     pub directions: Directions,
 }
 
+/// `(A_v, A_u)` of one contact, see [`contact_law`].
+pub type Law = ([[f64; DOF]; DOF], [[f64; DOF]; DOF]);
+
 /// Velocity-proportional (`A_v`) and displacement-proportional (`A_u`) parts of the contact
 /// law of one contact: `F = A_v Δv + A_u Δu`, 4×4 each; rows and columns of the directions
 /// that are not coupled are zero.
-pub fn contact_law(c: &LinearContact, directions: Directions) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
+pub fn contact_law(c: &LinearContact, directions: Directions) -> Law {
     let mut av = [[0.0; 4]; 4];
     let mut au = [[0.0; 4]; 4];
     let g = c.normal_load / c.speed;
@@ -181,7 +184,7 @@ impl Model {
     }
 
     /// Contact law of contact `c` with this model's directions.
-    pub fn law(&self, c: usize) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
+    pub fn law(&self, c: usize) -> Law {
         contact_law(&self.contacts[c].linear, self.directions)
     }
 

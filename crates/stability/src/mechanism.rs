@@ -2,7 +2,7 @@
 //! (or the most fed-back combination of its degenerate cos/sin group) is negatively damped by
 //! the contact's velocity feedback.
 
-use crate::coupling::Model;
+use crate::coupling::{Law, Model};
 use crate::eig::RealEig;
 use crate::nyquist::{Crossing, Instability};
 use crate::wheel::{DOF, WheelModes};
@@ -39,7 +39,7 @@ const DEGENERATE: f64 = 1e-6;
 /// the group is negatively damped when its most fed-back combination is — e.g. the
 /// combination whose contact motion lies along the creep direction. On a rotating wheel the
 /// pair is split and its travelling waves are used instead.
-fn group_feedback(wheel: &WheelModes, laws: &[([[f64; 4]; 4], [[f64; 4]; 4])], r: usize) -> f64 {
+fn group_feedback(wheel: &WheelModes, laws: &[Law], r: usize) -> f64 {
     let fr = wheel.frequency()[r];
     if wheel.pair_shift(r).is_some() {
         // A rotating pair vibrates as two travelling waves (ψ_c ± iψ_s)/√2 of different

@@ -137,9 +137,12 @@ impl Triangulation {
     }
 }
 
+/// Vertices and counter-clockwise triangles (vertex indices).
+pub type Triangles = (Vec<[f64; 2]>, Vec<[usize; 3]>);
+
 /// Triangulate `outline` with edges no longer than about `h`; returns the vertices and
 /// counter-clockwise triangles.
-pub fn triangulate(outline: &Outline, h: f64) -> Result<(Vec<[f64; 2]>, Vec<[usize; 3]>)> {
+pub fn triangulate(outline: &Outline, h: f64) -> Result<Triangles> {
     let verts = outline.vertices();
     let (lo, hi) = outline.bounds();
     let mut tr = Triangulation::new(lo, hi);

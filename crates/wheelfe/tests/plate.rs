@@ -116,7 +116,9 @@ fn plate_det(n: i32, lam: f64, beta: f64, nu: f64) -> f64 {
     let a = 1.0;
     let k = lam / a;
     let b = beta * a;
-    let basis: [(fn(i32, f64) -> f64, bool, bool); 4] = [
+    // (Bessel function, modified (I, K)?, K-like derivative signs?) per term of the solution
+    type Term = (fn(i32, f64) -> f64, bool, bool);
+    let basis: [Term; 4] = [
         (jn, false, false),
         (yn, false, false),
         (in_, true, false),
