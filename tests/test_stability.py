@@ -187,6 +187,22 @@ def test_rotation_splits_the_aligned_pair():
         st.monte_carlo(w, falling_law, CASE1, runs=1, progress=False, rotation=True)
 
 
+def test_wheel_mobility_closed_forms():
+    """At rest the point mobility at resonance is ψ²/(2ζω) (real); turning at Ω the pair's peak
+    halves and moves to ω ∓ nΩ (within 1 %: the other wave adds ζω/(2nΩ))."""
+    f, z, a = 1121.0, 1e-4, 0.12
+    w = st.WheelModes([f] * 2, [z] * 2, [[0, a, 0, 0], [0.07, 0, 0, 0]], pairs=[(0, 1, 3)])
+    wn = 2 * np.pi * f
+    y = w.mobility([f])[0]
+    assert abs(y[1, 1] - a * a / (2 * z * wn)) < 1e-9 * abs(y[1, 1])
+    omega = 55.0
+    for x in (wn - 3 * omega, wn + 3 * omega):
+        y = w.mobility([x / (2 * np.pi)], rotation=omega)[0]
+        assert abs(abs(y[1, 1]) - a * a * x / (4 * z * wn**2)) < 1e-2 * abs(y[1, 1])
+    with pytest.raises(squeal.InputError, match="frequency"):
+        w.mobility([0.0])
+
+
 def test_bad_input():
     good = dict(frequency=[1000.0], damping=[1e-4], shapes=[[0, 0.1, 0, 0]])
     for bad, name in (

@@ -167,6 +167,10 @@ def _stability_nyquist(
     contacts: list[_ContactSpec], rail_spec: _RailSpec, f_min: float, f_max: float, base_points: int,
     directions: list[str], rot: _RotationSpec,
 ) -> dict[str, _Any]: ...
+def _stability_wheel_mobility(
+    frequency: list[float], damping: list[float], n_contacts: int, shapes: list[float], rot: _RotationSpec,
+    at: _NDArray[_np.float64],
+) -> _NDArray[_np.complex128]: ...
 def _stability_poles(
     frequency: list[float], damping: list[float], n_contacts: int, shapes: list[float],
     contacts: list[_ContactSpec], rail_spec: _RailSpec, directions: list[str], rot: _RotationSpec,

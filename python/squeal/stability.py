@@ -15,6 +15,7 @@ frequencies in Hz.
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import astuple, dataclass, field
 from typing import Callable, NamedTuple, Sequence
 
@@ -153,13 +154,13 @@ class WheelModes:
     def _rot(self, rotation: float = 0.0):
         return self.pairs, _scalar("rotation", rotation), self.rolling_radius
 
-    def mobility(self, frequency) -> np.ndarray:
-        """Y(ω) = Σ iω ψψᵀ/(ω_r² − ω² + 2iζω_rω), complex ``(n, 4·n_contacts, 4·n_contacts)``."""
+    def mobility(self, frequency, rotation: float = 0.0) -> np.ndarray:
+        """Y(ω) = Σ iω ψψᵀ/(ω_r² − ω² + 2iζω_rω), complex ``(n, 4·n_contacts, 4·n_contacts)``;
+        with ``rotation`` (rad/s) the pairs as travelling waves (see :func:`analyse`)."""
         f = _finite_array("frequency", frequency, (0, 1)).reshape(-1)
-        w, wr = 2 * np.pi * f[:, None], 2 * np.pi * self.frequency[None, :]
-        h = 1j * w / (wr**2 - w**2 + 2j * self.damping * wr * w)
-        psi = self.shapes.reshape(self.n_modes, -1)
-        return np.einsum("fr,ri,rj->fij", h, psi, psi)
+        m = 4 * self.n_contacts
+        y = _squeal._stability_wheel_mobility(*self._args(), self._rot(rotation), f)
+        return np.asarray(y).reshape(f.size, m, m)
 
 
 # --- rail ------------------------------------------------------------------------------
@@ -529,7 +530,9 @@ def monte_carlo(
     a, b = _band(f_min, f_max)
     dirs = _directions(directions)
     nom, rng = nominal._list(), (ranges or Ranges())._list()
-    chunk = chunk or max(4, 2 * (threads or 2))
+    # Each chunk is one native call (GIL released, threads joined): large enough to keep the
+    # workers busy, small enough for the progress bar and Ctrl-C.
+    chunk = chunk or max(16, 4 * (threads or os.cpu_count() or 2))
     fn = _adapter(linearise)
     parts = []
     bar = None

@@ -289,15 +289,13 @@ def point_mobility(table: ModalTable, frequency: object, *, point: int | None = 
     j = table.nearest_point(0.0) if point is None else int(point)
     if not 0 <= j < table.shapes.shape[1]:
         raise _bad("point", f"must be in 0..{table.shapes.shape[1] - 1}, got {point}")
-    wk = 2 * np.pi * table.frequencies["frequency"].to_numpy()
-    zeta = table.frequencies["damping"].to_numpy()
-    w = 2 * np.pi * f[:, None]
-    den = wk**2 - w**2 + 2j * zeta * wk * w
-    out = {"frequency": f}
-    for name, c in (("axial", 1), ("radial", 2)):
-        psi2 = table.shapes[:, j, c] ** 2
-        out[name] = (1j * w * psi2 / den).sum(axis=1)
-    return pl.DataFrame(out)
+    from squeal.stability import WheelModes
+
+    # [u_x, u_y, u_z, rot_z] of the wheel frame at point j; the same modal sum as the squeal model.
+    modes = WheelModes(table.frequencies["frequency"].to_numpy(), table.frequencies["damping"].to_numpy(),
+                       table.shapes[:, j, [0, 1, 2, 5]])
+    y = modes.mobility(f)
+    return pl.DataFrame({"frequency": f, "axial": y[:, 1, 1], "radial": y[:, 2, 2]})
 
 
 def plot_mobility(

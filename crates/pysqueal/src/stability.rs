@@ -20,6 +20,7 @@ use stability::wheel::WheelModes;
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(_stability_rail_defaults, m)?)?;
     m.add_function(wrap_pyfunction!(_stability_rail_mobility, m)?)?;
+    m.add_function(wrap_pyfunction!(_stability_wheel_mobility, m)?)?;
     m.add_function(wrap_pyfunction!(_stability_nyquist, m)?)?;
     m.add_function(wrap_pyfunction!(_stability_poles, m)?)?;
     m.add_function(wrap_pyfunction!(_stability_monte_carlo, m)?)?;
@@ -118,6 +119,36 @@ fn linear(c: &ContactSpec) -> BindResult<Contact> {
         linear: LinearContact::new(*n, *v, *kn, jac, f)?,
         angle: *angle,
     })
+}
+
+/// Wheel mobility in the contact frame, flat `(n, m, m)` complex with `m = 4·n_contacts`
+/// (modal superposition; rotating pairs as travelling waves).
+#[pyfunction]
+fn _stability_wheel_mobility<'py>(
+    py: Python<'py>,
+    frequency: Vec<f64>,
+    damping: Vec<f64>,
+    n_contacts: usize,
+    shapes: Vec<f64>,
+    rot: RotationSpec,
+    at: PyReadonlyArray1<'py, f64>,
+) -> PyResult<Bound<'py, PyArray1<C64>>> {
+    let f = at.as_slice()?.to_vec();
+    let out = detached(py, move || {
+        let w = wheel(&frequency, &damping, n_contacts, &shapes, &rot)?;
+        let m = n_contacts * 4;
+        let mut out = vec![C64::new(0.0, 0.0); f.len() * m * m];
+        for (k, &x) in f.iter().enumerate() {
+            if !(x.is_finite() && x > 0.0) {
+                return Err(
+                    Error::input("frequency", format!("must be finite and > 0, got {x}")).into(),
+                );
+            }
+            w.mobility_into(x, &mut out[k * m * m..(k + 1) * m * m]);
+        }
+        Ok(out)
+    })?;
+    Ok(PyArray1::from_vec(py, out))
 }
 
 /// Frequencies, damping, shapes, nodal diameters, mode types, pairs and rolling radius.
