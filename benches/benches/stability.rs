@@ -111,6 +111,7 @@ fn bench(c: &mut Criterion) {
         options: o,
         directions: Directions::ALL,
         rotation: false,
+        others: Vec::new(),
     };
     let mut g = c.benchmark_group("stability/monte_carlo");
     g.sample_size(10);

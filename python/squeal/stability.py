@@ -417,6 +417,28 @@ class Nominal:
 
 
 @dataclass(frozen=True)
+class ContactNominal:
+    """Another contact patch of the same wheel for :func:`monte_carlo` (e.g. an outer wheel's
+    flange-root and flange contacts): N (N), κ, contact angle (rad), creepages (ξ, η, φ) and
+    lateral position (m); the speed and λ are the wheel's (:class:`Nominal`). Sampled with
+    the same :class:`Ranges`."""
+
+    normal_load: float
+    kappa: float
+    contact_angle: float
+    creepage: tuple[float, float, float]
+    lateral_position: float = 0.0
+
+    def _list(self) -> list[float]:
+        c = _finite_array("others.creepage", self.creepage, 1)
+        if c.shape != (3,):
+            raise _bad("others.creepage", "must be (xi, eta, phi)")
+        return [_scalar("others.normal_load", self.normal_load, positive=True),
+                _scalar("others.kappa", self.kappa, positive=True), _scalar("others.contact_angle", self.contact_angle),
+                *c.tolist(), _scalar("others.lateral_position", self.lateral_position)]
+
+
+@dataclass(frozen=True)
 class Ranges:
     """Half-widths of the uniform distributions, the paper's Table 4 by default: relative for
     N, V, κ and the creepages; absolute for the contact angle (rad) and lateral position (m)."""
@@ -435,7 +457,8 @@ class Ranges:
 
 @dataclass(frozen=True)
 class SampledInputs:
-    """One run's inputs, passed to the user's linearisation."""
+    """One run's inputs at one contact, passed to the user's linearisation (``contact`` 0 is
+    the :class:`Nominal` contact, ``k`` the k-th of ``others``)."""
 
     run: int
     normal_load: float
@@ -445,6 +468,7 @@ class SampledInputs:
     contact_angle: float
     creepage: tuple[float, float, float]
     lateral_position: float
+    contact: int = 0
 
 
 @dataclass(frozen=True)
@@ -459,7 +483,8 @@ class TableWheel:
     damping: str = "paper"
     low_damping: float = 1e-3
 
-    def at(self, y: float, contact_angle: float) -> "WheelModes":
+    def at(self, y, contact_angle) -> "WheelModes":
+        """The modes at contact position(s) ``y`` (m) and angle(s) (rad)."""
         return WheelModes.from_table(self.path, y, contact_angle, side=self.side, damping=self.damping,
                                      low_damping=self.low_damping)
 
@@ -474,7 +499,7 @@ class MonteCarloResult(NamedTuple):
 def _adapter(linearise: Callable[[SampledInputs], LinearContact]):
     def call(d: dict):
         i = SampledInputs(d["run"], d["normal_load"], d["speed"], d["kappa"], d["lambda"], d["contact_angle"],
-                          tuple(d["creepage"]), d["lateral_position"])
+                          tuple(d["creepage"]), d["lateral_position"], d["contact"])
         c = linearise(i)
         if not isinstance(c, LinearContact):
             raise TypeError(f"linearise must return a LinearContact, got {type(c).__name__}")
@@ -500,6 +525,7 @@ def monte_carlo(
     chunk: int | None = None,
     directions: Sequence[str] | None = None,
     rotation: bool = False,
+    others: Sequence[ContactNominal] = (),
 ) -> MonteCarloResult:
     """Monte Carlo of the Nyquist analysis over the Table 4 inputs.
 
@@ -511,14 +537,21 @@ def monte_carlo(
     (:class:`WheelModes`), or a :class:`TableWheel` whose contact point follows each run.
     ``directions``: the coupled contact directions, as in :func:`analyse`. ``rotation``: the
     wheel turns at each run's speed over the rolling radius (``WheelModes.rolling_radius``;
-    a :class:`TableWheel` knows it).
+    a :class:`TableWheel` knows it). ``others``: further contacts of the same wheel (the
+    wheel modes then have 1 + len(others) contact points; a :class:`TableWheel` places them
+    at each run's sampled positions); their sampled inputs are the runs table's columns with
+    suffix ``_1``, ``_2``, ….
     """
     table = None
     if isinstance(wheel, TableWheel):
         table = (str(wheel.path), wheel.side, wheel.damping, _scalar("low_damping", wheel.low_damping))
-        wheel = wheel.at(nominal.lateral_position, nominal.contact_angle)  # labels; same mode order
-    if not isinstance(wheel, WheelModes) or wheel.n_contacts != 1:
-        raise _bad("wheel", "must be WheelModes with one contact or a TableWheel")
+    if not all(isinstance(o, ContactNominal) for o in others):
+        raise _bad("others", "must be ContactNominal values")
+    if isinstance(wheel, TableWheel):
+        wheel = wheel.at([nominal.lateral_position, *(o.lateral_position for o in others)],
+                         [nominal.contact_angle, *(o.contact_angle for o in others)])  # labels; same mode order
+    if not isinstance(wheel, WheelModes) or wheel.n_contacts != 1 + len(others):
+        raise _bad("wheel", f"must be WheelModes with {1 + len(others)} contact point(s) or a TableWheel")
     if not callable(linearise):
         raise _bad("linearise", "must be callable")
     if not isinstance(nominal, Nominal):
@@ -545,18 +578,22 @@ def monte_carlo(
             stop = min(runs, start + chunk)
             parts.append(_squeal._stability_monte_carlo(
                 wheel.frequency.tolist(), wheel.damping.tolist(), wheel.shapes.ravel().tolist(), fn, nom, rng,
-                rail._spec(), a, b, base_points, seed, start, stop, threads, table, dirs, wheel._rot(), bool(rotation)))
+                rail._spec(), a, b, base_points, seed, start, stop, threads, table, dirs, wheel._rot(), bool(rotation),
+                [o._list() for o in others]))
             if bar is not None:
                 bar.update(stop - start)
     finally:
         if bar is not None:
             bar.close()
-    return _collect(parts, wheel)
+    return _collect(parts, wheel, len(others))
 
 
-def _collect(parts: list[dict], wheel: WheelModes) -> MonteCarloResult:
+_PER_CONTACT = ("normal_load", "kappa", "contact_angle", "xi", "eta", "phi", "lateral_position")
+
+
+def _collect(parts: list[dict], wheel: WheelModes, n_others: int = 0) -> MonteCarloResult:
     cols = ("run", "normal_load", "speed", "kappa", "lambda", "contact_angle", "xi", "eta", "phi",
-            "lateral_position", "n_unstable")
+            "lateral_position", *(f"{c}_{k}" for k in range(1, n_others + 1) for c in _PER_CONTACT), "n_unstable")
     runs = pl.DataFrame(
         {**{c: np.concatenate([p[c] for p in parts]) if parts else [] for c in cols},
          "error": [e for p in parts for e in p["error"]]},

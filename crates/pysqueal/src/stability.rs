@@ -10,7 +10,9 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use stability::beam::{BeamSupport, BeamTheory};
 use stability::coupling::{Contact, Directions, Model};
-use stability::montecarlo::{MonteCarlo, Nominal, Ranges, RunResult, SampledInputs, WheelSource};
+use stability::montecarlo::{
+    ContactNominal, MonteCarlo, Nominal, Ranges, RunResult, SampledInputs, WheelSource,
+};
 use stability::nyquist::{Instability, NyquistOptions, Scratch, nyquist};
 use stability::poles::closed_loop_poles;
 use stability::rail::{FrfTable, M4, Rail, uic60_concrete};
@@ -371,6 +373,7 @@ fn inputs_dict<'py>(py: Python<'py>, i: &SampledInputs) -> PyResult<Bound<'py, P
     d.set_item("contact_angle", i.contact_angle)?;
     d.set_item("creepage", i.creepage.to_vec())?;
     d.set_item("lateral_position", i.lateral_position)?;
+    d.set_item("contact", i.contact)?;
     Ok(d)
 }
 
@@ -443,7 +446,19 @@ fn _stability_monte_carlo<'py>(
     directions: Vec<String>,
     rot: RotationSpec,
     rotation: bool,
+    others: Vec<[f64; 7]>,
 ) -> PyResult<Bound<'py, PyDict>> {
+    let n_others = others.len();
+    let others: Vec<ContactNominal> = others
+        .iter()
+        .map(|o| ContactNominal {
+            normal_load: o[0],
+            kappa: o[1],
+            contact_angle: o[2],
+            creepage: [o[3], o[4], o[5]],
+            lateral_position: o[6],
+        })
+        .collect();
     if nominal.len() != 9 || ranges.len() != 8 {
         return Err(BindError::from(Error::input(
             "nominal",
@@ -479,12 +494,15 @@ fn _stability_monte_carlo<'py>(
                     side: parse_side(&side)?,
                     damping: parse_damping(&rule, low, Vec::new())?,
                 },
-                None => WheelSource::Modes(wheel(&frequency, &damping, 1, &shapes, &rot)?),
+                None => {
+                    WheelSource::Modes(wheel(&frequency, &damping, 1 + n_others, &shapes, &rot)?)
+                }
             },
             rail: rail(&rail_spec)?,
             options: options(f_min, f_max, base_points),
             directions: Directions::from_names(&directions)?,
             rotation,
+            others,
         };
         Ok(mc.run(
             &|i: &SampledInputs| py_linearise(&linearise, i),
@@ -494,23 +512,23 @@ fn _stability_monte_carlo<'py>(
     })?;
     let d = PyDict::new(py);
     let inp: Vec<&SampledInputs> = res.iter().map(|r| &r.inputs).collect();
-    let col = |f: fn(&SampledInputs) -> f64| PyArray1::from_iter(py, inp.iter().map(|i| f(i)));
     d.set_item(
         "run",
         PyArray1::from_iter(py, inp.iter().map(|i| i.run as i64)),
     )?;
-    d.set_item("normal_load", col(|i| i.normal_load))?;
-    d.set_item("speed", col(|i| i.speed))?;
-    d.set_item("kappa", col(|i| i.kappa))?;
-    d.set_item("lambda", col(|i| i.lambda))?;
-    d.set_item("contact_angle", col(|i| i.contact_angle))?;
-    for (k, name) in ["xi", "eta", "phi"].iter().enumerate() {
-        d.set_item(
-            *name,
-            PyArray1::from_iter(py, inp.iter().map(|i| i.creepage[k])),
-        )?;
+    d.set_item(
+        "speed",
+        PyArray1::from_iter(py, inp.iter().map(|i| i.speed)),
+    )?;
+    d.set_item(
+        "lambda",
+        PyArray1::from_iter(py, inp.iter().map(|i| i.lambda)),
+    )?;
+    set_contact_inputs(py, &d, &inp, "")?;
+    for k in 0..n_others {
+        let inp: Vec<&SampledInputs> = res.iter().map(|r| &r.others[k]).collect();
+        set_contact_inputs(py, &d, &inp, &format!("_{}", k + 1))?;
     }
-    d.set_item("lateral_position", col(|i| i.lateral_position))?;
     d.set_item(
         "error",
         res.iter()
@@ -538,6 +556,27 @@ fn _stability_monte_carlo<'py>(
     set_instabilities(py, &inst, &found)?;
     d.set_item("instabilities", inst)?;
     Ok(d)
+}
+
+/// The per-contact input columns of the runs table, names suffixed by `suffix`.
+fn set_contact_inputs(
+    py: Python<'_>,
+    d: &Bound<'_, PyDict>,
+    inp: &[&SampledInputs],
+    suffix: &str,
+) -> PyResult<()> {
+    let col = |f: fn(&SampledInputs) -> f64| PyArray1::from_iter(py, inp.iter().map(|i| f(i)));
+    d.set_item(format!("normal_load{suffix}"), col(|i| i.normal_load))?;
+    d.set_item(format!("kappa{suffix}"), col(|i| i.kappa))?;
+    d.set_item(format!("contact_angle{suffix}"), col(|i| i.contact_angle))?;
+    d.set_item(format!("xi{suffix}"), col(|i| i.creepage[0]))?;
+    d.set_item(format!("eta{suffix}"), col(|i| i.creepage[1]))?;
+    d.set_item(format!("phi{suffix}"), col(|i| i.creepage[2]))?;
+    d.set_item(
+        format!("lateral_position{suffix}"),
+        col(|i| i.lateral_position),
+    )?;
+    Ok(())
 }
 
 /// Wheel modes at contact points from a modal-table CSV file:

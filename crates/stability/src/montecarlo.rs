@@ -10,7 +10,7 @@ use crate::modal::ModalTable;
 use crate::nyquist::{GridCache, NyquistOptions, NyquistResult, Scratch, nyquist_cached};
 use crate::rail::Rail;
 use crate::tread::{ContactPoint, Damping, Side};
-use crate::wheel::WheelModes;
+use crate::wheel::{DOF, WheelModes};
 use contact::error::{finite, non_negative, positive};
 use contact::mechanics::LinearContact;
 use contact::{Error, Result};
@@ -35,6 +35,18 @@ pub struct Nominal {
     /// Creepages ξ, η (–) and φ (1/m).
     pub creepage: [f64; 3],
     /// Lateral contact position on the wheel profile (m, `modal::TreadPoint::y` convention).
+    pub lateral_position: f64,
+}
+
+/// Another contact patch of the same wheel (e.g. the flange-root and flange contacts of an
+/// outer wheel): its own load, κ, contact angle, creepages and position on the profile; the
+/// speed and λ are the wheel's ([`Nominal`]). Sampled with the same [`Ranges`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactNominal {
+    pub normal_load: f64,
+    pub kappa: f64,
+    pub contact_angle: f64,
+    pub creepage: [f64; 3],
     pub lateral_position: f64,
 }
 
@@ -68,10 +80,12 @@ impl Default for Ranges {
     }
 }
 
-/// One run's inputs (λ is not sampled: it is carried at its nominal value).
+/// One run's inputs at one contact (λ is not sampled: it is carried at its nominal value).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SampledInputs {
     pub run: usize,
+    /// 0 for the [`Nominal`] contact, `k` for `MonteCarlo::others[k − 1]`.
+    pub contact: usize,
     pub normal_load: f64,
     pub speed: f64,
     pub kappa: f64,
@@ -109,12 +123,17 @@ pub struct MonteCarlo {
     pub directions: Directions,
     /// Wheel rotation at the run's speed over the rolling radius (`crate::rotation`).
     pub rotation: bool,
+    /// Further contacts of the same wheel (empty: one contact).
+    pub others: Vec<ContactNominal>,
 }
 
 /// Outcome of one run: its inputs and either its sweep or why it failed.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunResult {
+    /// Inputs at the nominal contact.
     pub inputs: SampledInputs,
+    /// Inputs at the other contacts, in the order of `MonteCarlo::others`.
+    pub others: Vec<SampledInputs>,
     pub outcome: Result<NyquistResult>,
 }
 
@@ -153,6 +172,15 @@ impl MonteCarlo {
         for &c in &r.creepage {
             non_negative("ranges.creepage", c)?;
         }
+        for o in &self.others {
+            positive("others.normal_load", o.normal_load)?;
+            positive("others.kappa", o.kappa)?;
+            finite("others.contact_angle", o.contact_angle)?;
+            finite("others.lateral_position", o.lateral_position)?;
+            for &c in &o.creepage {
+                finite("others.creepage", c)?;
+            }
+        }
         if let WheelSource::Modes(w) = &self.wheel
             && self.rotation
             && (w.rolling_radius().is_none() || w.pairs().is_empty())
@@ -163,19 +191,30 @@ impl MonteCarlo {
             ));
         }
         if let WheelSource::Modes(w) = &self.wheel
-            && w.n_contacts() != 1
+            && w.n_contacts() != 1 + self.others.len()
         {
             return Err(Error::input(
                 "wheel",
-                "Monte Carlo runs one contact per wheel",
+                format!(
+                    "the wheel modes are for {} contact point(s), the study has {}",
+                    w.n_contacts(),
+                    1 + self.others.len()
+                ),
             ));
         }
         self.options.validate()?;
         self.rail.validate(self.options.f_min, self.options.f_max)
     }
 
-    /// Inputs of run `run` (independent of every other run).
+    /// Inputs of run `run` at the nominal contact (independent of every other run).
     pub fn sample(&self, run: usize) -> SampledInputs {
+        self.sample_all(run).swap_remove(0)
+    }
+
+    /// Inputs of run `run` at every contact: the nominal contact's draws first, in the
+    /// one-contact order (so adding contacts leaves them unchanged), then per other contact
+    /// load, κ, angle, creepages and position from the same stream.
+    pub fn sample_all(&self, run: usize) -> Vec<SampledInputs> {
         let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
         rng.set_stream(run as u64);
         let (n, r) = (&self.nominal, &self.ranges);
@@ -188,8 +227,9 @@ impl MonteCarlo {
             *c = uniform(&mut rng, nom, half * nom.abs());
         }
         let lateral_position = uniform(&mut rng, n.lateral_position, r.lateral_position);
-        SampledInputs {
+        let mut out = vec![SampledInputs {
             run,
+            contact: 0,
             normal_load,
             speed,
             kappa,
@@ -197,53 +237,79 @@ impl MonteCarlo {
             contact_angle,
             creepage,
             lateral_position,
+        }];
+        for (k, o) in self.others.iter().enumerate() {
+            let normal_load = uniform(&mut rng, o.normal_load, r.normal_load * o.normal_load);
+            let kappa = uniform(&mut rng, o.kappa, r.kappa * o.kappa);
+            let contact_angle = uniform(&mut rng, o.contact_angle, r.contact_angle);
+            let mut creepage = [0.0; 3];
+            for ((c, &nom), &half) in creepage.iter_mut().zip(&o.creepage).zip(&r.creepage) {
+                *c = uniform(&mut rng, nom, half * nom.abs());
+            }
+            let lateral_position = uniform(&mut rng, o.lateral_position, r.lateral_position);
+            out.push(SampledInputs {
+                run,
+                contact: k + 1,
+                normal_load,
+                speed,
+                kappa,
+                lambda: n.lambda,
+                contact_angle,
+                creepage,
+                lateral_position,
+            });
         }
+        out
     }
 
     fn one<L>(
         &self,
         linearise: &L,
-        inputs: &SampledInputs,
+        inputs: &[SampledInputs],
         s: &mut Scratch,
         cache: Option<&GridCache>,
     ) -> Result<NyquistResult>
     where
         L: Fn(&SampledInputs) -> Result<LinearContact> + Sync,
     {
-        let linear = linearise(inputs)?;
+        let mut contacts = Vec::with_capacity(inputs.len());
+        for i in inputs {
+            contacts.push(Contact {
+                linear: linearise(i)?,
+                angle: i.contact_angle,
+            });
+        }
         let wheel = match &self.wheel {
             WheelSource::Modes(w) => w.clone(),
             WheelSource::Table {
                 table,
                 side,
                 damping,
-            } => WheelModes::from_table(
-                table,
-                &[ContactPoint {
-                    y: inputs.lateral_position,
-                    angle: inputs.contact_angle,
-                }],
-                *side,
-                damping,
-            )?,
+            } => {
+                let points: Vec<ContactPoint> = inputs
+                    .iter()
+                    .map(|i| ContactPoint {
+                        y: i.lateral_position,
+                        angle: i.contact_angle,
+                    })
+                    .collect();
+                WheelModes::from_table(table, &points, *side, damping)?
+            }
         };
         let wheel = if self.rotation {
+            // The wheel's angular speed from the nominal contact's rolling radius.
             let r = wheel.rolling_radius().ok_or_else(|| {
                 Error::input(
                     "rotation",
                     "needs the rolling radius: a modal table, or WheelModes::with_rolling_radius",
                 )
             })?;
-            wheel.with_rotation(inputs.speed / r)?
+            wheel.with_rotation(inputs[0].speed / r)?
         } else {
             wheel
         };
-        let contact = Contact {
-            linear,
-            angle: inputs.contact_angle,
-        };
         let model =
-            Model::new(wheel, self.rail.clone(), vec![contact])?.with_directions(self.directions);
+            Model::new(wheel, self.rail.clone(), contacts)?.with_directions(self.directions);
         nyquist_cached(&model, &self.options, s, cache)
     }
 
@@ -259,11 +325,15 @@ impl MonteCarlo {
                 damping,
             } => {
                 let n = &self.nominal;
-                let point = ContactPoint {
+                let mut points = vec![ContactPoint {
                     y: n.lateral_position,
                     angle: n.contact_angle,
-                };
-                let w = WheelModes::from_table(table, &[point], *side, damping)?;
+                }];
+                points.extend(self.others.iter().map(|o| ContactPoint {
+                    y: o.lateral_position,
+                    angle: o.contact_angle,
+                }));
+                let w = WheelModes::from_table(table, &points, *side, damping)?;
                 GridCache::new(&w, &self.rail, &self.options, false)
             }
         }
@@ -293,11 +363,16 @@ impl MonteCarlo {
         Ok(pool.install(|| {
             runs.into_par_iter()
                 .map_init(
-                    || Scratch::new(4),
+                    || Scratch::new(DOF * (1 + self.others.len())),
                     |s, i| {
-                        let inputs = self.sample(i);
-                        let outcome = self.one(linearise, &inputs, s, cache.as_ref());
-                        RunResult { inputs, outcome }
+                        let mut all = self.sample_all(i);
+                        let outcome = self.one(linearise, &all, s, cache.as_ref());
+                        let others = all.split_off(1);
+                        RunResult {
+                            inputs: all[0],
+                            others,
+                            outcome,
+                        }
                     },
                 )
                 .collect()

@@ -60,6 +60,7 @@ fn study(wheel: WheelModes, seed: u64) -> MonteCarlo {
         options: NyquistOptions::default(),
         directions: Directions::ALL,
         rotation: false,
+        others: Vec::new(),
     }
 }
 
@@ -227,4 +228,76 @@ fn cached_runs_equal_fresh_sweeps() {
         let fresh = nyquist(&m, &mc.options, &mut Scratch::new(4)).unwrap();
         assert_eq!(r.outcome.as_ref().unwrap(), &fresh);
     }
+}
+
+/// Two contacts on one wheel (an outer wheel's flange root and flange): per mode the feedback
+/// adds up, `Σ_c N_c ∂f/∂η_c ψ_c²/V > 2ζω`, each contact with its own sampled load, κ and
+/// creepage; the modes are as far apart as in `runs_follow_the_closed_form`.
+#[test]
+fn two_contacts_follow_the_closed_form() {
+    use stability::montecarlo::ContactNominal;
+    let (psi0, psi1) = (0.1, 0.06);
+    let flange = ContactNominal {
+        normal_load: 40e3,
+        kappa: 0.009,
+        contact_angle: 1.0,
+        creepage: [0.0, 0.0095, 0.0],
+        lateral_position: 0.0,
+    };
+    let feedback = |n0: f64, s0: f64, n1: f64, s1: f64, v: f64| {
+        (n0 * s0 * psi0 * psi0 + n1 * s1 * psi1 * psi1) / v
+    };
+    let nom = case1();
+    let (_, s0) = law(nom.creepage[1], nom.kappa, nom.lambda);
+    let (_, s1) = law(flange.creepage[1], flange.kappa, nom.lambda);
+    let fb = feedback(nom.normal_load, s0, flange.normal_load, s1, nom.speed);
+    let zeta: Vec<f64> = FREQ
+        .iter()
+        .zip(MARGIN)
+        .map(|(f, m)| m * fb / (2.0 * TAU * f))
+        .collect();
+    let shapes = (0..FREQ.len())
+        .flat_map(|_| [0.0, psi0, 0.0, 0.0, 0.0, psi1, 0.0, 0.0])
+        .collect();
+    let w = WheelModes::new(FREQ.to_vec(), zeta.clone(), 2, shapes).unwrap();
+    let mut mc = study(w, 9);
+    mc.others = vec![flange];
+    let res = mc.run(&linearise, 0..40, 2).unwrap();
+    let (mut n_unstable, mut n_stable) = (0, 0);
+    for r in &res {
+        let (i, o) = (&r.inputs, &r.others[0]);
+        assert_eq!(o.contact, 1);
+        assert_eq!(o.speed, i.speed);
+        let (_, s0) = law(i.creepage[1], i.kappa, i.lambda);
+        let (_, s1) = law(o.creepage[1], o.kappa, o.lambda);
+        let fb = feedback(i.normal_load, s0, o.normal_load, s1, i.speed);
+        let expect: Vec<f64> = FREQ
+            .iter()
+            .zip(&zeta)
+            .filter(|&(&f, &z)| fb > 2.0 * z * TAU * f)
+            .map(|(&f, _)| f)
+            .collect();
+        let got: Vec<f64> = r
+            .outcome
+            .as_ref()
+            .unwrap()
+            .instabilities
+            .iter()
+            .map(|x| x.mode_frequency)
+            .collect();
+        assert_eq!(got, expect, "run {}", i.run);
+        n_unstable += expect.len();
+        n_stable += FREQ.len() - expect.len();
+    }
+    assert!(n_unstable > 0 && n_stable > 0, "{n_unstable} {n_stable}");
+    // The nominal contact's draws do not change when contacts are added.
+    let one = study(lateral_modes(), 9).run(&linearise, 0..40, 1).unwrap();
+    for (a, b) in one.iter().zip(&res) {
+        assert_eq!(a.inputs, b.inputs);
+    }
+    // Wheel modes for one contact point with a second contact in the study: an input error.
+    mc.wheel = WheelSource::Modes(lateral_modes());
+    assert!(
+        matches!(mc.run(&linearise, 0..1, 1), Err(Error::Input { name, .. }) if name == "wheel")
+    );
 }
