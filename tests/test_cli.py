@@ -96,3 +96,26 @@ def test_reproduce_paper_inputs_small(tmp_path, monkeypatch):
     t2 = study.run(s, tmp_path / "b", paper_inputs=True, runs=3, threads=2, progress=False, figures=False,
                    echo=lambda *_: None)
     assert t1["instabilities"].equals(t2["instabilities"])
+
+
+def test_outer_wheel_runs_with_both_contacts():
+    """The outer wheel of the third axle flanges: two patches (flange root and flange) from the
+    curving, each with its own κ, both in the Monte Carlo (the second's inputs are the
+    ``_1`` columns, sampled within Table 4's ranges around its own nominal values);
+    ``squeal.contacts = "largest"`` keeps one."""
+    import dataclasses
+
+    from squeal import study as st
+
+    s = dataclasses.replace(case.paper_study(), wheel_side="outer")
+    op = s.cases[0]
+    steady = st.with_kappa(s, op, st.steady_state(s, op, paper_inputs=False))
+    assert len(steady.others) == 1
+    o = steady.others[0]
+    assert o.normal_force < steady.normal_force and o.kappa > 0 and abs(o.contact_angle) > 0.5
+    runs, _ = st.squeal_case(s, op, steady, st.modal_table(s), runs=3, progress=False)
+    assert runs["error"].null_count() == 3
+    n1 = runs["normal_load_1"].to_numpy()
+    assert ((abs(n1 / o.normal_force - 1) <= 0.05) & (n1 != runs["normal_load"].to_numpy())).all()
+    one = dataclasses.replace(s, contacts="largest")
+    assert st.steady_state(one, op, paper_inputs=False).others == ()

@@ -65,6 +65,7 @@ class Study:
     source: str = "<built-in>"
     directions: tuple[str, ...] = DIRECTIONS
     rotation: bool = False
+    contacts: str = "all"
 
 
 _SCHEMA: dict[str, dict[str, tuple[type, Any]]] = {
@@ -74,7 +75,8 @@ _SCHEMA: dict[str, dict[str, tuple[type, Any]]] = {
               "inclination": (float, 0.025)},
     "squeal": {"axle": (int, 3), "wheel": (str, "inner"), "lambda": (float, 0.65), "kappa_method": (str, "she"),
                "fastsim_grid": (int, 40), "f_min": (float, 50.0), "f_max": (float, 10000.0),
-               "directions": (list, list(DIRECTIONS)), "rotation": (bool, False)},
+               "directions": (list, list(DIRECTIONS)), "rotation": (bool, False),
+               "contacts": (str, "all")},
     "wheel": {"builtin": (str, "x60"), "modal_table": (str, "")},
     "rail": {"model": (str, "timoshenko")},
     "monte_carlo": {"runs": (int, 50), "seed": (int, 0), "normal_load": (float, 0.05), "speed": (float, 0.05),
@@ -172,6 +174,7 @@ def parse(text: str, source: str = "<string>") -> Study:
         (0.0 <= q["lambda"] <= 1.0, "squeal.lambda", "must be in [0, 1]"),
         (q["kappa_method"] in ("she", "fastsim"), "squeal.kappa_method", "must be \"she\" or \"fastsim\""),
         (q["fastsim_grid"] >= 4, "squeal.fastsim_grid", "must be >= 4"),
+        (q["contacts"] in ("all", "largest"), "squeal.contacts", "must be \"all\" or \"largest\""),
         (0 < q["f_min"] < q["f_max"], "squeal.f_min", "must satisfy 0 < f_min < f_max"),
         (s["rail"]["model"] in ("rigid", "euler_bernoulli", "timoshenko"), "rail.model",
          "must be \"rigid\", \"euler_bernoulli\" or \"timoshenko\""),
@@ -193,7 +196,7 @@ def parse(text: str, source: str = "<string>") -> Study:
         kappa_method=q["kappa_method"], fastsim_grid=q["fastsim_grid"], f_min=q["f_min"], f_max=q["f_max"],
         wheel=s["wheel"]["builtin"], modal_table=s["wheel"]["modal_table"] or None, rail=s["rail"]["model"],
         runs=mc["runs"], seed=mc["seed"], ranges=ranges, cases=cases, source=source,
-        directions=tuple(q["directions"]), rotation=q["rotation"],
+        directions=tuple(q["directions"]), rotation=q["rotation"], contacts=q["contacts"],
     )
 
 

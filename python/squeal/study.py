@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import math
 import os
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -45,6 +45,8 @@ class Steady:
     a: float
     b: float
     kappa: float = float("nan")
+    others: tuple["Steady", ...] = ()
+    """The wheel's other contact patches (smaller normal force), if ``squeal.contacts = "all"``."""
 
 
 def cache_dir() -> Path:
@@ -115,15 +117,18 @@ def steady_state(study: Study, op: OperatingPoint, *, paper_inputs: bool) -> Ste
     rows = res.contacts.filter((pl.col("axle") == study.axle) & (pl.col("inner") == inner))
     if rows.is_empty():
         raise InputError(f"squeal.axle: the vehicle has no axle {study.axle} in contact")
-    r = rows.sort("normal_force", descending=True).row(0, named=True)
-    return Steady("curving", r["angle_of_attack"], r["contact_angle"], r["normal_force"], r["xi"], r["eta"],
-                  r["phi"], r["wheel_y"], r["a"], r["b"])
+    patches = [Steady("curving", r["angle_of_attack"], r["contact_angle"], r["normal_force"], r["xi"], r["eta"],
+                      r["phi"], r["wheel_y"], r["a"], r["b"])
+               for r in rows.sort("normal_force", descending=True).iter_rows(named=True)]
+    others = tuple(patches[1:]) if study.contacts == "all" else ()
+    return replace(patches[0], others=others)
 
 
 def with_kappa(study: Study, op: OperatingPoint, s: Steady) -> Steady:
+    """κ of eq. (1) for the patch and each of its wheel's other patches (each its own)."""
     k = contact.saturation_creepage(study.kappa_method, normal_force=s.normal_force, a=s.a, b=s.b,
                                     friction=op.friction, xi=s.xi, eta=s.eta, phi=s.phi)
-    return Steady(**{**asdict(s), "kappa": k})
+    return replace(s, kappa=k, others=tuple(with_kappa(study, op, o) for o in s.others))
 
 
 def linearisation(study: Study, op: OperatingPoint, s: Steady):
@@ -131,10 +136,13 @@ def linearisation(study: Study, op: OperatingPoint, s: Steady):
     semi-axes follow the sampled load as N^(1/3) (Hertz, fixed curvatures)."""
     grid = study.fastsim_grid
 
+    patches = (s, *s.others)
+
     def lin(x: stability.SampledInputs):
-        k = (x.normal_load / s.normal_force) ** (1.0 / 3.0)
+        p = patches[x.contact]
+        k = (x.normal_load / p.normal_force) ** (1.0 / 3.0)
         xi, eta, phi = x.creepage
-        return contact.linearise("fastsim", normal_force=x.normal_load, speed=x.speed, a=s.a * k, b=s.b * k,
+        return contact.linearise("fastsim", normal_force=x.normal_load, speed=x.speed, a=p.a * k, b=p.b * k,
                                  xi=xi, eta=eta, phi=phi,
                                  friction=contact.FallingFriction(op.friction, x.kappa, x.lambda_), nx=grid, ny=grid)
 
@@ -149,10 +157,13 @@ def squeal_case(study: Study, op: OperatingPoint, s: Steady, table: Path, *, thr
                                 contact_angle=s.contact_angle, creepage=(s.xi, s.eta, s.phi),
                                 lambda_=study.lambda_, lateral_position=s.wheel_y)
     ranges = stability.Ranges(**study.ranges)
+    others = [stability.ContactNominal(o.normal_force, o.kappa, o.contact_angle, (o.xi, o.eta, o.phi), o.wheel_y)
+              for o in s.others]
     res = stability.monte_carlo(modes, linearisation(study, op, s), nominal, rail=_rail(study),
                                 runs=study.runs if runs is None else runs, seed=study.seed if seed is None else seed,
                                 threads=threads, ranges=ranges, f_min=study.f_min, f_max=study.f_max,
-                                progress=progress, directions=study.directions, rotation=study.rotation)
+                                progress=progress, directions=study.directions, rotation=study.rotation,
+                                others=others)
     labels = wheel.read_modal_table(table)
     inst = res.instabilities.with_columns(
         pl.Series("mode_label", [labels.label(int(m)) for m in res.instabilities["mode"]], dtype=pl.Utf8))
@@ -215,7 +226,10 @@ def run(study: Study, out: str | Path, *, paper_inputs: bool = False, threads: i
         s = with_kappa(study, op, steady_state(study, op, paper_inputs=paper_inputs))
         steadies[op.name] = s
         echo(f"{op.name}: V = {op.speed * KMH:.0f} km/h, mu = {op.friction}, N = {s.normal_force / 1e3:.1f} kN, "
-             f"xi = {s.xi:.4f}, eta = {s.eta:.4f}, phi = {s.phi:.4f} 1/m, kappa = {s.kappa:.4f} ({s.source})")
+             f"xi = {s.xi:.4f}, eta = {s.eta:.4f}, phi = {s.phi:.4f} 1/m, kappa = {s.kappa:.4f} ({s.source})"
+             + (f"; {len(s.others)} more contact(s) on this wheel: "
+                + ", ".join(f"N = {o.normal_force / 1e3:.1f} kN at {math.degrees(o.contact_angle):.0f}°"
+                            for o in s.others) if s.others else ""))
         r, i = squeal_case(study, op, s, table, threads=threads, runs=runs, seed=seed, progress=progress)
         all_runs.append(r)
         all_inst.append(i)

@@ -1,5 +1,6 @@
 //! Monte Carlo over the paper's Table 4 inputs (Alfi et al.): uniform distributions
-//! centred on the nominal values, one linearisation and one Nyquist sweep per run.
+//! centred on the nominal values, one linearisation per contact and one Nyquist sweep per run
+//! (one contact per wheel as in the paper, or more: [`ContactNominal`]).
 //!
 //! Run `i` draws its inputs from ChaCha8 seeded with `seed` on stream `i`, in a fixed order,
 //! so every run is reproducible on its own and the whole result is bit-identical for any
