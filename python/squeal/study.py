@@ -15,6 +15,7 @@ Tables are polars DataFrames, written as parquet; figures as PNG (:mod:`squeal.f
 
 from __future__ import annotations
 
+import hashlib
 import math
 import os
 from dataclasses import dataclass, replace
@@ -59,17 +60,24 @@ def cache_dir() -> Path:
 
 def modal_table(study: Study, out: Path | None = None) -> Path:
     """The wheel's modal table as a CSV file: the user's, or the built-in wheel's FE modes,
-    computed once and cached (``$SQUEAL_CACHE``, default ``~/.cache/squeal``)."""
+    computed once and cached (``$SQUEAL_CACHE``, default ``~/.cache/squeal``; the file name
+    carries a hash of the cross-section, the band and the native module's build)."""
     if study.modal_table:
         p = Path(study.modal_table)
         if not p.is_file():
             raise InputError(f"`wheel.modal_table`: no file {p}")
         return p
-    from squeal import __version__
+    from squeal import _squeal, __version__
 
-    cached = cache_dir() / f"wheel-{study.wheel}-{__version__}.csv"
+    geometry, f_max = wheel.default_wheel(study.wheel), max(12000.0, study.f_max * 1.2)
+    # The key covers what the modes depend on: the cross-section, the band and the FE code
+    # (the native module's build), so a changed wheel or engine never reuses stale modes.
+    so = os.stat(_squeal.__file__)
+    key = hashlib.sha256(np.ascontiguousarray(geometry.outline(), dtype=float).tobytes()
+                         + f"{f_max!r}|{so.st_size}|{so.st_mtime_ns}".encode()).hexdigest()[:16]
+    cached = cache_dir() / f"wheel-{study.wheel}-{__version__}-{key}.csv"
     if not cached.is_file():
-        table = wheel.wheel_modes(wheel.default_wheel(study.wheel), f_max=max(12000.0, study.f_max * 1.2))
+        table = wheel.wheel_modes(geometry, f_max=f_max)
         tmp = cached.with_suffix(".tmp.csv")
         table.write(tmp)
         tmp.replace(cached)

@@ -35,35 +35,45 @@ pub struct WheelGeometry {
     pub fillet: f64,
 }
 
-/// EN 13715 S1002 approximated by a polygon `(y, h)` in mm (y from the tread datum,
-/// negative towards the flange; h = radius above the datum radius), field side first.
-/// Key dimensions: flange height 28, flange thickness 32.5 at h = 10 (y = −37.5), qR = 10.8
-/// (flank point at h = 26, y = −48.3), 70° flank between h = 6 and 20.
-/// To be replaced by `contact::profiles::s1002()` when that lands.
-pub const S1002_POLYGON_MM: [[f64; 2]; 22] = [
-    [65.0, -5.5],
-    [60.0, -2.5],
-    [45.0, -1.3],
-    [30.0, -0.75],
-    [15.0, -0.35],
-    [0.0, 0.0],
-    [-15.0, 0.35],
-    [-25.0, 0.8],
-    [-30.0, 2.0],
-    [-33.5, 3.6],
-    [-35.3, 5.0],
-    [-36.04, 6.0],
-    [-41.14, 20.0],
-    [-43.5, 23.4],
-    [-48.3, 26.0],
-    [-53.0, 27.6],
-    [-56.0, 28.0],
-    [-60.0, 27.5],
-    [-64.0, 25.8],
-    [-67.5, 22.5],
-    [-69.4, 18.0],
-    [-70.0, 14.0],
-];
+/// The rim's field-side corner `(y, h)` (m) beyond the standard profile, which ends at
+/// y = +60 mm on its 1:15 chamfer: a 5 mm chamfer to the face at +65 mm, 5.5 mm below the
+/// datum.
+const FIELD_CORNER: [f64; 2] = [0.065, -0.0055];
+/// Largest distance of the running-surface polyline from the analytic S1002 (m).
+const PROFILE_TOLERANCE: f64 = 2e-5;
+/// Shortest polyline segment (m), so that the mesher is not forced into slivers.
+const MIN_SEGMENT: f64 = 2e-4;
+
+/// The S1002 running surface of `contact::profiles::s1002` (EN 13715) as a polyline `(y, h)`
+/// (m; y from the tread datum, negative towards the flange; h = radius above the datum
+/// radius), field side first: each of the standard's sections is bisected until every chord
+/// is within [`PROFILE_TOLERANCE`] of the curve (measured normal to the chord, so the vertical
+/// end of the flange-back arc is handled too).
+pub fn s1002_polyline() -> Vec<[f64; 2]> {
+    use contact::profiles::s1002;
+    let h = |y: f64| s1002::eval(y).map_or(f64::NAN, |e| e.0);
+    fn refine(h: &dyn Fn(f64) -> f64, a: f64, b: f64, out: &mut Vec<[f64; 2]>) {
+        let m = 0.5 * (a + b);
+        let (pa, pb, pm) = ([a, h(a)], [b, h(b)], [m, h(m)]);
+        let (dy, dh) = (pb[0] - pa[0], pb[1] - pa[1]);
+        let dist = (dy * (pm[1] - pa[1]) - dh * (pm[0] - pa[0])).abs() / dy.hypot(dh);
+        if dist > PROFILE_TOLERANCE && (a - b).abs() > 2.0 * MIN_SEGMENT {
+            refine(h, a, m, out);
+            refine(h, m, b, out);
+        } else {
+            out.push(pb);
+        }
+    }
+    // The section ends and the datum y = 0 (the nominal rolling radius) are vertices.
+    let mut ends: Vec<f64> = s1002::section_bounds().to_vec();
+    ends.push(0.0);
+    ends.sort_by(|a, b| b.total_cmp(a));
+    let mut out = vec![[ends[0], h(ends[0])]];
+    for w in ends.windows(2) {
+        refine(&h, w[0], w[1], &mut out);
+    }
+    out
+}
 
 impl WheelGeometry {
     /// The built-in wheels: `"x60"`, an EMU wheel of the Stockholm X60 class (see docs).
@@ -195,12 +205,12 @@ impl WheelGeometry {
         }
         p.push([ri, z_field]);
         // Running surface, field side to flange back.
-        let first = S1002_POLYGON_MM[0];
-        if z_field > first[0] * 1e-3 + 1e-9 {
-            p.push([r0 + first[1] * 1e-3, z_field]);
+        if z_field > FIELD_CORNER[0] + 1e-9 {
+            p.push([r0 + FIELD_CORNER[1], z_field]);
         }
-        for q in S1002_POLYGON_MM {
-            p.push([r0 + q[1] * 1e-3, q[0] * 1e-3]);
+        p.push([r0 + FIELD_CORNER[1], FIELD_CORNER[0]]);
+        for q in s1002_polyline() {
+            p.push([r0 + q[1], q[0]]);
         }
         // Flange back and the gauge side of the rim.
         p.push([ri, z_back]);
@@ -234,12 +244,20 @@ mod tests {
         let o = g.outline().unwrap();
         let r0 = g.nominal_radius();
         assert!((o.outer_radius_at(0.0).unwrap() - r0).abs() < 1e-12);
-        // Flange thickness 32.5 mm at 10 mm above the datum.
+        // EN 13715: flange thickness 32.5 mm at 10 mm above the datum, flange height 28 mm
+        // (the tip at y = −55 mm), the flange back at y = −70 mm; the polyline is within
+        // 0.02 mm of the analytic profile, plus the analytic profile's own 0.01 mm.
         let h10 = o.outer_radius_at(-0.0375).unwrap() - r0;
-        // The polygon vertices are rounded to 0.01 mm: 0.05 mm tolerance.
-        assert!((h10 - 0.010).abs() < 5e-5, "{h10}");
-        let top = o.outer_radius_at(-0.056).unwrap() - r0;
-        assert!((top - 0.028).abs() < 1e-9);
+        assert!((h10 - 0.010).abs() < 3e-5, "{h10}");
+        let top = o.outer_radius_at(-0.055).unwrap() - r0;
+        assert!((top - 0.028).abs() < 3e-5, "{top}");
+        // Every polyline vertex lies on the analytic profile.
+        let line = s1002_polyline();
+        assert!(line.len() > 20 && line.len() < 400, "{}", line.len());
+        for q in &line {
+            let z = contact::profiles::s1002::eval(q[0]).unwrap().0;
+            assert!((q[1] - z).abs() < 1e-12);
+        }
         assert!(WheelGeometry::named("nope").is_err());
         let mut bad = g.clone();
         bad.web_offset_rim = 0.06;
