@@ -1,8 +1,9 @@
-//! Adaptive frequency grid: a logarithmic base grid plus, around every wheel mode, points
+//! Adaptive frequency grid: a logarithmic base grid plus, around every wheel (and modal rail) mode, points
 //! spaced in units of its half-power half-bandwidth `ζ_r f_r` (0.5 Hz at 5 kHz for
 //! ζ = 1e-4), dense at the peak and geometric away from it. A uniform grid resolving such
 //! peaks would need ~10⁶ points over 50 Hz–10 kHz.
 
+use crate::rail::Rail;
 use crate::wheel::WheelModes;
 
 /// Offsets from a resonance in half-bandwidths (one side; mirrored).
@@ -28,13 +29,24 @@ impl Default for GridOptions {
     }
 }
 
-/// Sorted, de-duplicated grid over `[f_min, f_max]` (Hz).
-pub fn frequency_grid(wheel: &WheelModes, f_min: f64, f_max: f64, o: &GridOptions) -> Vec<f64> {
-    let mut f = Vec::with_capacity(o.base_points + wheel.n_modes() * 2 * OFFSETS.len());
+/// Sorted, de-duplicated grid over `[f_min, f_max]` (Hz), refined around the wheel's
+/// resonances and those of a modal rail.
+pub fn frequency_grid(
+    wheel: &WheelModes,
+    rail: &Rail,
+    f_min: f64,
+    f_max: f64,
+    o: &GridOptions,
+) -> Vec<f64> {
+    let mut peaks = wheel.peaks();
+    if let Rail::Modal(r) = rail {
+        peaks.extend(r.peaks());
+    }
+    let mut f = Vec::with_capacity(o.base_points + peaks.len() * 2 * OFFSETS.len());
     let n = o.base_points.max(2);
     let ratio = (f_max / f_min).ln() / (n - 1) as f64;
     f.extend((0..n).map(|k| f_min * (ratio * k as f64).exp()));
-    for (fr, z) in wheel.peaks() {
+    for (fr, z) in peaks {
         let h = fr * z.max(o.min_relative_halfwidth);
         for &t in &OFFSETS {
             for x in [fr - t * h, fr + t * h] {

@@ -213,7 +213,7 @@ impl GridCache {
     ) -> Result<Self> {
         o.validate()?;
         rail.validate(o.f_min, o.f_max)?;
-        let grid = frequency_grid(wheel, o.f_min, o.f_max, &o.grid);
+        let grid = frequency_grid(wheel, rail, o.f_min, o.f_max, &o.grid);
         let m = wheel.n_contacts() * DOF;
         let wheel_y = store_wheel.then(|| {
             let mut v = vec![C64::new(0.0, 0.0); grid.len() * m * m];
@@ -294,7 +294,7 @@ pub fn nyquist_cached(
             &c.grid
         }
         None => {
-            own = frequency_grid(&model.wheel, o.f_min, o.f_max, &o.grid);
+            own = frequency_grid(&model.wheel, &model.rail, o.f_min, o.f_max, &o.grid);
             &own
         }
     };

@@ -5,9 +5,11 @@
 //! neglected (rail stiff in those directions compared with the wheel) and there is no
 //! vertical–lateral cross term (rail torsion is not modelled). The contact frame is the
 //! track frame rotated by the contact angle δ about x: `Y_cd = R(δ_c)ᵀ Y R(δ_d)`; two
-//! contacts on one wheel load the same rail cross-section (rigid section).
+//! contacts on one wheel load the same rail cross-section (rigid section). A modal rail
+//! (`Rail::Modal`) gives the same kind of mobility from rail modes.
 
 use crate::beam::{BeamSupport, BeamTheory};
+use crate::wheel::WheelModes;
 use contact::error::finite;
 use contact::{Error, Result};
 use num_complex::Complex64 as C64;
@@ -78,6 +80,10 @@ pub enum Rail {
     },
     /// Measured or computed FRF table (track frame).
     Table(FrfTable),
+    /// Rail modes at the rail head (a finite track section, e.g. from an FE model): one
+    /// contact point, shapes `[x, y, z, spin]` in the track frame (z vertical). The only rail
+    /// that the exact closed-loop poles accept besides the rigid one.
+    Modal(WheelModes),
 }
 
 /// UIC60 rail on monobloc concrete sleepers (0.6 m spacing), stiff pads.
@@ -135,6 +141,15 @@ impl Rail {
                 vertical.validate("vertical")?;
                 lateral.validate("lateral")
             }
+            Rail::Modal(m) => {
+                if m.n_contacts() != 1 {
+                    return Err(Error::input(
+                        "rail",
+                        "modal rail shapes must be given at one point (the rail head)",
+                    ));
+                }
+                Ok(())
+            }
             Rail::Table(t) => {
                 let (a, b) = (t.frequency[0], *t.frequency.last().unwrap());
                 if f_min < a || f_max > b {
@@ -169,8 +184,27 @@ impl Rail {
                 y[2][2] = iw * vertical.receptance(*theory, w);
             }
             Rail::Table(t) => y = t.at(frequency),
+            Rail::Modal(m) => {
+                let mut flat = [ZERO; 16];
+                m.mobility_into(frequency, &mut flat);
+                for (k, v) in flat.into_iter().enumerate() {
+                    y[k / 4][k % 4] = v;
+                }
+            }
         }
         y
+    }
+
+    /// A track-frame shape `[x, y, z, spin]` in the contact frame of angle `angle`:
+    /// `R(δ)ᵀ φ`, the transformation [`rotate`] applies to mobilities.
+    pub fn shape_in_contact_frame(shape: &[f64], angle: f64) -> [f64; 4] {
+        let (s, c) = angle.sin_cos();
+        [
+            shape[0],
+            c * shape[1] + s * shape[2],
+            -s * shape[1] + c * shape[2],
+            shape[3],
+        ]
     }
 
     /// Mobility between contacts of angles `a` (response) and `b` (force), contact frames.
