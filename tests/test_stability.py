@@ -203,6 +203,36 @@ def test_wheel_mobility_closed_forms():
         w.mobility([0.0])
 
 
+def test_modal_rail_nyquist_matches_poles():
+    """A wheel on a modal rail at a contact angle: onset of instability by bisection on the
+    exact poles (rail modes in the state space), then Nyquist (rail mobility rotated into the
+    contact frame) stable at 0.97× and finding the unstable pole (2 %) at 1.03×."""
+    rng = np.random.default_rng(11)
+    w = st.WheelModes([900.0, 2100.0], [3e-4, 3e-4], rng.uniform(-0.3, 0.3, (2, 4)))
+    rail = st.ModalRail([600.0, 1500.0], [1e-2, 5e-3], rng.uniform(-0.3, 0.3, (2, 4)))
+    j0 = rng.uniform(-1, 1, (3, 3))
+
+    def c(alpha):
+        return st.LinearContact(7e4, 16.7, 5e8, alpha * j0, [0.0, 0.2, 0.0])
+
+    def n_poles(alpha):
+        return st.analyse(w, c(alpha), rail=rail, method="poles", contact_angle=0.4).height
+
+    assert n_poles(0.0) == 0 and n_poles(100.0) > 0
+    lo, hi = 0.0, 100.0
+    for _ in range(40):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if n_poles(mid) else (mid, hi)
+    assert st.analyse(w, c(0.97 * hi), rail=rail, contact_angle=0.4).height == 0
+    ny = st.analyse(w, c(1.03 * hi), rail=rail, contact_angle=0.4)
+    po = st.analyse(w, c(1.03 * hi), rail=rail, method="poles", contact_angle=0.4)
+    assert ny.height == po.height > 0
+    for f in ny["frequency"]:
+        assert np.min(np.abs(po["frequency"].to_numpy() - f) / f) < 0.02
+    with pytest.raises(squeal.InputError, match="shapes"):
+        st.ModalRail([600.0], [1e-2], [[0.1, 0.2, 0.3]])
+
+
 def test_bad_input():
     good = dict(frequency=[1000.0], damping=[1e-4], shapes=[[0, 0.1, 0, 0]])
     for bad, name in (

@@ -28,10 +28,11 @@ from squeal.errors import InputError
 
 __all__ = [
     "BeamParameters",
-    "EulerBernoulliRail",
-    "LinearContact",
     "ContactNominal",
     "DIRECTIONS",
+    "EulerBernoulliRail",
+    "LinearContact",
+    "ModalRail",
     "MonteCarloResult",
     "Nominal",
     "PAPER_DIRECTIONS",
@@ -264,6 +265,24 @@ class TableRail(_Rail):
         return (self._kind, [], [], self.frequency.tolist(), v.real.tolist(), v.imag.tolist())
 
 
+class ModalRail(_Rail):
+    """Rail modes at the rail head (e.g. a finite track section from an FE model):
+    ``frequency`` (Hz) and ``damping`` (ζ) per mode, mass-normalised ``shapes`` (n, 4) in the
+    track frame ``[x, y, z, spin]`` (z vertical), rotated into each contact frame by its
+    contact angle. The exact poles (``method="poles"``) accept it, as they do the rigid rail."""
+
+    _kind = "modal"
+
+    def __init__(self, frequency, damping, shapes):
+        self.modes = WheelModes(frequency, damping, shapes)  # same checks as wheel modes
+        if self.modes.n_contacts != 1:
+            raise _bad("shapes", "modal rail shapes are (n_modes, 4) at the rail head")
+
+    def _spec(self):
+        m = self.modes
+        return (self._kind, m.frequency.tolist(), m.damping.tolist(), [], m.shapes.ravel().tolist(), [])
+
+
 def _rail(rail) -> _Rail:
     if rail is None:
         return RigidRail()
@@ -349,7 +368,7 @@ def analyse(
     :data:`PAPER_DIRECTIONS` is the paper's model without longitudinal coupling).
     ``rotation``: angular speed of the wheel (rad/s, V/r; > 0 rolling forward; default 0, at
     rest): its cos/sin pairs (``wheel.pairs``) split into waves at f ∓ nΩ/2π.
-    ``method="poles"`` (rigid rail only): unstable closed-loop eigenvalues as ``frequency``
+    ``method="poles"`` (rigid or :class:`ModalRail`): unstable closed-loop eigenvalues as ``frequency``
     (Hz) and ``growth_rate`` (1/s). ``contact`` may be a list (two contacts on one wheel).
     """
     if not isinstance(wheel, WheelModes):

@@ -106,6 +106,14 @@ fn rail(spec: &RailSpec) -> BindResult<Rail> {
                 .collect();
             Rail::Table(FrfTable::new(tf.clone(), values)?)
         }
+        // Modal rail: frequencies, damping and flat (n, 4) track-frame shapes in the vertical,
+        // lateral and re slots of the spec.
+        "modal" => Rail::Modal(WheelModes::new(
+            vertical.clone(),
+            lateral.clone(),
+            1,
+            re.clone(),
+        )?),
         other => return Err(Error::input("rail", format!("unknown rail kind {other:?}")).into()),
     })
 }
