@@ -135,17 +135,24 @@ def test_no_friction_stable_on_timoshenko_rail():
         st.crossings(w, c, rail=st.TimoshenkoRail()).filter(~pl.col("downward")).height
 
 
+def sliding_jacobian(xi, eta, mu0=0.35, lam=0.65, kap=0.009):
+    """∂(F/N)/∂(ξ, η) of the isotropic fully sliding law F/N = −μ(γ)γ̂ with the paper's
+    eq. (1): −(μ/γ)(I − γ̂γ̂ᵀ) − μ'(γ)γ̂γ̂ᵀ, in the 3×3 (ξ, η, φ) layout."""
+    g = math.hypot(xi, eta)
+    e = math.exp(-kap / g)
+    mu, dmu = mu0 * (1 - lam * e), -mu0 * lam * e * kap / g**2
+    u = np.array([xi, eta]) / g
+    j = np.zeros((3, 3))
+    j[:2, :2] = -(mu / g) * (np.eye(2) - np.outer(u, u)) - dmu * np.outer(u, u)
+    return j
+
+
 def test_directions_leave_out_longitudinal_coupling():
     """A cos/sin pair (lateral / longitudinal members, equal frequency) under an isotropic
     falling-friction law: unstable along the creep direction with all four directions,
     stable without the longitudinal one, which equals a wheel with no longitudinal motion
     (the closed form is in crates/stability/tests/degenerate_pair.rs)."""
-    g, mu0, lam, kap = math.hypot(0.0058, 0.0074), 0.35, 0.65, 0.009
-    e = math.exp(-kap / g)
-    mu, dmu = mu0 * (1 - lam * e), -mu0 * lam * e * kap / g**2
-    u = np.array([0.0058, 0.0074]) / g
-    j = np.zeros((3, 3))
-    j[:2, :2] = -(mu / g) * (np.eye(2) - np.outer(u, u)) - dmu * np.outer(u, u)
+    j = sliding_jacobian(0.0058, 0.0074)
     c = st.LinearContact(36.7e3, 23.9, 1e9, j, [-0.2, -0.25, 0.0])
     pair = lambda b: st.WheelModes([1121.0] * 2, [6e-4] * 2, [[b, 0, 0, 0], [0, 0.12, 0, 0]])  # noqa: E731
     full = st.analyse(pair(0.07), c)
@@ -165,12 +172,7 @@ def test_rotation_splits_the_aligned_pair():
     growth rate of ~60 1/s at rest): each travelling wave sees only the members' mean
     feedback, so the aligned-pair instability goes, in the Nyquist sweep and in the exact
     poles alike (closed forms of the split in crates/stability/tests/rotation.rs)."""
-    g, mu0, lam, kap = math.hypot(0.0058, 0.0074), 0.35, 0.65, 0.009
-    e = math.exp(-kap / g)
-    mu, dmu = mu0 * (1 - lam * e), -mu0 * lam * e * kap / g**2
-    u = np.array([0.0058, 0.0074]) / g
-    j = np.zeros((3, 3))
-    j[:2, :2] = -(mu / g) * (np.eye(2) - np.outer(u, u)) - dmu * np.outer(u, u)
+    j = sliding_jacobian(0.0058, 0.0074)
     c = st.LinearContact(36.7e3, 23.9, 1e9, j, [0.0, 0.0, 0.0])
     w = st.WheelModes([1121.0] * 2, [6e-4] * 2, [[0, 0.12, 0, 0], [0.07, 0, 0, 0]], pairs=[(0, 1, 3)])
     omega = 86 / 3.6 / 0.43

@@ -218,49 +218,55 @@ impl MonteCarlo {
     pub fn sample_all(&self, run: usize) -> Vec<SampledInputs> {
         let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
         rng.set_stream(run as u64);
-        let (n, r) = (&self.nominal, &self.ranges);
-        let normal_load = uniform(&mut rng, n.normal_load, r.normal_load * n.normal_load);
-        let speed = uniform(&mut rng, n.speed, r.speed * n.speed);
-        let kappa = uniform(&mut rng, n.kappa, r.kappa * n.kappa);
-        let contact_angle = uniform(&mut rng, n.contact_angle, r.contact_angle);
-        let mut creepage = [0.0; 3];
-        for ((c, &nom), &half) in creepage.iter_mut().zip(&n.creepage).zip(&r.creepage) {
-            *c = uniform(&mut rng, nom, half * nom.abs());
+        let n = &self.nominal;
+        let nominal = ContactNominal {
+            normal_load: n.normal_load,
+            kappa: n.kappa,
+            contact_angle: n.contact_angle,
+            creepage: n.creepage,
+            lateral_position: n.lateral_position,
+        };
+        // The wheel's speed is drawn once, second in the nominal contact's order.
+        let first = self.draw(&mut rng, &nominal, run, 0, |g| {
+            uniform(g, n.speed, self.ranges.speed * n.speed)
+        });
+        let mut out = vec![first];
+        for (k, o) in self.others.iter().enumerate() {
+            out.push(self.draw(&mut rng, o, run, k + 1, |_| first.speed));
         }
-        let lateral_position = uniform(&mut rng, n.lateral_position, r.lateral_position);
-        let mut out = vec![SampledInputs {
+        out
+    }
+
+    /// One contact's draws: load, then `speed` (drawn or given), κ, angle, creepages, position.
+    fn draw(
+        &self,
+        rng: &mut ChaCha8Rng,
+        c: &ContactNominal,
+        run: usize,
+        contact: usize,
+        speed: impl FnOnce(&mut ChaCha8Rng) -> f64,
+    ) -> SampledInputs {
+        let r = &self.ranges;
+        let normal_load = uniform(rng, c.normal_load, r.normal_load * c.normal_load);
+        let speed = speed(rng);
+        let kappa = uniform(rng, c.kappa, r.kappa * c.kappa);
+        let contact_angle = uniform(rng, c.contact_angle, r.contact_angle);
+        let mut creepage = [0.0; 3];
+        for ((x, &nom), &half) in creepage.iter_mut().zip(&c.creepage).zip(&r.creepage) {
+            *x = uniform(rng, nom, half * nom.abs());
+        }
+        let lateral_position = uniform(rng, c.lateral_position, r.lateral_position);
+        SampledInputs {
             run,
-            contact: 0,
+            contact,
             normal_load,
             speed,
             kappa,
-            lambda: n.lambda,
+            lambda: self.nominal.lambda,
             contact_angle,
             creepage,
             lateral_position,
-        }];
-        for (k, o) in self.others.iter().enumerate() {
-            let normal_load = uniform(&mut rng, o.normal_load, r.normal_load * o.normal_load);
-            let kappa = uniform(&mut rng, o.kappa, r.kappa * o.kappa);
-            let contact_angle = uniform(&mut rng, o.contact_angle, r.contact_angle);
-            let mut creepage = [0.0; 3];
-            for ((c, &nom), &half) in creepage.iter_mut().zip(&o.creepage).zip(&r.creepage) {
-                *c = uniform(&mut rng, nom, half * nom.abs());
-            }
-            let lateral_position = uniform(&mut rng, o.lateral_position, r.lateral_position);
-            out.push(SampledInputs {
-                run,
-                contact: k + 1,
-                normal_load,
-                speed,
-                kappa,
-                lambda: n.lambda,
-                contact_angle,
-                creepage,
-                lateral_position,
-            });
         }
-        out
     }
 
     fn one<L>(

@@ -21,30 +21,6 @@ use stability::poles::{closed_loop_poles, unstable_poles};
 use stability::rail::Rail;
 use std::f64::consts::TAU;
 
-/// Falling friction of the paper, eq. (1): μ(γ) = μ0 (1 − λ e^(−κ/γ)), and dμ/dγ.
-fn falling(mu0: f64, lambda: f64, kappa: f64, g: f64) -> (f64, f64) {
-    let e = (-kappa / g).exp();
-    (
-        mu0 * (1.0 - lambda * e),
-        -mu0 * lambda * e * kappa / (g * g),
-    )
-}
-
-/// ∂(F/N)/∂(ξ, η) of the isotropic fully sliding law, in the 3×3 (ξ, η, φ) layout.
-fn sliding_jacobian(xi: f64, eta: f64) -> [[f64; 3]; 3] {
-    let g = xi.hypot(eta);
-    let (mu, dmu) = falling(0.35, 0.65, 0.009, g);
-    let u = [xi / g, eta / g];
-    let mut j = [[0.0; 3]; 3];
-    for p in 0..2 {
-        for q in 0..2 {
-            let delta = if p == q { 1.0 } else { 0.0 };
-            j[p][q] = -(mu / g) * (delta - u[p] * u[q]) - dmu * u[p] * u[q];
-        }
-    }
-    j
-}
-
 const F: f64 = 1121.0;
 const N: f64 = 36.7e3;
 const V: f64 = 23.9;

@@ -132,18 +132,7 @@ fn random_systems_near_threshold() {
                 ]
             })
             .collect();
-        let mut j0 = [[0.0; 3]; 3];
-        for row in &mut j0 {
-            for v in row.iter_mut() {
-                *v = rng.random_range(-1.0..1.0);
-            }
-        }
-        let f0 = [
-            rng.random_range(-0.2..0.2),
-            rng.random_range(-0.35..0.35),
-            0.0,
-        ];
-        let kn = 10f64.powf(rng.random_range(7.0..9.0));
+        let (j0, f0, kn) = random_contact_law(&mut rng);
         let build = |alpha: f64| {
             let j = j0.map(|r| r.map(|x| x * alpha));
             model(
@@ -154,46 +143,11 @@ fn random_systems_near_threshold() {
                 Rail::Rigid,
             )
         };
-        let n_unst = |alpha: f64| unstable_poles(&build(alpha)).unwrap().len();
-        if n_unst(0.0) != 0 || n_unst(1e3) == 0 {
+        let Some(ac) = check_onset(&build, &format!("system {checked}")) else {
             continue;
-        }
-        let (mut lo, mut hi) = (0.0, 1e3);
-        for _ in 0..60 {
-            let mid = 0.5 * (lo + hi);
-            if n_unst(mid) > 0 { hi = mid } else { lo = mid }
-        }
-        let ac = 0.5 * (lo + hi);
-        let below = sweep(&build(0.97 * ac), 50.0, 10_000.0);
-        assert_eq!(
-            below.net_count, 0,
-            "system {checked}: below onset {below:?}"
-        );
+        };
         let m = build(1.03 * ac);
-        let above = sweep(&m, 50.0, 10_000.0);
         let poles = unstable_poles(&m).unwrap();
-        if above.net_count as usize != poles.len() {
-            eprintln!(
-                "freq={freq:?} zeta={zeta:?} shapes={shapes:?} j0={j0:?} f0={f0:?} kn={kn} alpha={}",
-                1.03 * ac
-            );
-        }
-        assert_eq!(
-            above.net_count as usize,
-            poles.len(),
-            "system {checked}: {above:?} vs {poles:?}"
-        );
-        for i in &above.instabilities {
-            let near = poles
-                .iter()
-                .map(|p| (p.frequency - i.frequency).abs() / p.frequency)
-                .fold(f64::INFINITY, f64::min);
-            assert!(
-                near < 0.02,
-                "system {checked}: crossing {} Hz, poles {poles:?}",
-                i.frequency
-            );
-        }
         let sorted = NyquistOptions {
             f_min: 50.0,
             f_max: 10_000.0,

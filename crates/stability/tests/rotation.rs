@@ -96,21 +96,7 @@ fn mobility_peak_halves_and_moves() {
 /// feedback, which the chosen damping makes stable.
 #[test]
 fn rotation_against_exact_poles_and_the_aligned_pair() {
-    let j = {
-        let (xi, eta) = (0.0058f64, 0.0074f64);
-        let g = xi.hypot(eta);
-        let e = (-0.009 / g).exp();
-        let (mu, dmu) = (0.35 * (1.0 - 0.65 * e), -0.35 * 0.65 * e * 0.009 / (g * g));
-        let u = [xi / g, eta / g];
-        let mut j = [[0.0; 3]; 3];
-        for p in 0..2 {
-            for q in 0..2 {
-                let d = if p == q { 1.0 } else { 0.0 };
-                j[p][q] = -(mu / g) * (d - u[p] * u[q]) - dmu * u[p] * u[q];
-            }
-        }
-        j
-    };
+    let j = sliding_jacobian(0.0058, 0.0074);
     let zeta = 6.0136e-4; // between the members' and the aligned pair's feedback (degenerate_pair.rs)
     let mut counts = Vec::new();
     for omega in [0.0, 0.5, OMEGA] {
