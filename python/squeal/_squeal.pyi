@@ -152,6 +152,7 @@ from numpy.typing import NDArray as _NDArray
 from typing import Any as _Any, Callable as _Callable
 
 # Rail spec: (kind, vertical[11], lateral[11], table_frequency, table_values.real, table_values.imag)
+# (kind, vertical, lateral, table frequencies, re, im); "modal": (kind, frequencies, damping, [], shapes, [])
 _RailSpec = tuple[str, list[float], list[float], list[float], list[float], list[float]]
 # Contact spec: (N, V, k_N, jacobian[9] row-major, steady_force[3], contact_angle)
 _ContactSpec = tuple[float, float, float, list[float], list[float], float]
@@ -181,6 +182,7 @@ def _stability_monte_carlo(
     nominal: list[float], ranges: list[float], rail_spec: _RailSpec, f_min: float, f_max: float,
     base_points: int, seed: int, start: int, stop: int, threads: int,
     table: tuple[str, str, str, float] | None, directions: list[str], rot: _RotationSpec, rotation: bool,
+    others: list[list[float]],
 ) -> dict[str, _Any]: ...
 def _stability_modes_from_table(
     path: str, y: list[float], angle: list[float], side: str, damping: str, low_damping: float,
