@@ -151,8 +151,8 @@ import numpy as _np
 from numpy.typing import NDArray as _NDArray
 from typing import Any as _Any, Callable as _Callable
 
-# Rail spec: (kind, vertical[11], lateral[11], table_frequency, table_values.real, table_values.imag)
-# (kind, vertical, lateral, table frequencies, re, im); "modal": (kind, frequencies, damping, [], shapes, [])
+# Rail spec: (kind, vertical[11], lateral[11], table_frequency, table_values.real, table_values.imag);
+# kind "modal": (kind, frequencies, damping, [], shapes (n, 4) flat, [])
 _RailSpec = tuple[str, list[float], list[float], list[float], list[float], list[float]]
 # Contact spec: (N, V, k_N, jacobian[9] row-major, steady_force[3], contact_angle)
 _ContactSpec = tuple[float, float, float, list[float], list[float], float]
