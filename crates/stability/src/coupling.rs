@@ -35,7 +35,7 @@ pub struct Contact {
 
 /// The contact directions `[x, y, z, spin]` that take part in the vibration.
 ///
-/// All four by default. The paper's model (Alfi et al., after Huang 2007) works with the
+/// All four by default. The paper's model (Alfi et al.; detailed in its ref. 9) works with the
 /// wheel's axial and radial receptances (its Fig. 2) and the lateral creep curve (its Fig. 4):
 /// [`Directions::WITHOUT_LONGITUDINAL`] is that model; the difference matters where a
 /// degenerate (cos/sin) mode pair can align its motion with the creep direction
