@@ -59,12 +59,7 @@ impl ComplexEig {
             MemStack::new(&mut self.mem),
             Default::default(),
         )
-        .map_err(|e| Error::Convergence {
-            what: "complex eigenvalue solver".into(),
-            iterations: 0,
-            residual: f64::NAN,
-            detail: format!("{e:?}"),
-        })?;
+        .map_err(|e| failed("complex eigenvalue solver", e))?;
         for (k, o) in out.iter_mut().enumerate().take(n) {
             *o = self.s[k];
         }
@@ -74,6 +69,16 @@ impl ComplexEig {
             &out[..n],
             "complex eigenvalue solver",
         )
+    }
+}
+
+/// faer's own failure report as a `Convergence` error.
+fn failed(what: &str, e: impl std::fmt::Debug) -> Error {
+    Error::Convergence {
+        what: what.into(),
+        iterations: 0,
+        residual: f64::NAN,
+        detail: format!("{e:?}"),
     }
 }
 
@@ -150,12 +155,7 @@ impl RealEig {
             MemStack::new(&mut self.mem),
             Default::default(),
         )
-        .map_err(|e| Error::Convergence {
-            what: "real eigenvalue solver (closed-loop poles)".into(),
-            iterations: 0,
-            residual: f64::NAN,
-            detail: format!("{e:?}"),
-        })?;
+        .map_err(|e| failed("real eigenvalue solver (closed-loop poles)", e))?;
         let n = self.n;
         let lam: Vec<C64> = (0..n).map(|k| C64::new(self.re[k], self.im[k])).collect();
         let a = &self.a;
