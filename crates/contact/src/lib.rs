@@ -5,10 +5,10 @@
 //! * [`mechanics`]: normal and tangential contact (Hertz, Kalker, SHE, FASTSIM, Polach,
 //!   friction laws, saturation creepage, linearisation).
 //!
-//! Frames and sign conventions for every crate are defined in [`frames`].
+//! Frames and sign conventions for every crate are defined in [`frames`], the error type in
+//! [`error`]; both live in the leaf crate `squeal_core` and are re-exported here.
 
-pub mod error;
-pub mod frames;
+pub use squeal_core::{error, frames};
 pub mod geometry;
 pub mod mechanics;
 pub mod profiles;

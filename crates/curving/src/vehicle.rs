@@ -120,11 +120,7 @@ impl Vehicle {
 
     /// Read a TOML vehicle file.
     pub fn from_toml_file(path: &std::path::Path) -> Result<Vehicle> {
-        let text = std::fs::read_to_string(path).map_err(|e| Error::Parse {
-            file: path.to_path_buf(),
-            line: 0,
-            reason: e.to_string(),
-        })?;
+        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, "read", e))?;
         Vehicle::from_toml_str(&text, &path.display().to_string())
     }
 

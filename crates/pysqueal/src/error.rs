@@ -11,13 +11,13 @@ use pyo3::types::PyType;
 /// Anything a core crate can fail with, plus panics caught at the boundary.
 #[derive(Debug)]
 pub enum BindError {
-    Core(contact::Error),
+    Core(squeal_core::Error),
     /// A panic inside the engine: a bug, reported instead of crossing the FFI.
     Panic(String),
 }
 
-impl From<contact::Error> for BindError {
-    fn from(e: contact::Error) -> Self {
+impl From<squeal_core::Error> for BindError {
+    fn from(e: squeal_core::Error) -> Self {
         BindError::Core(e)
     }
 }
@@ -40,17 +40,19 @@ impl From<BindError> for PyErr {
     fn from(e: BindError) -> PyErr {
         Python::attach(|py| {
             let (cell, name, message, extra) = match &e {
-                BindError::Core(contact::Error::Input { name, reason }) => (
+                BindError::Core(squeal_core::Error::Input { name, reason }) => (
                     &INPUT_ERROR,
                     "InputError",
                     format!("invalid argument `{name}`: {reason}"),
                     None,
                 ),
-                BindError::Core(err @ contact::Error::Parse { .. }) => {
+                BindError::Core(
+                    err @ (squeal_core::Error::Parse { .. } | squeal_core::Error::Io { .. }),
+                ) => {
                     (&INPUT_ERROR, "InputError", err.to_string(), None)
                 }
                 BindError::Core(
-                    err @ contact::Error::Convergence {
+                    err @ squeal_core::Error::Convergence {
                         iterations,
                         residual,
                         ..

@@ -498,7 +498,7 @@ fn _stability_monte_carlo<'py>(
             // and contact angle; plain modes keep the contact point fixed.
             wheel: match table {
                 Some((path, side, rule, low)) => WheelSource::Table {
-                    table: stability::modal_io::read_csv(&path)?,
+                    table: squeal_core::modal_csv::read_csv(&path)?,
                     side: parse_side(&side)?,
                     damping: parse_damping(&rule, low, Vec::new())?,
                 },
@@ -604,7 +604,7 @@ fn _stability_modes_from_table(
     use stability::modal::ModeType;
     use stability::tread::ContactPoint;
     detached(py, move || {
-        let table = stability::modal_io::read_csv(&path)?;
+        let table = squeal_core::modal_csv::read_csv(&path)?;
         if y.len() != angle.len() {
             return Err(Error::input("contact_angle", "one angle per contact position").into());
         }

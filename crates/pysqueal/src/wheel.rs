@@ -349,7 +349,7 @@ fn wheel_read_table<'py>(
     py: Python<'py>,
     path: std::path::PathBuf,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let t = detached(py, move || Ok(stability::modal_io::read_csv(&path)?))?;
+    let t = detached(py, move || Ok(squeal_core::modal_csv::read_csv(&path)?))?;
     table_to_dict(py, &t)
 }
 
@@ -427,6 +427,6 @@ fn wheel_write_table(
         shapes,
     };
     detached(py, move || {
-        Ok(stability::modal_io::write_csv(&table, &path)?)
+        Ok(squeal_core::modal_csv::write_csv(&table, &path)?)
     })
 }

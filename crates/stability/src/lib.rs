@@ -10,8 +10,6 @@ pub mod coupling;
 pub mod eig;
 pub mod grid;
 pub mod mechanism;
-pub mod modal;
-pub mod modal_io;
 pub mod montecarlo;
 pub mod nyquist;
 pub mod poles;
@@ -21,5 +19,7 @@ pub mod tread;
 pub mod wheel;
 
 pub use contact::mechanics::LinearContact;
+/// The modal table and its CSV format live in the leaf crate (the wheel FE writes them too).
+pub use squeal_core::{modal, modal_csv};
 pub use contact::{Error, Result};
 pub use num_complex::Complex64 as C64;

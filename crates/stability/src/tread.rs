@@ -5,7 +5,9 @@
 //! the contact point (`u_c = u_p + θ_p × (X_c − X_p)`), the two carried shapes are
 //! interpolated linearly in `y`, then rotated into the contact frame by the contact angle.
 
-use crate::modal::{ModalTable, Mode, ModeFamily, Shape};
+use crate::modal::{ModalTable, Mode, Shape};
+pub use squeal_core::modal::validate_table;
+pub use squeal_core::names::Side;
 use crate::wheel::{DOF, WheelModes};
 use contact::error::finite;
 use contact::{Error, Result};
@@ -19,12 +21,7 @@ pub struct ContactPoint {
     pub angle: f64,
 }
 
-/// Which wheel of the wheelset the table is used for (tables are for a left wheel).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Side {
-    Left,
-    Right,
-}
+// `Side`: which wheel of the wheelset a table is used for (tables are for a left wheel).
 
 /// Modal damping used when building [`WheelModes`] from a table.
 #[derive(Debug, Clone, PartialEq)]
@@ -40,72 +37,6 @@ pub enum Damping {
 
 /// The paper's damping ratio for modes with two nodal diameters or more.
 pub const PAPER_DAMPING: f64 = 1e-4;
-
-/// Check the table's consistency: dimensions, finiteness, strictly increasing `y`, pairs.
-pub fn validate_table(t: &ModalTable) -> Result<()> {
-    if t.points.is_empty() {
-        return Err(Error::input("table.points", "no tread points"));
-    }
-    if t.shapes.len() != t.modes.len() {
-        return Err(Error::input(
-            "table.shapes",
-            format!("{} shape rows for {} modes", t.shapes.len(), t.modes.len()),
-        ));
-    }
-    for (r, row) in t.shapes.iter().enumerate() {
-        if row.len() != t.points.len() {
-            return Err(Error::input(
-                "table.shapes",
-                format!(
-                    "mode {r}: {} points, expected {}",
-                    row.len(),
-                    t.points.len()
-                ),
-            ));
-        }
-        for s in row {
-            for &v in s {
-                finite("table.shapes", v)?;
-            }
-        }
-    }
-    for w in t.points.windows(2) {
-        if w[1].y.partial_cmp(&w[0].y) != Some(std::cmp::Ordering::Greater) {
-            return Err(Error::input(
-                "table.points",
-                "tread points must have strictly increasing y",
-            ));
-        }
-    }
-    for p in &t.points {
-        finite("table.points.y", p.y)?;
-        if !(p.r.is_finite() && p.r > 0.0) {
-            return Err(Error::input(
-                "table.points.r",
-                "radii must be finite and > 0",
-            ));
-        }
-    }
-    let mut n_max = 0;
-    for m in &t.modes {
-        n_max = n_max.max(m.nodal_diameters);
-    }
-    for n in 1..=n_max {
-        let count = |f: ModeFamily| {
-            t.modes
-                .iter()
-                .filter(|m| m.nodal_diameters == n && m.family == f)
-                .count()
-        };
-        if count(ModeFamily::Cos) != count(ModeFamily::Sin) {
-            return Err(Error::input(
-                "table.modes",
-                format!("n = {n}: cos and sin members of the pairs do not match"),
-            ));
-        }
-    }
-    Ok(())
-}
 
 /// Carry `s` (given at node `(yp, rp)`) rigidly to `(yc, rc)`; wheel frame z is radial up, so
 /// a larger radius is lower: `d = (0, yc − yp, −(rc − rp))`.
@@ -235,7 +166,7 @@ impl WheelModes {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::modal::{ModeType, TreadPoint};
+    use crate::modal::{ModeFamily, ModeType, TreadPoint};
 
     fn table() -> ModalTable {
         let mode = Mode {

@@ -8,7 +8,7 @@ use crate::modes::{Options, Solution, solve};
 use crate::outline::Outline;
 use crate::table::{Damping, modal_table, surface_points};
 use crate::wheel::WheelGeometry;
-use stability::modal::ModalTable;
+use squeal_core::modal::ModalTable;
 
 /// The FE solution and the modal table sampled from it.
 #[derive(Debug, Clone, PartialEq)]

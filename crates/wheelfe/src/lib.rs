@@ -5,7 +5,7 @@
 //! number of nodal diameters `n` the harmonic stiffness and mass ([`element`]) give a
 //! sparse symmetric eigenproblem solved by shift-invert Lanczos ([`eigen`]). The modes are
 //! identified ((n, m), (n, R), (n, C)) and sampled across the tread into a
-//! [`stability::modal::ModalTable`].
+//! [`squeal_core::modal::ModalTable`].
 //!
 //! Errors are [`contact::Error`], shared by the whole chain.
 

@@ -6,7 +6,7 @@ use crate::element::{Material, physical};
 use crate::mesh::Mesh;
 use crate::{Error, Result};
 use rayon::prelude::*;
-use stability::modal::ModeType;
+use squeal_core::modal::ModeType;
 use std::f64::consts::PI;
 
 /// What to solve for.

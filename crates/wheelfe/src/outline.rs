@@ -2,7 +2,7 @@
 //!
 //! `r` is the radius from the wheel axis, `z` the axial coordinate, positive towards the
 //! field side (away from the flange), zero at the tread datum for a wheel, so that the
-//! profile coordinate is `y = z` (see `stability::modal`).
+//! profile coordinate is `y = z` (see `squeal_core::modal`).
 
 use crate::{Error, Result};
 

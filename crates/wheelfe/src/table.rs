@@ -9,7 +9,7 @@
 use crate::element::physical;
 use crate::modes::{HarmonicMode, Solution};
 use crate::{Error, Result};
-use stability::modal::{ModalTable, Mode, ModeFamily, Shape, TreadPoint};
+use squeal_core::modal::{ModalTable, Mode, ModeFamily, Shape, TreadPoint};
 use std::f64::consts::PI;
 
 /// Viscous damping ratios given to the modes.

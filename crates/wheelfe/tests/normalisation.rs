@@ -5,7 +5,7 @@
 //! summed over any M-orthonormal basis of the rigid modes, `Σ ψ(p)²` is basis-invariant
 //! and equals `1/m` for a translation, `d²/I` for a rotation about an axis at distance d.
 
-use stability::modal::ModeFamily;
+use squeal_core::modal::ModeFamily;
 use std::f64::consts::PI;
 use wheelfe::analysis::axisymmetric_modes;
 use wheelfe::assembly::{Boundary, Harmonic, sym_matvec};

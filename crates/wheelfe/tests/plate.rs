@@ -12,7 +12,7 @@
 //! lower Kirchhoff's frequencies by ≈ (k t)²/(6(1−ν)) ≲ 0.5 % for these modes (Mindlin),
 //! so the tolerance is 1.5 %.
 
-use stability::modal::ModeType;
+use squeal_core::modal::ModeType;
 use std::f64::consts::PI;
 use wheelfe::assembly::Boundary;
 use wheelfe::element::Material;

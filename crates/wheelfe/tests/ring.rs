@@ -10,7 +10,7 @@
 //! inertia and curvature terms are of order (n a / 2R)² < 0.3 % for n ≤ 4, the 64-gon
 //! section changes √(I/A) by < 0.1 %, so the tolerance is 1 %.
 
-use stability::modal::ModeType;
+use squeal_core::modal::ModeType;
 use std::f64::consts::PI;
 use wheelfe::assembly::Boundary;
 use wheelfe::element::Material;

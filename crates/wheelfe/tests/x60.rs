@@ -5,7 +5,7 @@
 //! so ours is a plausible EMU wheel whose dimensions were chosen within real-wheel ranges
 //! (docs/wheelfe.md), and a 5 % band is what a dimension-level match can promise.
 
-use stability::modal::ModeType;
+use squeal_core::modal::ModeType;
 use wheelfe::analysis::{Analysis, wheel_modes};
 use wheelfe::element::Material;
 use wheelfe::table::Damping;

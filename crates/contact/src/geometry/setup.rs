@@ -4,37 +4,7 @@ use crate::error::{finite, non_negative, positive};
 use crate::profiles::{Kind, Profile};
 use crate::{Error, Result};
 
-/// Left (track `+y`) or right wheel / rail.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Side {
-    Left,
-    Right,
-}
-
-impl Side {
-    pub const BOTH: [Side; 2] = [Side::Left, Side::Right];
-
-    /// `+1` for the left side, `-1` for the right: track `y` = sign × field-positive offset.
-    #[inline]
-    pub fn sign(self) -> f64 {
-        match self {
-            Side::Left => 1.0,
-            Side::Right => -1.0,
-        }
-    }
-
-    #[inline]
-    pub fn index(self) -> usize {
-        self as usize
-    }
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Side::Left => "left",
-            Side::Right => "right",
-        }
-    }
-}
+pub use squeal_core::names::Side;
 
 /// Track: gauge (m) measured `gauge_height` (m) below the crown, rail inclination (rad,
 /// the head leaning towards the track centre, e.g. `atan(1/40)`).

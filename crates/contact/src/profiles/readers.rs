@@ -79,7 +79,7 @@ pub fn read(path: &Path, kind: Option<Kind>) -> Result<Points> {
             "unknown profile format (expected .prw .prr .whe .ban .csv)",
         )
     })?;
-    let bytes = std::fs::read(path).map_err(|e| perr(path, 0, format!("cannot read: {e}")))?;
+    let bytes = std::fs::read(path).map_err(|e| Error::io(path, "read", e))?;
     let text = String::from_utf8_lossy(&bytes);
     parse(path, &text, format, kind.or(default_kind))
 }

@@ -7,29 +7,13 @@
 //! the same `(y, r)` for every mode. Numbers are written in shortest round-trip form, so
 //! write → read is exact.
 
-use crate::modal::{ModalTable, Mode, ModeFamily, ModeType, TreadPoint};
-use crate::tread::validate_table;
-use contact::{Error, Result};
+use crate::error::{Error, Result};
+use crate::modal::{ModalTable, Mode, ModeFamily, ModeType, TreadPoint, validate_table};
+use crate::names::Named;
 use std::fmt::Write as _;
 use std::path::Path;
 
 pub const HEADER: &str = "mode,frequency,damping,nodal_diameters,nodal_circles,family,type,point,y,r,u_x,u_y,u_z,rot_x,rot_y,rot_z";
-
-fn family_name(f: ModeFamily) -> &'static str {
-    match f {
-        ModeFamily::Axisymmetric => "axisymmetric",
-        ModeFamily::Cos => "cos",
-        ModeFamily::Sin => "sin",
-    }
-}
-
-fn type_name(t: ModeType) -> &'static str {
-    match t {
-        ModeType::Axial => "axial",
-        ModeType::Radial => "radial",
-        ModeType::Circumferential => "circumferential",
-    }
-}
 
 /// The table as CSV text.
 pub fn to_csv(t: &ModalTable) -> Result<String> {
@@ -47,8 +31,8 @@ pub fn to_csv(t: &ModalTable) -> Result<String> {
                 m.damping,
                 m.nodal_diameters,
                 m.nodal_circles,
-                family_name(m.family),
-                type_name(m.kind),
+                m.family.as_str(),
+                m.kind.as_str(),
                 p.y,
                 p.r,
                 v[0],
@@ -65,19 +49,11 @@ pub fn to_csv(t: &ModalTable) -> Result<String> {
 
 pub fn write_csv(t: &ModalTable, path: &Path) -> Result<()> {
     let text = to_csv(t)?;
-    std::fs::write(path, text).map_err(|e| Error::Parse {
-        file: path.to_path_buf(),
-        line: 0,
-        reason: format!("cannot write: {e}"),
-    })
+    std::fs::write(path, text).map_err(|e| Error::io(path, "write", e))
 }
 
 pub fn read_csv(path: &Path) -> Result<ModalTable> {
-    let text = std::fs::read_to_string(path).map_err(|e| Error::Parse {
-        file: path.to_path_buf(),
-        line: 0,
-        reason: format!("cannot read: {e}"),
-    })?;
+    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, "read", e))?;
     parse_csv(&text, path)
 }
 
@@ -129,18 +105,8 @@ pub fn parse_csv(text: &str, file: &Path) -> Result<ModalTable> {
             })
         };
         let (r, k) = (int(0)?, int(7)?);
-        let family = match f[5] {
-            "axisymmetric" => ModeFamily::Axisymmetric,
-            "cos" => ModeFamily::Cos,
-            "sin" => ModeFamily::Sin,
-            o => return Err(err(ln, format!("unknown family {o:?}"))),
-        };
-        let kind = match f[6] {
-            "axial" => ModeType::Axial,
-            "radial" => ModeType::Radial,
-            "circumferential" => ModeType::Circumferential,
-            o => return Err(err(ln, format!("unknown type {o:?}"))),
-        };
+        let family = ModeFamily::parse("family", f[5]).map_err(|e| err(ln, e.to_string()))?;
+        let kind = ModeType::parse("type", f[6]).map_err(|e| err(ln, e.to_string()))?;
         let mode = Mode {
             frequency: num(1)?,
             damping: num(2)?,

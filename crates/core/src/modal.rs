@@ -13,6 +13,10 @@
 //! `u_θ ∝ sin nθ`; the `Sin` family the swap. At θ = 0 a `Cos` mode therefore has no
 //! circumferential displacement and a `Sin` mode only circumferential displacement.
 
+use crate::error::{Error, Result};
+use crate::named;
+use crate::validate::finite;
+
 /// Which member of a pair of modes with `n ≥ 1` nodal diameters (`Axisymmetric` for `n = 0`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum ModeFamily {
@@ -20,6 +24,8 @@ pub enum ModeFamily {
     Cos,
     Sin,
 }
+
+named!(ModeFamily, "family", Axisymmetric => "axisymmetric", Cos => "cos", Sin => "sin");
 
 /// Dominant motion of the rim, as in the paper's Table 1 naming: axial `(n, m)`,
 /// radial `(n, R)`, circumferential `(n, C)`.
@@ -29,6 +35,8 @@ pub enum ModeType {
     Radial,
     Circumferential,
 }
+
+named!(ModeType, "mode_type", Axial => "axial", Radial => "radial", Circumferential => "circumferential");
 
 /// One mode of the table.
 #[derive(Debug, Clone, PartialEq)]
@@ -65,4 +73,70 @@ pub struct ModalTable {
     pub points: Vec<TreadPoint>,
     /// `shapes[mode][point]`.
     pub shapes: Vec<Vec<Shape>>,
+}
+
+/// Check the table's consistency: dimensions, finiteness, strictly increasing `y`, pairs.
+pub fn validate_table(t: &ModalTable) -> Result<()> {
+    if t.points.is_empty() {
+        return Err(Error::input("table.points", "no tread points"));
+    }
+    if t.shapes.len() != t.modes.len() {
+        return Err(Error::input(
+            "table.shapes",
+            format!("{} shape rows for {} modes", t.shapes.len(), t.modes.len()),
+        ));
+    }
+    for (r, row) in t.shapes.iter().enumerate() {
+        if row.len() != t.points.len() {
+            return Err(Error::input(
+                "table.shapes",
+                format!(
+                    "mode {r}: {} points, expected {}",
+                    row.len(),
+                    t.points.len()
+                ),
+            ));
+        }
+        for s in row {
+            for &v in s {
+                finite("table.shapes", v)?;
+            }
+        }
+    }
+    for w in t.points.windows(2) {
+        if w[1].y.partial_cmp(&w[0].y) != Some(std::cmp::Ordering::Greater) {
+            return Err(Error::input(
+                "table.points",
+                "tread points must have strictly increasing y",
+            ));
+        }
+    }
+    for p in &t.points {
+        finite("table.points.y", p.y)?;
+        if !(p.r.is_finite() && p.r > 0.0) {
+            return Err(Error::input(
+                "table.points.r",
+                "radii must be finite and > 0",
+            ));
+        }
+    }
+    let mut n_max = 0;
+    for m in &t.modes {
+        n_max = n_max.max(m.nodal_diameters);
+    }
+    for n in 1..=n_max {
+        let count = |f: ModeFamily| {
+            t.modes
+                .iter()
+                .filter(|m| m.nodal_diameters == n && m.family == f)
+                .count()
+        };
+        if count(ModeFamily::Cos) != count(ModeFamily::Sin) {
+            return Err(Error::input(
+                "table.modes",
+                format!("n = {n}: cos and sin members of the pairs do not match"),
+            ));
+        }
+    }
+    Ok(())
 }

@@ -1,8 +1,8 @@
-//! The error type of the contact crate, also reused by the crates further down the chain.
+//! The one error type of the whole chain (every crate's fallible functions return [`Result`]).
 //!
-//! Every fallible public function returns [`Result`]. The binding crate maps
-//! [`Error::Input`] and [`Error::Parse`] to `squeal.InputError` and
-//! [`Error::Convergence`] to `squeal.ConvergenceError`.
+//! The binding crate maps each variant once: [`Error::Input`], [`Error::Parse`] and
+//! [`Error::Io`] to `squeal.InputError`, [`Error::Convergence`] to `squeal.ConvergenceError`.
+//! The argument validators live in [`crate::validate`] and are re-exported here.
 
 use std::path::PathBuf;
 
@@ -18,6 +18,14 @@ pub enum Error {
     Parse {
         file: PathBuf,
         line: usize,
+        reason: String,
+    },
+
+    /// A file cannot be opened, read or written (distinct from a malformed one: [`Error::Parse`]).
+    #[error("{file}: cannot {action}: {reason}")]
+    Io {
+        file: PathBuf,
+        action: &'static str,
         reason: String,
     },
 
@@ -43,52 +51,18 @@ impl Error {
             reason: reason.into(),
         }
     }
-}
 
-/// Check that `value` is finite; the error names the argument.
-pub fn finite(name: &str, value: f64) -> Result<f64> {
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(Error::input(name, format!("must be finite, got {value}")))
+    /// Shorthand for an [`Error::Io`] from a `std::io::Error`.
+    pub fn io(file: impl Into<PathBuf>, action: &'static str, e: std::io::Error) -> Self {
+        Error::Io {
+            file: file.into(),
+            action,
+            reason: e.to_string(),
+        }
     }
 }
 
-/// Check that `value` is finite and strictly positive.
-pub fn positive(name: &str, value: f64) -> Result<f64> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(Error::input(
-            name,
-            format!("must be finite and > 0, got {value}"),
-        ))
-    }
-}
-
-/// Check that `value` is finite and not negative.
-pub fn non_negative(name: &str, value: f64) -> Result<f64> {
-    if value.is_finite() && value >= 0.0 {
-        Ok(value)
-    } else {
-        Err(Error::input(
-            name,
-            format!("must be finite and >= 0, got {value}"),
-        ))
-    }
-}
-
-/// Check that `value` is finite and in `[0, 1]`.
-pub fn unit_interval(name: &str, value: f64) -> Result<f64> {
-    if value.is_finite() && (0.0..=1.0).contains(&value) {
-        Ok(value)
-    } else {
-        Err(Error::input(
-            name,
-            format!("must be in [0, 1], got {value}"),
-        ))
-    }
-}
+pub use crate::validate::{finite, non_negative, positive, unit_interval};
 
 #[cfg(test)]
 mod tests {

@@ -1,0 +1,48 @@
+//! Argument validators: each error names the argument as the user wrote it.
+
+use crate::error::{Error, Result};
+
+/// Check that `value` is finite; the error names the argument.
+pub fn finite(name: &str, value: f64) -> Result<f64> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(Error::input(name, format!("must be finite, got {value}")))
+    }
+}
+
+/// Check that `value` is finite and strictly positive.
+pub fn positive(name: &str, value: f64) -> Result<f64> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(Error::input(
+            name,
+            format!("must be finite and > 0, got {value}"),
+        ))
+    }
+}
+
+/// Check that `value` is finite and not negative.
+pub fn non_negative(name: &str, value: f64) -> Result<f64> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(Error::input(
+            name,
+            format!("must be finite and >= 0, got {value}"),
+        ))
+    }
+}
+
+/// Check that `value` is finite and in `[0, 1]`.
+pub fn unit_interval(name: &str, value: f64) -> Result<f64> {
+    if value.is_finite() && (0.0..=1.0).contains(&value) {
+        Ok(value)
+    } else {
+        Err(Error::input(
+            name,
+            format!("must be in [0, 1], got {value}"),
+        ))
+    }
+}
