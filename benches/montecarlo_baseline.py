@@ -76,13 +76,17 @@ def rust_monte_carlo(sd, op, s, table, runs: int, threads: int, repeat: int = 1)
 
 def run_system(sd, op, s, table, row: dict) -> nb.System:
     """The system of one Monte Carlo run, rebuilt from its sampled inputs."""
-    from squeal import stability as st, study
+    from squeal import contact as ct, stability as st, study
 
     x = st.SampledInputs(row["run"], row["normal_load"], row["speed"], row["kappa"], row["lambda"],
                          row["contact_angle"], (row["xi"], row["eta"], row["phi"]), row["lateral_position"])
     wheel = st.TableWheel(str(table), side=study._wheel_side(sd), damping="paper").at(x.lateral_position,
                                                                                       x.contact_angle)
-    contact = study.linearisation(sd, op, s)(x)
+    k = (x.normal_load / s.normal_force) ** (1.0 / 3.0)  # what the native linearisation does
+    contact = ct.linearise("fastsim", normal_force=x.normal_load, speed=x.speed, a=s.a * k, b=s.b * k,
+                           xi=x.creepage[0], eta=x.creepage[1], phi=x.creepage[2],
+                           friction=ct.FallingFriction(op.friction, x.kappa, x.lambda_),
+                           nx=sd.fastsim_grid, ny=sd.fastsim_grid)
     return nb.system(wheel, contact, study._rail(sd), x.contact_angle, sd.directions)
 
 

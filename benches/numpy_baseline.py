@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import argparse
 import time
-from dataclasses import dataclass
+from dataclasses import astuple, dataclass
 
 import numpy as np
 
@@ -74,7 +74,7 @@ def rail_params(rail):
     if rail is None or isinstance(rail, st.RigidRail):
         return None
     if isinstance(rail, st.TimoshenkoRail):
-        return (rail.vertical._list(), rail.lateral._list())
+        return (list(astuple(rail.vertical)), list(astuple(rail.lateral)))
     raise ValueError(f"baseline rail must be rigid or Timoshenko, got {type(rail).__name__}")
 
 

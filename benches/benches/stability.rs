@@ -103,6 +103,8 @@ fn bench(c: &mut Criterion) {
             contact_angle: (-1.0f64).to_radians(),
             creepage: [0.0045, 0.0087, -0.0355],
             lateral_position: 0.0,
+            mu: 0.35,
+            semi_axes: [6.196e-3, 4.875e-3],
         },
         ranges: Ranges::default(),
         seed: 1,

@@ -1,6 +1,11 @@
-"""The paper's Table 4 Monte Carlo around a user linearisation (public through
-:mod:`squeal.stability`): uniform inputs around the nominal steady state, one linearisation
-per contact and one Nyquist sweep per run, in Rust worker threads with the GIL released.
+"""The paper's Table 4 Monte Carlo (public through :mod:`squeal.stability`): uniform inputs
+around the nominal steady state, one linearisation per contact and one Nyquist sweep per run,
+in Rust worker threads with the GIL released.
+
+The study is one native object (``_squeal._MonteCarlo``), built and checked once; its chunks
+share the grid cache, the worker pool and the modal table. The contact of each run is
+linearised natively (:class:`FallingFrictionContact`, the default); a Python callable is the
+escape hatch for a user's own contact law, and then the only Python code called per run.
 """
 
 from __future__ import annotations
@@ -8,6 +13,7 @@ from __future__ import annotations
 import math
 import os
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Callable, NamedTuple, Sequence
 
 import numpy as np
@@ -15,12 +21,21 @@ import polars as pl
 
 from squeal import _squeal
 from squeal._linear import LinearContact
-from squeal.stability import WheelModes, _bad, _band, _directions, _finite_array, _label_modes, _rail, _scalar
+from squeal._validate import _bad, _band, _scalar
+from squeal._modes import WheelModes, _label_modes
+from squeal._rails import _rail
+from squeal._validate import _directions
+
+#: Steel (E = 210 GPa, ν = 0.3): the elastic constants of the native linearisation.
+_STEEL_NU = 0.3
+_STEEL_G = 2.1e11 / (2.0 * (1.0 + _STEEL_NU))
 
 @dataclass(frozen=True)
 class Nominal:
     """Nominal inputs (the paper's Table 3): N (N), V (m/s), κ and λ of the falling factor
-    ``1 − λ e^{−κ/γ}``, contact angle (rad), creepages (ξ, η, φ [1/m]), lateral position (m)."""
+    ``1 − λ e^{−κ/γ}``, contact angle (rad), creepages (ξ, η, φ [1/m]), lateral position (m);
+    for the native linearisation also μ0 of the patch's friction and its semi-axes ``a``,
+    ``b`` (m) at ``normal_load`` (they scale as N^(1/3) with the sampled load)."""
 
     normal_load: float
     speed: float
@@ -29,15 +44,14 @@ class Nominal:
     creepage: tuple[float, float, float]
     lambda_: float = 0.65
     lateral_position: float = 0.0
+    mu: float | None = None
+    a: float | None = None
+    b: float | None = None
 
-    def _list(self) -> list[float]:
-        c = _finite_array("creepage", self.creepage, 1)
-        if c.shape != (3,):
-            raise _bad("creepage", "must be (xi, eta, phi)")
-        return [_scalar("normal_load", self.normal_load, positive=True), _scalar("speed", self.speed, positive=True),
-                _scalar("kappa", self.kappa, positive=True), _scalar("lambda_", self.lambda_),
-                _scalar("contact_angle", self.contact_angle), *c.tolist(),
-                _scalar("lateral_position", self.lateral_position)]
+    def _dict(self) -> dict:
+        return {"normal_load": self.normal_load, "speed": self.speed, "kappa": self.kappa, "lambda": self.lambda_,
+                "contact_angle": self.contact_angle, "creepage": tuple(self.creepage),
+                "lateral_position": self.lateral_position, **_patch(self)}
 
 
 @dataclass(frozen=True)
@@ -52,14 +66,19 @@ class ContactNominal:
     contact_angle: float
     creepage: tuple[float, float, float]
     lateral_position: float = 0.0
+    mu: float | None = None
+    a: float | None = None
+    b: float | None = None
 
-    def _list(self) -> list[float]:
-        c = _finite_array("others.creepage", self.creepage, 1)
-        if c.shape != (3,):
-            raise _bad("others.creepage", "must be (xi, eta, phi)")
-        return [_scalar("others.normal_load", self.normal_load, positive=True),
-                _scalar("others.kappa", self.kappa, positive=True), _scalar("others.contact_angle", self.contact_angle),
-                *c.tolist(), _scalar("others.lateral_position", self.lateral_position)]
+    def _dict(self) -> dict:
+        return {"normal_load": self.normal_load, "kappa": self.kappa, "contact_angle": self.contact_angle,
+                "creepage": tuple(self.creepage), "lateral_position": self.lateral_position, **_patch(self)}
+
+
+def _patch(c) -> dict:
+    """μ0 and semi-axes for the native side; NaN stands for "not given"."""
+    nan = float("nan")
+    return {"mu": nan if c.mu is None else c.mu, "a": nan if c.a is None else c.a, "b": nan if c.b is None else c.b}
 
 
 @dataclass(frozen=True)
@@ -73,10 +92,13 @@ class Ranges:
     contact_angle: float = math.radians(0.5)
     creepage: tuple[float, float, float] = (0.1, 0.1, 0.1)
     lateral_position: float = 0.005
+    mu: float = 0.0
+    """Relative range of each contact's μ0 (0: the paper's Table 4 does not vary μ)."""
 
-    def _list(self) -> list[float]:
-        c = _finite_array("ranges.creepage", self.creepage, 1)
-        return [self.normal_load, self.speed, self.kappa, self.contact_angle, *c.tolist(), self.lateral_position]
+    def _dict(self) -> dict:
+        return {"normal_load": self.normal_load, "speed": self.speed, "kappa": self.kappa,
+                "contact_angle": self.contact_angle, "creepage": tuple(self.creepage),
+                "lateral_position": self.lateral_position, "mu": self.mu}
 
 
 @dataclass(frozen=True)
@@ -93,6 +115,11 @@ class SampledInputs:
     creepage: tuple[float, float, float]
     lateral_position: float
     contact: int = 0
+    mu: float = float("nan")
+    """μ0 of the contact's friction (NaN if the nominal state has none)."""
+    a: float = float("nan")
+    b: float = float("nan")
+    """Semi-axes (m) at the sampled load (NaN if the nominal state has none)."""
 
 
 @dataclass(frozen=True)
@@ -107,10 +134,38 @@ class TableWheel:
     damping: str = "paper"
     low_damping: float = 1e-3
 
+    @cached_property
+    def _native(self):
+        """The table, read and checked once for every use of this object."""
+        return _squeal._ModalTable.read(str(self.path))
+
     def at(self, y, contact_angle) -> "WheelModes":
         """The modes at contact position(s) ``y`` (m) and angle(s) (rad)."""
-        return WheelModes.from_table(self.path, y, contact_angle, side=self.side, damping=self.damping,
+        return WheelModes.from_table(self._native, y, contact_angle, side=self.side, damping=self.damping,
                                      low_damping=self.low_damping)
+
+
+@dataclass(frozen=True)
+class FallingFrictionContact:
+    """The native linearisation of each run (the default of :func:`monte_carlo`): the creep
+    ``model`` (``"fastsim"``, ``"she"``, ``"polach"``, ``"linear"``; options ``nx``, ``ny``,
+    ``bound``, ``k_a``, ``k_s`` as in :func:`squeal.contact.linearise`) with the paper's
+    falling friction μ0 (1 − λ e^{−κ/γ}) at the run's sampled state; μ0 and the semi-axes
+    come from each contact's nominal state, the semi-axes scaled as N^(1/3) with the sampled
+    load; steel ``shear_modulus`` (Pa) and ``poisson``."""
+
+    model: str = "fastsim"
+    nx: int = 50
+    ny: int = 50
+    bound: str = "parabolic"
+    k_a: float = 1.0
+    k_s: float = 1.0
+    shear_modulus: float = _STEEL_G
+    poisson: float = _STEEL_NU
+
+    def _kwargs(self) -> dict:
+        return {"contact_model": self.model, "nx": self.nx, "ny": self.ny, "bound": self.bound, "k_a": self.k_a,
+                "k_s": self.k_s, "shear_modulus": self.shear_modulus, "poisson": self.poisson}
 
 
 class MonteCarloResult(NamedTuple):
@@ -123,18 +178,19 @@ class MonteCarloResult(NamedTuple):
 def _adapter(linearise: Callable[[SampledInputs], LinearContact]):
     def call(d: dict):
         i = SampledInputs(d["run"], d["normal_load"], d["speed"], d["kappa"], d["lambda"], d["contact_angle"],
-                          tuple(d["creepage"]), d["lateral_position"], d["contact"])
+                          tuple(d["creepage"]), d["lateral_position"], d["contact"], d["mu"], d["a"], d["b"])
         c = linearise(i)
         if not isinstance(c, LinearContact):
             raise TypeError(f"linearise must return a LinearContact, got {type(c).__name__}")
-        return (c.normal_load, c.speed, c.normal_stiffness, c.jacobian.ravel().tolist(), c.steady_force.tolist())
+        return (c.normal_load, c.speed, c.normal_stiffness, tuple(c.jacobian.ravel().tolist()),
+                tuple(c.steady_force.tolist()))
 
     return call
 
 
 def monte_carlo(
     wheel: "WheelModes | TableWheel",
-    linearise: Callable[[SampledInputs], LinearContact],
+    linearise: "FallingFrictionContact | Callable[[SampledInputs], LinearContact] | None",
     nominal: Nominal,
     *,
     rail=None,
@@ -153,8 +209,11 @@ def monte_carlo(
 ) -> MonteCarloResult:
     """Monte Carlo of the Nyquist analysis over the Table 4 inputs.
 
-    ``linearise(inputs: SampledInputs) -> LinearContact`` is called once per run (from worker
-    threads, with the GIL); an exception fails that run only (recorded in ``runs.error``).
+    ``linearise``: a :class:`FallingFrictionContact` (or ``None`` for its defaults) is done
+    natively in the worker threads — the nominal states then need ``mu``, ``a`` and ``b``;
+    or a user function ``linearise(inputs: SampledInputs) -> LinearContact``, called once
+    per run and contact (from worker threads, with the GIL): the escape hatch for a user's
+    own contact law. An exception fails that run only (recorded in ``runs.error``).
     Run ``i`` uses ChaCha stream ``i`` of ``seed``: results are identical for any ``threads``
     (0 = all cores). Runs go in chunks with a tqdm progress bar; Ctrl-C stops after the
     current chunk and raises KeyboardInterrupt. ``wheel``: fixed modes at the contact point
@@ -166,58 +225,92 @@ def monte_carlo(
     at each run's sampled positions); their sampled inputs are the runs table's columns with
     suffix ``_1``, ``_2``, ….
     """
-    table = None
-    if isinstance(wheel, TableWheel):
-        table = (str(wheel.path), wheel.side, wheel.damping, _scalar("low_damping", wheel.low_damping))
-    if not all(isinstance(o, ContactNominal) for o in others):
-        raise _bad("others", "must be ContactNominal values")
-    if isinstance(wheel, TableWheel):
-        wheel = wheel.at([nominal.lateral_position, *(o.lateral_position for o in others)],
-                         [nominal.contact_angle, *(o.contact_angle for o in others)])  # labels; same mode order
-    if not isinstance(wheel, WheelModes) or wheel.n_contacts != 1 + len(others):
-        raise _bad("wheel", f"must be WheelModes with {1 + len(others)} contact point(s) or a TableWheel")
-    if not callable(linearise):
-        raise _bad("linearise", "must be callable")
-    if not isinstance(nominal, Nominal):
-        raise _bad("nominal", "must be a Nominal")
-    for name, v in (("runs", runs), ("threads", threads), ("seed", seed)):
-        if not isinstance(v, int) or v < 0:
-            raise _bad(name, f"must be a non-negative integer, got {v!r}")
-    rail = _rail(rail)
-    a, b = _band(f_min, f_max)
-    dirs = _directions(directions)
-    nom, rng = nominal._list(), (ranges or Ranges())._list()
-    # Each chunk is one native call (GIL released, threads joined): large enough to keep the
-    # workers busy, small enough for the progress bar and Ctrl-C.
-    chunk = chunk or max(16, 4 * (threads or os.cpu_count() or 2))
-    fn = _adapter(linearise)
-    parts = []
-    bar = None
-    if progress:
-        from tqdm.auto import tqdm
+    study = MonteCarloStudy(wheel, linearise, nominal, rail=rail, seed=seed, threads=threads, ranges=ranges,
+                            f_min=f_min, f_max=f_max, base_points=base_points, directions=directions,
+                            rotation=rotation, others=others)
+    return study.run(runs, progress=progress, chunk=chunk)
 
-        bar = tqdm(total=runs, desc="squeal Monte Carlo", unit="run")
-    try:
-        for start in range(0, runs, chunk):
-            stop = min(runs, start + chunk)
-            parts.append(_squeal._stability_monte_carlo(
-                wheel.frequency.tolist(), wheel.damping.tolist(), wheel.shapes.ravel().tolist(), fn, nom, rng,
-                rail._spec(), a, b, base_points, seed, start, stop, threads, table, dirs, wheel._rot(), bool(rotation),
-                [o._list() for o in others]))
+
+class MonteCarloStudy:
+    """A Monte Carlo study built once (arguments as :func:`monte_carlo`), then run in one or
+    more calls of :meth:`run`; the native study keeps the grid cache, the worker pool and the
+    modal table between them. ``python_calls`` counts the calls into a user linearisation."""
+
+    def __init__(self, wheel, linearise, nominal: Nominal, *, rail=None, seed: int = 0, threads: int = 0,
+                 ranges: Ranges | None = None, f_min: float = 50.0, f_max: float = 10000.0,
+                 base_points: int = 400, directions: Sequence[str] | None = None, rotation: bool = False,
+                 others: Sequence[ContactNominal] = ()):
+        if not all(isinstance(o, ContactNominal) for o in others):
+            raise _bad("others", "must be ContactNominal values")
+        if not isinstance(nominal, Nominal):
+            raise _bad("nominal", "must be a Nominal")
+        kw: dict = {}
+        if isinstance(wheel, TableWheel):
+            kw.update(table=wheel._native, side=wheel.side, damping_rule=wheel.damping,
+                      low_damping=_scalar("low_damping", wheel.low_damping))
+            # labels; the same mode order as every run's modes
+            wheel = wheel.at([nominal.lateral_position, *(o.lateral_position for o in others)],
+                             [nominal.contact_angle, *(o.contact_angle for o in others)])
+        elif isinstance(wheel, WheelModes):
+            kw.update(frequency=wheel.frequency.tolist(), damping=wheel.damping.tolist(),
+                      shapes=wheel.shapes.ravel().tolist(), pairs=wheel.pairs, rolling_radius=wheel.rolling_radius)
+        if not isinstance(wheel, WheelModes) or wheel.n_contacts != 1 + len(others):
+            raise _bad("wheel", f"must be WheelModes with {1 + len(others)} contact point(s) or a TableWheel")
+        if linearise is None:
+            linearise = FallingFrictionContact()
+        if isinstance(linearise, FallingFrictionContact):
+            kw.update(linearise._kwargs())
+        elif callable(linearise):
+            kw["linearise"] = _adapter(linearise)
+        else:
+            raise _bad("linearise", "must be a FallingFrictionContact or a callable")
+        for name, v in (("threads", threads), ("seed", seed)):
+            if not isinstance(v, int) or isinstance(v, bool) or v < 0:
+                raise _bad(name, f"must be a non-negative integer, got {v!r}")
+        a, b = _band(f_min, f_max)
+        self.threads, self.wheel, self.n_others = threads, wheel, len(others)
+        self._native = _squeal._MonteCarlo(
+            nominal=nominal._dict(), others=[o._dict() for o in others], ranges=(ranges or Ranges())._dict(),
+            seed=seed, rail=_rail(rail)._native, f_min=a, f_max=b, base_points=base_points,
+            directions=_directions(directions), rotation=bool(rotation), threads=threads, **kw)
+
+    @property
+    def python_calls(self) -> int:
+        return self._native.python_calls
+
+    def run(self, runs: int = 50, *, start: int = 0, progress: bool = True, chunk: int | None = None
+            ) -> MonteCarloResult:
+        """Runs ``start .. start + runs``."""
+        for name, v in (("runs", runs), ("start", start)):
+            if not isinstance(v, int) or isinstance(v, bool) or v < 0:
+                raise _bad(name, f"must be a non-negative integer, got {v!r}")
+        # Each chunk is one native call (GIL released, threads joined): large enough to keep
+        # the workers busy, small enough for the progress bar and Ctrl-C.
+        chunk = chunk or max(16, 4 * (self.threads or os.cpu_count() or 2))
+        parts = []
+        bar = None
+        if progress:
+            from tqdm.auto import tqdm
+
+            bar = tqdm(total=runs, desc="squeal Monte Carlo", unit="run")
+        try:
+            for lo in range(start, start + runs, chunk):
+                hi = min(start + runs, lo + chunk)
+                parts.append(self._native.run(lo, hi))
+                if bar is not None:
+                    bar.update(hi - lo)
+        finally:
             if bar is not None:
-                bar.update(stop - start)
-    finally:
-        if bar is not None:
-            bar.close()
-    return _collect(parts, wheel, len(others))
+                bar.close()
+        return _collect(parts, self.wheel, self.n_others)
 
 
-_PER_CONTACT = ("normal_load", "kappa", "contact_angle", "xi", "eta", "phi", "lateral_position")
+_PER_CONTACT = ("normal_load", "kappa", "contact_angle", "xi", "eta", "phi", "lateral_position", "mu")
 
 
 def _collect(parts: list[dict], wheel: WheelModes, n_others: int = 0) -> MonteCarloResult:
     cols = ("run", "normal_load", "speed", "kappa", "lambda", "contact_angle", "xi", "eta", "phi",
-            "lateral_position", *(f"{c}_{k}" for k in range(1, n_others + 1) for c in _PER_CONTACT), "n_unstable")
+            "lateral_position", "mu", *(f"{c}_{k}" for k in range(1, n_others + 1) for c in _PER_CONTACT), "n_unstable")
     runs = pl.DataFrame(
         {**{c: np.concatenate([p[c] for p in parts]) if parts else [] for c in cols},
          "error": [e for p in parts for e in p["error"]]},

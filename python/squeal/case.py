@@ -14,11 +14,12 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
+from squeal import _squeal
+from squeal._validate import DIRECTIONS  # the contact directions, named once in Rust
 from squeal.errors import InputError
 
-# The contact directions the squeal model can couple, in the order of its 4-DOF contact vector
-# (crates/stability coupling::Directions).
-DIRECTIONS = ("longitudinal", "lateral", "normal", "spin")
+#: The rail models a case file can name (the modal and table rails need data: API only).
+CASE_RAILS = tuple(m for m in _squeal.RAIL_MODELS if m in ("rigid", "euler_bernoulli", "timoshenko"))
 
 
 @dataclass(frozen=True)
@@ -176,8 +177,7 @@ def parse(text: str, source: str = "<string>") -> Study:
         (q["fastsim_grid"] >= 4, "squeal.fastsim_grid", "must be >= 4"),
         (q["contacts"] in ("all", "largest"), "squeal.contacts", "must be \"all\" or \"largest\""),
         (0 < q["f_min"] < q["f_max"], "squeal.f_min", "must satisfy 0 < f_min < f_max"),
-        (s["rail"]["model"] in ("rigid", "euler_bernoulli", "timoshenko"), "rail.model",
-         "must be \"rigid\", \"euler_bernoulli\" or \"timoshenko\""),
+        (s["rail"]["model"] in CASE_RAILS, "rail.model", f"must be one of {list(CASE_RAILS)}"),
         (mc["runs"] >= 1, "monte_carlo.runs", "must be >= 1"),
         (mc["seed"] >= 0, "monte_carlo.seed", "must be >= 0"),
         (len(mc["creepage"]) == 3, "monte_carlo.creepage", "must be [xi, eta, phi] half-widths"),

@@ -46,6 +46,8 @@ class Steady:
     a: float
     b: float
     kappa: float = float("nan")
+    friction: float = float("nan")
+    """μ0 of this patch: the curving friction of its rail (gauge-face μ for a flange patch)."""
     others: tuple["Steady", ...] = ()
     """The wheel's other contact patches (smaller normal force), if ``squeal.contacts = "all"``."""
 
@@ -116,7 +118,7 @@ def steady_state(study: Study, op: OperatingPoint, *, paper_inputs: bool) -> Ste
         g = _tread_geometry(study)
         h = contact.hertz(p.normal_force, 1.0 / g["rolling_radius"], g["wheel_curvature"] + g["rail_curvature"])
         return Steady("paper Table 3", p.angle_of_attack, p.contact_angle, p.normal_force, p.xi, p.eta, p.phi,
-                      float(g["wheel_y"]), h.a, h.b)
+                      float(g["wheel_y"]), h.a, h.b, friction=op.friction)
     veh = curving.Vehicle.builtin(study.vehicle)
     track = curving.Track(study.radius, study.cant, direction=study.direction, inclination=study.inclination,
                           friction=op.friction)
@@ -126,7 +128,7 @@ def steady_state(study: Study, op: OperatingPoint, *, paper_inputs: bool) -> Ste
     if rows.is_empty():
         raise InputError(f"squeal.axle: the vehicle has no axle {study.axle} in contact")
     patches = [Steady("curving", r["angle_of_attack"], r["contact_angle"], r["normal_force"], r["xi"], r["eta"],
-                      r["phi"], r["wheel_y"], r["a"], r["b"])
+                      r["phi"], r["wheel_y"], r["a"], r["b"], friction=r["friction"])
                for r in rows.sort("normal_force", descending=True).iter_rows(named=True)]
     others = tuple(patches[1:]) if study.contacts == "all" else ()
     return replace(patches[0], others=others)
@@ -139,22 +141,11 @@ def with_kappa(study: Study, op: OperatingPoint, s: Steady) -> Steady:
     return replace(s, kappa=k, others=tuple(with_kappa(study, op, o) for o in s.others))
 
 
-def linearisation(study: Study, op: OperatingPoint, s: Steady):
-    """Per-run linearisation: FASTSIM with the falling-friction law at the sampled state; the
-    semi-axes follow the sampled load as N^(1/3) (Hertz, fixed curvatures)."""
-    grid = study.fastsim_grid
-
-    patches = (s, *s.others)
-
-    def lin(x: stability.SampledInputs):
-        p = patches[x.contact]
-        k = (x.normal_load / p.normal_force) ** (1.0 / 3.0)
-        xi, eta, phi = x.creepage
-        return contact.linearise("fastsim", normal_force=x.normal_load, speed=x.speed, a=p.a * k, b=p.b * k,
-                                 xi=xi, eta=eta, phi=phi,
-                                 friction=contact.FallingFriction(op.friction, x.kappa, x.lambda_), nx=grid, ny=grid)
-
-    return lin
+def linearisation(study: Study) -> stability.FallingFrictionContact:
+    """Per-run linearisation, native in the Monte Carlo's worker threads: FASTSIM with the
+    falling-friction law at the sampled state; μ0 and the semi-axes from each patch's steady
+    state, the semi-axes following the sampled load as N^(1/3) (Hertz, fixed curvatures)."""
+    return stability.FallingFrictionContact("fastsim", nx=study.fastsim_grid, ny=study.fastsim_grid)
 
 
 def squeal_case(study: Study, op: OperatingPoint, s: Steady, table: Path, *, threads: int = 0,
@@ -163,11 +154,12 @@ def squeal_case(study: Study, op: OperatingPoint, s: Steady, table: Path, *, thr
     modes = stability.TableWheel(str(table), side=_wheel_side(study), damping="paper")
     nominal = stability.Nominal(normal_load=s.normal_force, speed=op.speed, kappa=s.kappa,
                                 contact_angle=s.contact_angle, creepage=(s.xi, s.eta, s.phi),
-                                lambda_=study.lambda_, lateral_position=s.wheel_y)
+                                lambda_=study.lambda_, lateral_position=s.wheel_y, mu=s.friction, a=s.a, b=s.b)
     ranges = stability.Ranges(**study.ranges)
-    others = [stability.ContactNominal(o.normal_force, o.kappa, o.contact_angle, (o.xi, o.eta, o.phi), o.wheel_y)
+    others = [stability.ContactNominal(o.normal_force, o.kappa, o.contact_angle, (o.xi, o.eta, o.phi), o.wheel_y,
+                                       mu=o.friction, a=o.a, b=o.b)
               for o in s.others]
-    res = stability.monte_carlo(modes, linearisation(study, op, s), nominal, rail=_rail(study),
+    res = stability.monte_carlo(modes, linearisation(study), nominal, rail=_rail(study),
                                 runs=study.runs if runs is None else runs, seed=study.seed if seed is None else seed,
                                 threads=threads, ranges=ranges, f_min=study.f_min, f_max=study.f_max,
                                 progress=progress, directions=study.directions, rotation=study.rotation,

@@ -8,8 +8,11 @@ mod curving;
 mod error;
 mod geometry;
 mod mechanics;
+mod montecarlo;
 mod profiles;
+mod rail;
 mod stability;
+mod table;
 mod wheel;
 
 use pyo3::prelude::*;
@@ -22,6 +25,9 @@ fn _squeal(m: &Bound<'_, PyModule>) -> PyResult<()> {
     mechanics::register(m)?;
     wheel::register(m)?;
     stability::register(m)?;
+    rail::register(m)?;
+    table::register(m)?;
+    montecarlo::register(m)?;
     curving::register(m)?;
     Ok(())
 }

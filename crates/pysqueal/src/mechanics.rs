@@ -45,7 +45,7 @@ fn friction_law(f: &Friction) -> BindResult<FrictionLaw> {
     Ok(law)
 }
 
-fn creep_model(
+pub(crate) fn creep_model(
     name: &str,
     nx: usize,
     ny: usize,

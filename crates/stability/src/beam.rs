@@ -49,6 +49,72 @@ pub enum BeamTheory {
     Timoshenko,
 }
 
+squeal_core::named!(BeamTheory, "rail", EulerBernoulli => "euler_bernoulli", Timoshenko => "timoshenko");
+
+/// Field names of [`BeamSupport`] in declaration order (the keyword arguments of the binding).
+pub const SUPPORT_FIELDS: [&str; 11] = [
+    "young",
+    "shear",
+    "inertia",
+    "area",
+    "shear_coefficient",
+    "density",
+    "pad_stiffness",
+    "pad_loss",
+    "sleeper_mass",
+    "ballast_stiffness",
+    "ballast_loss",
+];
+
+impl BeamSupport {
+    /// From values in [`SUPPORT_FIELDS`] order.
+    pub fn from_array(v: [f64; 11]) -> Self {
+        let [
+            young,
+            shear,
+            inertia,
+            area,
+            shear_coefficient,
+            density,
+            pad_stiffness,
+            pad_loss,
+            sleeper_mass,
+            ballast_stiffness,
+            ballast_loss,
+        ] = v;
+        Self {
+            young,
+            shear,
+            inertia,
+            area,
+            shear_coefficient,
+            density,
+            pad_stiffness,
+            pad_loss,
+            sleeper_mass,
+            ballast_stiffness,
+            ballast_loss,
+        }
+    }
+
+    /// Values in [`SUPPORT_FIELDS`] order.
+    pub fn to_array(&self) -> [f64; 11] {
+        [
+            self.young,
+            self.shear,
+            self.inertia,
+            self.area,
+            self.shear_coefficient,
+            self.density,
+            self.pad_stiffness,
+            self.pad_loss,
+            self.sleeper_mass,
+            self.ballast_stiffness,
+            self.ballast_loss,
+        ]
+    }
+}
+
 fn principal_decaying(k2: C64) -> C64 {
     let k = k2.sqrt();
     if k.im > 0.0 { -k } else { k }

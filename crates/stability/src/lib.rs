@@ -9,6 +9,7 @@ pub mod beam;
 pub mod coupling;
 pub mod eig;
 pub mod grid;
+pub mod linearisation;
 pub mod mechanism;
 pub mod montecarlo;
 pub mod nyquist;

@@ -37,6 +37,11 @@ pub struct Nominal {
     pub creepage: [f64; 3],
     /// Lateral contact position on the wheel profile (m, `modal::TreadPoint::y` convention).
     pub lateral_position: f64,
+    /// μ0 of the contact's falling-friction law (its curving friction coefficient).
+    pub mu: f64,
+    /// Semi-axes `[a, b]` (m, rolling and lateral) of the patch at `normal_load`; a sampled
+    /// load scales them as `(N/N_nominal)^(1/3)` (Hertz with fixed curvatures).
+    pub semi_axes: [f64; 2],
 }
 
 /// Another contact patch of the same wheel (e.g. the flange-root and flange contacts of an
@@ -49,6 +54,10 @@ pub struct ContactNominal {
     pub contact_angle: f64,
     pub creepage: [f64; 3],
     pub lateral_position: f64,
+    /// μ0 of this patch's friction (e.g. the gauge-face μ of a flange patch).
+    pub mu: f64,
+    /// Semi-axes `[a, b]` (m) at `normal_load`, as in [`Nominal::semi_axes`].
+    pub semi_axes: [f64; 2],
 }
 
 /// Half-widths of the uniform distributions (Table 4 by default).
@@ -66,6 +75,9 @@ pub struct Ranges {
     pub creepage: [f64; 3],
     /// Absolute (m), ±5 mm.
     pub lateral_position: f64,
+    /// Relative range of each contact's μ0; 0 (the paper's Table 4 does not vary μ). Drawn
+    /// after every other input of the run, so it leaves their draws unchanged.
+    pub mu: f64,
 }
 
 impl Default for Ranges {
@@ -77,6 +89,7 @@ impl Default for Ranges {
             contact_angle: 0.5f64.to_radians(),
             creepage: [0.1; 3],
             lateral_position: 5e-3,
+            mu: 0.0,
         }
     }
 }
@@ -94,6 +107,10 @@ pub struct SampledInputs {
     pub contact_angle: f64,
     pub creepage: [f64; 3],
     pub lateral_position: f64,
+    /// μ0 of the contact's friction law.
+    pub mu: f64,
+    /// Semi-axes `[a, b]` (m) at the sampled load.
+    pub semi_axes: [f64; 2],
 }
 
 /// Where the wheel modes of a run come from.
@@ -138,6 +155,21 @@ pub struct RunResult {
     pub outcome: Result<NyquistResult>,
 }
 
+/// μ0 and semi-axes: NaN means "not given" (a user linearisation may not need them); a
+/// native linearisation then fails with the patch's own error.
+fn check_patch(prefix: &str, mu: f64, semi_axes: [f64; 2]) -> Result<()> {
+    for (name, v) in [("mu", mu), ("a", semi_axes[0]), ("b", semi_axes[1])] {
+        if !v.is_nan() {
+            if name == "mu" {
+                non_negative(&format!("{prefix}{name}"), v)?;
+            } else {
+                positive(&format!("{prefix}{name}"), v)?;
+            }
+        }
+    }
+    Ok(())
+}
+
 fn uniform(rng: &mut ChaCha8Rng, centre: f64, half: f64) -> f64 {
     centre + half * (2.0 * rng.random::<f64>() - 1.0)
 }
@@ -154,6 +186,7 @@ impl MonteCarlo {
         for &c in &n.creepage {
             finite("creepage", c)?;
         }
+        check_patch("", n.mu, n.semi_axes)?;
         let r = &self.ranges;
         for (name, v, max) in [
             ("ranges.normal_load", r.normal_load, 1.0),
@@ -161,6 +194,7 @@ impl MonteCarlo {
             ("ranges.kappa", r.kappa, 1.0),
             ("ranges.contact_angle", r.contact_angle, f64::INFINITY),
             ("ranges.lateral_position", r.lateral_position, f64::INFINITY),
+            ("ranges.mu", r.mu, 1.0),
         ] {
             non_negative(name, v)?;
             if v >= max {
@@ -181,6 +215,7 @@ impl MonteCarlo {
             for &c in &o.creepage {
                 finite("others.creepage", c)?;
             }
+            check_patch("others.", o.mu, o.semi_axes)?;
         }
         if let WheelSource::Modes(w) = &self.wheel
             && self.rotation
@@ -225,6 +260,8 @@ impl MonteCarlo {
             contact_angle: n.contact_angle,
             creepage: n.creepage,
             lateral_position: n.lateral_position,
+            mu: n.mu,
+            semi_axes: n.semi_axes,
         };
         // The wheel's speed is drawn once, second in the nominal contact's order.
         let first = self.draw(&mut rng, &nominal, run, 0, |g| {
@@ -233,6 +270,10 @@ impl MonteCarlo {
         let mut out = vec![first];
         for (k, o) in self.others.iter().enumerate() {
             out.push(self.draw(&mut rng, o, run, k + 1, |_| first.speed));
+        }
+        // μ0 last, so that a μ range leaves every earlier draw as it was.
+        for x in &mut out {
+            x.mu = uniform(&mut rng, x.mu, self.ranges.mu * x.mu);
         }
         out
     }
@@ -256,6 +297,8 @@ impl MonteCarlo {
             *x = uniform(rng, nom, half * nom.abs());
         }
         let lateral_position = uniform(rng, c.lateral_position, r.lateral_position);
+        // Hertz with fixed curvatures: a, b ∝ N^(1/3).
+        let scale = (normal_load / c.normal_load).powf(1.0 / 3.0);
         SampledInputs {
             run,
             contact,
@@ -266,6 +309,8 @@ impl MonteCarlo {
             contact_angle,
             creepage,
             lateral_position,
+            mu: c.mu,
+            semi_axes: [c.semi_axes[0] * scale, c.semi_axes[1] * scale],
         }
     }
 
@@ -320,9 +365,18 @@ impl MonteCarlo {
         nyquist_cached(&model, &self.options, s, cache)
     }
 
-    /// Grid and mobilities shared by all runs: the grid depends on the mode frequencies and
-    /// damping only (the same for every run), the wheel mobility also on the shapes (fixed
-    /// unless re-interpolated from a table per run), the rail's on nothing sampled.
+    /// Grid and mobilities shared by all runs, built once per study (`None` for a rotating
+    /// wheel, whose grid follows the resonances that each run's speed moves): the grid
+    /// depends on the mode frequencies and damping only (the same for every run), the wheel
+    /// mobility also on the shapes (fixed unless re-interpolated from a table per run), the
+    /// rail's on nothing sampled.
+    pub fn grid_cache(&self) -> Result<Option<GridCache>> {
+        if self.rotation {
+            return Ok(None);
+        }
+        self.cache().map(Some)
+    }
+
     fn cache(&self) -> Result<GridCache> {
         match &self.wheel {
             WheelSource::Modes(w) => GridCache::new(w, &self.rail, &self.options, true),
@@ -357,23 +411,30 @@ impl MonteCarlo {
         L: Fn(&SampledInputs) -> Result<LinearContact> + Sync,
     {
         self.validate()?;
-        // The grid follows the resonances, which a rotating wheel moves with each run's speed.
-        let cache = if self.rotation {
-            None
-        } else {
-            Some(self.cache()?)
-        };
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .map_err(|e| Error::input("threads", e.to_string()))?;
-        Ok(pool.install(|| {
+        let cache = self.grid_cache()?;
+        let pool = thread_pool(threads)?;
+        Ok(self.run_in(linearise, runs, &pool, cache.as_ref()))
+    }
+
+    /// Runs `runs` in `pool` with a grid cache from [`MonteCarlo::grid_cache`] (a study
+    /// object keeps both for all its chunks). The caller has validated the study.
+    pub fn run_in<L>(
+        &self,
+        linearise: &L,
+        runs: Range<usize>,
+        pool: &rayon::ThreadPool,
+        cache: Option<&GridCache>,
+    ) -> Vec<RunResult>
+    where
+        L: Fn(&SampledInputs) -> Result<LinearContact> + Sync,
+    {
+        pool.install(|| {
             runs.into_par_iter()
                 .map_init(
                     || Scratch::new(DOF * (1 + self.others.len())),
                     |s, i| {
                         let mut all = self.sample_all(i);
-                        let outcome = self.one(linearise, &all, s, cache.as_ref());
+                        let outcome = self.one(linearise, &all, s, cache);
                         let others = all.split_off(1);
                         RunResult {
                             inputs: all[0],
@@ -383,6 +444,14 @@ impl MonteCarlo {
                     },
                 )
                 .collect()
-        }))
+        })
     }
+}
+
+/// A worker pool of `threads` threads (0: rayon's default, one per core).
+pub fn thread_pool(threads: usize) -> Result<rayon::ThreadPool> {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| Error::input("threads", e.to_string()))
 }

@@ -15,6 +15,9 @@ use contact::{Error, Result};
 use num_complex::Complex64 as C64;
 use std::f64::consts::TAU;
 
+/// The rail model names, in the order of [`Rail`]'s variants (beams: [`BeamTheory`] names).
+pub const RAIL_MODELS: [&str; 5] = ["rigid", "euler_bernoulli", "timoshenko", "table", "modal"];
+
 /// A 4×4 complex matrix.
 pub type M4 = [[C64; 4]; 4];
 

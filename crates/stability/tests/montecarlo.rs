@@ -47,6 +47,8 @@ fn case1() -> Nominal {
         contact_angle: (-1.0f64).to_radians(),
         creepage: [0.0045, 0.0087, -0.0355],
         lateral_position: 0.0,
+        mu: MU0,
+        semi_axes: [6.196e-3, 4.875e-3],
     }
 }
 
@@ -243,6 +245,8 @@ fn two_contacts_follow_the_closed_form() {
         contact_angle: 1.0,
         creepage: [0.0, 0.0095, 0.0],
         lateral_position: 0.0,
+        mu: MU0,
+        semi_axes: [3e-3, 2e-3],
     };
     let feedback = |n0: f64, s0: f64, n1: f64, s1: f64, v: f64| {
         (n0 * s0 * psi0 * psi0 + n1 * s1 * psi1 * psi1) / v
