@@ -8,7 +8,13 @@
 //! Frames and sign conventions for every crate are defined in [`frames`], the error type in
 //! [`error`]; both live in the leaf crate `squeal_core` and are re-exported here.
 
-pub use squeal_core::{error, frames};
+pub use squeal_core::frames;
+
+/// The chain's error type with the argument validators, as every crate imports them.
+pub mod error {
+    pub use squeal_core::error::*;
+    pub use squeal_core::validate::*;
+}
 pub mod geometry;
 pub mod mechanics;
 pub mod profiles;

@@ -2,7 +2,7 @@
 //!
 //! The binding crate maps each variant once: [`Error::Input`], [`Error::Parse`] and
 //! [`Error::Io`] to `squeal.InputError`, [`Error::Convergence`] to `squeal.ConvergenceError`.
-//! The argument validators live in [`crate::validate`] and are re-exported here.
+//! The argument validators live in [`crate::validate`].
 
 use std::path::PathBuf;
 
@@ -59,29 +59,5 @@ impl Error {
             action,
             reason: e.to_string(),
         }
-    }
-}
-
-pub use crate::validate::{finite, non_negative, positive, unit_interval};
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn checks_name_the_argument() {
-        let e = positive("normal_force", -1.0).unwrap_err();
-        assert!(e.to_string().contains("normal_force"));
-        assert!(finite("eta", f64::NAN).is_err());
-        assert!(non_negative("mu", 0.0).is_ok());
-        assert!(non_negative("mu", -0.1).is_err());
-        assert!(unit_interval("lambda", 1.0).is_ok());
-        assert!(
-            unit_interval("lambda", 1.5)
-                .unwrap_err()
-                .to_string()
-                .contains("lambda")
-        );
-        assert!(unit_interval("lambda", f64::NAN).is_err());
     }
 }

@@ -46,3 +46,25 @@ pub fn unit_interval(name: &str, value: f64) -> Result<f64> {
         ))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn checks_name_the_argument() {
+        let e = positive("normal_force", -1.0).unwrap_err();
+        assert!(e.to_string().contains("normal_force"));
+        assert!(finite("eta", f64::NAN).is_err());
+        assert!(non_negative("mu", 0.0).is_ok());
+        assert!(non_negative("mu", -0.1).is_err());
+        assert!(unit_interval("lambda", 1.0).is_ok());
+        assert!(
+            unit_interval("lambda", 1.5)
+                .unwrap_err()
+                .to_string()
+                .contains("lambda")
+        );
+        assert!(unit_interval("lambda", f64::NAN).is_err());
+    }
+}

@@ -14,10 +14,9 @@
 //! * curvatures: lateral ones of the profiles (convex positive); the wheel's rolling
 //!   direction normal curvature `cos δ / r` (Meusnier), the rail straight.
 
-use crate::solve::GeometryProvider;
 use crate::track::Track;
 use crate::vehicle::WheelsetData;
-use crate::wheelrail::{ContactGeometry, Curvatures, GeometryPoint, WheelsetPose};
+use crate::wheelrail::{ContactGeometry, Curvatures, GeometryPoint, GeometryProvider, WheelsetPose};
 use contact::geometry::{self as geom, GapMinimum, GapScratch, MAX_MINIMA, Pose, Side};
 use contact::profiles::Profile;
 use contact::{Error, Result};

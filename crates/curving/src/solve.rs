@@ -75,10 +75,7 @@ impl CreepModel {
     }
 }
 
-/// Builds the rigid contact geometry of a wheelset from its profile names.
-pub trait GeometryProvider: Send + Sync {
-    fn geometry(&self, wheelset: &WheelsetData, track: &Track) -> Result<Arc<dyn ContactGeometry>>;
-}
+pub use crate::wheelrail::GeometryProvider;
 
 /// Which contact geometry to use.
 #[derive(Clone)]

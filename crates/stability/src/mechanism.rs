@@ -4,31 +4,11 @@
 
 use crate::coupling::{Law, Model};
 use crate::eig::RealEig;
-use crate::nyquist::{Crossing, Instability};
+pub use crate::instability::Mechanism;
+use crate::instability::{Crossing, Instability};
 use crate::wheel::{DOF, WheelModes};
 use num_complex::Complex64 as C64;
 use std::f64::consts::TAU;
-
-/// Objective mechanism classification of an instability.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Mechanism {
-    /// The dominant wheel mode is negatively damped by the contact: `ψᵀ A_v ψ > 2 ζ ω` (its
-    /// effective damping ratio is negative); for a degenerate cos/sin pair, its most
-    /// fed-back combination is (see `group_feedback`).
-    FallingFriction,
-    /// The dominant mode (or degenerate group) alone is stable: the instability needs modes
-    /// of different frequencies exchanging energy through the contact coupling.
-    ModeCoupling,
-}
-
-impl Mechanism {
-    pub fn name(self) -> &'static str {
-        match self {
-            Mechanism::FallingFriction => "falling_friction",
-            Mechanism::ModeCoupling => "mode_coupling",
-        }
-    }
-}
 
 /// Relative frequency difference below which two modes are one degenerate group (the cos and
 /// sin members of an axisymmetric wheel's (n, m) mode have equal frequencies by symmetry).

@@ -11,7 +11,7 @@
 use crate::coupling::Model;
 use crate::eig::ComplexEig;
 use crate::grid::{GridOptions, frequency_grid};
-pub use crate::mechanism::Mechanism;
+pub use crate::instability::{Crossing, Instability, Mechanism};
 use crate::mechanism::describe;
 use crate::rail::{M4, Rail};
 use crate::wheel::{DOF, WheelModes};
@@ -81,36 +81,6 @@ impl NyquistOptions {
         }
         Ok(())
     }
-}
-
-/// A crossing of the real axis beyond +1 by one eigenvalue branch.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Crossing {
-    /// Frequency of the crossing (Hz).
-    pub frequency: f64,
-    /// Real part of the eigenvalue at the crossing (> 1).
-    pub real: f64,
-    pub branch: usize,
-    /// Downward (Im + → −): destabilising; upward: stabilising.
-    pub downward: bool,
-}
-
-/// One predicted instability.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Instability {
-    /// Crossing frequency (Hz).
-    pub frequency: f64,
-    /// Real part of the eigenvalue at the crossing (> 1; the further above 1 the more unstable).
-    pub margin: f64,
-    pub branch: usize,
-    /// Index of the dominant wheel mode at the crossing (largest contribution to `G`).
-    pub mode: usize,
-    /// Its natural frequency (Hz).
-    pub mode_frequency: f64,
-    /// Its damping ratio including the contact's velocity feedback, `ζ − ψᵀA_vψ/(2ω)`; for a
-    /// degenerate pair, of its most negatively damped combination.
-    pub effective_damping: f64,
-    pub mechanism: Mechanism,
 }
 
 /// Result of one sweep.

@@ -6,7 +6,7 @@
 //! A rotating wheel's degenerate pairs are added pairwise instead ([`crate::rotation`]).
 
 use crate::modal::Mode;
-use crate::rotation::{Pair, pairs_from_info};
+use crate::pairs::{Pair, pairs_from_info};
 use contact::error::finite;
 use contact::{Error, Result};
 use num_complex::Complex64 as C64;

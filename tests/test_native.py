@@ -1,0 +1,185 @@
+"""The native layer: the Monte Carlo study runs without calling Python per run, its native
+linearisation is the Python one bit for bit, and every native constructor names a bad argument."""
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+import squeal
+from squeal import _squeal, case, contact
+from squeal import stability as st
+from squeal import study
+
+
+@pytest.fixture(scope="module")
+def paper_case1(tmp_path_factory):
+    """The paper's Case 1 with its Table 3 inputs, the built-in wheel's modal table and κ."""
+    import os
+
+    os.environ.setdefault("SQUEAL_CACHE", str(tmp_path_factory.mktemp("cache")))
+    s = case.paper_study()
+    op = s.cases[0]
+    steady = study.with_kappa(s, op, study.steady_state(s, op, paper_inputs=True))
+    return s, op, steady, study.modal_table(s)
+
+
+def _nominal(s, op, steady):
+    return st.Nominal(normal_load=steady.normal_force, speed=op.speed, kappa=steady.kappa,
+                      contact_angle=steady.contact_angle, creepage=(steady.xi, steady.eta, steady.phi),
+                      lambda_=s.lambda_, lateral_position=steady.wheel_y, mu=steady.friction, a=steady.a, b=steady.b)
+
+
+def _python_linearisation(s, op, steady, calls):
+    """The per-run linearisation the study did in Python before it went native."""
+    grid = s.fastsim_grid
+
+    def lin(x: st.SampledInputs):
+        calls.append(x.run)
+        k = (x.normal_load / steady.normal_force) ** (1.0 / 3.0)
+        xi, eta, phi = x.creepage
+        return contact.linearise("fastsim", normal_force=x.normal_load, speed=x.speed, a=steady.a * k,
+                                 b=steady.b * k, xi=xi, eta=eta, phi=phi,
+                                 friction=contact.FallingFriction(op.friction, x.kappa, x.lambda_), nx=grid, ny=grid)
+
+    return lin
+
+
+def test_native_linearisation_is_the_python_one_bit_for_bit(paper_case1):
+    """Same sampled inputs, same FASTSIM Jacobian: the native study and the escape hatch give
+    identical runs and instabilities (bit for bit), and only the hatch calls Python."""
+    s, op, steady, table = paper_case1
+    wheel = st.TableWheel(str(table), side=study._wheel_side(s), damping="paper")
+    kw = dict(rail=study._rail(s), seed=3, threads=2, f_min=s.f_min, f_max=s.f_max, directions=s.directions)
+    calls: list[int] = []
+    native = st.MonteCarloStudy(wheel, study.linearisation(s), _nominal(s, op, steady), **kw)
+    hatch = st.MonteCarloStudy(wheel, _python_linearisation(s, op, steady, calls), _nominal(s, op, steady), **kw)
+    a, b = native.run(6, progress=False), hatch.run(6, progress=False)
+    assert native.python_calls == 0
+    assert hatch.python_calls == 6 and sorted(calls) == list(range(6))
+    assert a.runs.equals(b.runs) and a.instabilities.equals(b.instabilities)
+    assert a.runs["error"].null_count() == 6
+    # the sampled semi-axes follow the load as N^(1/3) (the runs table has the load)
+    assert (a.runs["mu"] == op.friction).all()
+
+
+def test_squeal_case_makes_no_python_call_per_run(paper_case1, monkeypatch):
+    """``squeal reproduce``'s Monte Carlo: neither the escape hatch nor the Python
+    linearisation is reachable while it runs."""
+    s, op, steady, table = paper_case1
+
+    def forbidden(*_a, **_k):
+        raise AssertionError("a Python call during the Monte Carlo")
+
+    from squeal import _montecarlo
+
+    monkeypatch.setattr(_montecarlo, "_adapter", forbidden)
+    monkeypatch.setattr(contact, "linearise", forbidden)
+    runs, _ = study.squeal_case(s, op, steady, table, runs=4, progress=False)
+    assert runs.height == 4 and runs["error"].null_count() == 4
+
+
+def test_a_study_resumes_where_it_stopped(paper_case1):
+    """Runs are independent streams: 0..3 then 3..6 on one study object equals 0..6."""
+    s, op, steady, table = paper_case1
+    wheel = st.TableWheel(str(table), side=study._wheel_side(s), damping="paper")
+    mc = st.MonteCarloStudy(wheel, None, _nominal(s, op, steady), rail=study._rail(s), seed=5,
+                            directions=s.directions)
+    whole = mc.run(6, progress=False)
+    first, second = mc.run(3, progress=False), mc.run(3, start=3, progress=False)
+    assert whole.runs.equals(first.runs.vstack(second.runs))
+
+
+def test_mu_range_leaves_the_other_draws_unchanged(paper_case1):
+    """μ0 is drawn after every other input of a run: a μ range changes only the ``mu`` column."""
+    s, op, steady, table = paper_case1
+    wheel = st.TableWheel(str(table), side=study._wheel_side(s), damping="paper")
+    nom = _nominal(s, op, steady)
+    r0 = st.MonteCarloStudy(wheel, None, nom, seed=1).run(5, progress=False).runs
+    r1 = st.MonteCarloStudy(wheel, None, nom, seed=1, ranges=st.Ranges(mu=0.1)).run(5, progress=False).runs
+    assert r0.drop("mu", "n_unstable", "error").equals(r1.drop("mu", "n_unstable", "error"))
+    m = r1["mu"].to_numpy()
+    assert np.all(np.abs(m / op.friction - 1) <= 0.1) and len(set(m)) == 5
+
+
+def test_native_needs_mu_and_semi_axes(paper_case1):
+    s, op, steady, table = paper_case1
+    wheel = st.TableWheel(str(table), side=study._wheel_side(s))
+    bare = dataclasses.replace(_nominal(s, op, steady), mu=None)
+    with pytest.raises(squeal.InputError, match="nominal.mu"):
+        st.MonteCarloStudy(wheel, None, bare)
+
+
+# --- every native constructor names its bad argument ---------------------------------------
+
+
+def _beam():
+    return dataclasses.asdict(st.BeamParameters.uic60_vertical())
+
+
+@pytest.mark.parametrize("build, name", [
+    (lambda: _squeal._Rail.beam("steel", _beam(), _beam()), "rail"),
+    (lambda: _squeal._Rail.beam("timoshenko", {**_beam(), "young": -1.0}, _beam()), "vertical.young"),
+    (lambda: _squeal._Rail.beam("timoshenko", _beam(), {k: v for k, v in _beam().items() if k != "density"}),
+     "lateral.density"),
+    (lambda: _squeal._Rail.beam("timoshenko", {**_beam(), "colour": 1.0}, _beam()), "vertical.colour"),
+    (lambda: _squeal._Rail.table(np.array([1.0, 2.0]), np.zeros((3, 4, 4), complex)), "mobility"),
+    (lambda: _squeal._Rail.table(np.array([2.0, 1.0]), np.zeros((2, 4, 4), complex)), "frequency"),
+    (lambda: _squeal._Rail.modal(np.array([100.0]), np.array([0.01]), np.zeros((1, 3))), "shapes"),
+    (lambda: _squeal._Rail.modal(np.array([-100.0]), np.array([0.01]), np.zeros((1, 4))), "frequency"),
+    (lambda: st.TimoshenkoRail(st.BeamParameters.uic60_vertical(), "stiff"), "lateral"),
+])
+def test_rail_constructors_name_the_argument(build, name):
+    with pytest.raises(squeal.InputError, match=f"`{name}`"):
+        build()
+
+
+def test_modal_table_constructor_names_the_file_and_the_rule(tmp_path, paper_case1):
+    missing = tmp_path / "none.csv"
+    with pytest.raises(squeal.InputError, match="none.csv: cannot read"):
+        _squeal._ModalTable.read(str(missing))
+    t = _squeal._ModalTable.read(str(paper_case1[3]))
+    assert t.n_modes > 100
+    with pytest.raises(squeal.InputError, match="`side`"):
+        t.modes_at([0.0], [0.0], "middle", "paper", 1e-3, [])
+    with pytest.raises(squeal.InputError, match="`damping`"):
+        t.modes_at([0.0], [0.0], "left", "light", 1e-3, [])
+
+
+def _mc_kwargs(paper_case1, **over):
+    s, op, steady, table = paper_case1
+    nom = _nominal(s, op, steady)._dict()
+    kw = dict(nominal=nom, others=[], ranges=st.Ranges()._dict(), seed=0, rail=st.RigidRail()._native, f_min=50.0,
+              f_max=1e4, base_points=400, directions=list(st.DIRECTIONS), rotation=False, threads=1,
+              table=_squeal._ModalTable.read(str(table)))
+    kw.update(over)
+    return kw
+
+
+@pytest.mark.parametrize("over, name", [
+    ({"nominal": {"normal_load": 1.0}}, "nominal.kappa"),
+    ({"ranges": {**st.Ranges()._dict(), "speed": 1.5}}, "ranges.speed"),
+    ({"ranges": {**st.Ranges()._dict(), "mu": -0.1}}, "ranges.mu"),
+    ({"directions": ["sideways"]}, "directions"),
+    ({"contact_model": "magic"}, "model"),
+    ({"nx": 1}, "nx"),
+    ({"shear_modulus": 0.0}, "shear_modulus"),
+    ({"poisson": 0.7}, "poisson"),
+    ({"side": "middle"}, "side"),
+    ({"f_min": 2e4}, "f_max"),
+    ({"table": None}, "wheel"),
+    ({"linearise": 3}, "linearise"),
+])
+def test_monte_carlo_constructor_names_the_argument(paper_case1, over, name):
+    with pytest.raises(squeal.InputError, match=f"`{name}"):
+        _squeal._MonteCarlo(**_mc_kwargs(paper_case1, **over))
+
+
+def test_constants_come_from_the_engine():
+    assert st.DIRECTIONS == ("longitudinal", "lateral", "normal", "spin")
+    assert st.PAPER_DIRECTIONS == ("lateral", "normal", "spin")
+    assert case.DIRECTIONS is st.DIRECTIONS
+    assert st.TimoshenkoRail().model == "timoshenko" and st.RigidRail().model == "rigid"
+    assert set(_squeal.RAIL_MODELS) == {"rigid", "euler_bernoulli", "timoshenko", "table", "modal"}
+    assert math.isclose(st.FallingFrictionContact().shear_modulus, 2.1e11 / 2.6)
