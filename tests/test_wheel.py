@@ -81,6 +81,16 @@ def test_table_cache_round_trip(x60_table: wheel.ModalTable, tmp_path) -> None:
         wheel.read_modal_table(bad)
 
 
+def test_documented_csv_header_is_the_written_one(x60_table: wheel.ModalTable, tmp_path) -> None:
+    """docs/wheelfe.md and docs/stability.md show the header the code writes."""
+    from pathlib import Path
+
+    written = [ln for ln in x60_table.write(tmp_path / "x.csv").read_text().splitlines() if not ln.startswith("#")][0]
+    docs = Path(__file__).resolve().parents[1] / "docs"
+    for name in ("wheelfe.md", "stability.md"):
+        assert written in (docs / name).read_text(), name
+
+
 def test_free_ring_in_plane_bending() -> None:
     # Blevins Table 9-2: ω² = (EI/ρAR⁴) n²(n²−1)²/(n²+1); R/a = 40 so thin-ring theory holds
     # to ~0.3 % for n ≤ 4 (see crates/wheelfe/tests/ring.rs); tolerance 1 %.

@@ -205,7 +205,7 @@ def summary(runs: pl.DataFrame, inst: pl.DataFrame) -> pl.DataFrame:
     per = (inst.with_columns(((pl.col("frequency") / 10).round() * 10).cast(pl.Int64).alias("f10"),
                              pl.col("mode_label").alias("label"))
            .group_by("case", "f10", "label", "mechanism").agg(pl.col("run").n_unique().alias("n"))
-           .sort("case", "f10")
+           .sort("case", "f10", "label", "mechanism")
            .with_columns(pl.format("{} Hz {} {} ×{}", "f10", "label", "mechanism", "n").alias("txt"))
            .group_by("case", maintain_order=True).agg(pl.col("txt").str.join("; ").alias("instabilities")))
     return base.join(per, on="case", how="left").with_columns(pl.col("instabilities").fill_null(""))

@@ -10,7 +10,8 @@ use numpy::{
 };
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use stability::modal::{ModalTable, Mode, ModeFamily, ModeType, TreadPoint};
+use squeal_core::Named;
+use squeal_core::modal::{ModalTable, Mode, ModeFamily, ModeType, TreadPoint};
 use wheelfe::analysis::{Analysis, axisymmetric_modes, wheel_modes};
 use wheelfe::assembly::Boundary;
 use wheelfe::element::Material;
@@ -124,22 +125,14 @@ fn table_to_dict<'py>(py: Python<'py>, t: &ModalTable) -> PyResult<Bound<'py, Py
         "family",
         modes
             .iter()
-            .map(|m| match m.family {
-                ModeFamily::Axisymmetric => "axisymmetric",
-                ModeFamily::Cos => "cos",
-                ModeFamily::Sin => "sin",
-            })
+            .map(|m| m.family.as_str())
             .collect::<Vec<_>>(),
     )?;
     d.set_item(
         "type",
         modes
             .iter()
-            .map(|m| match m.kind {
-                ModeType::Axial => "axial",
-                ModeType::Radial => "radial",
-                ModeType::Circumferential => "circumferential",
-            })
+            .map(|m| m.kind.as_str())
             .collect::<Vec<_>>(),
     )?;
     d.set_item(
@@ -181,24 +174,6 @@ fn analysis_to_dict<'py>(py: Python<'py>, a: &Analysis) -> PyResult<Bound<'py, P
     d.set_item("mesh_nodes", a.solution.mesh.nodes.len())?;
     d.set_item("mesh_min_angle_deg", q.min_angle_deg)?;
     Ok(d)
-}
-
-fn parse_family(s: &str) -> Result<ModeFamily, contact::Error> {
-    match s {
-        "axisymmetric" => Ok(ModeFamily::Axisymmetric),
-        "cos" => Ok(ModeFamily::Cos),
-        "sin" => Ok(ModeFamily::Sin),
-        o => Err(contact::Error::input("family", format!("unknown `{o}`"))),
-    }
-}
-
-fn parse_type(s: &str) -> Result<ModeType, contact::Error> {
-    match s {
-        "axial" => Ok(ModeType::Axial),
-        "radial" => Ok(ModeType::Radial),
-        "circumferential" => Ok(ModeType::Circumferential),
-        o => Err(contact::Error::input("type", format!("unknown `{o}`"))),
-    }
 }
 
 fn material(youngs_modulus: f64, poisson: f64, density: f64) -> Material {
@@ -407,8 +382,8 @@ fn wheel_write_table(
             damping: damp[i],
             nodal_diameters: n[i],
             nodal_circles: nodal_circles[i],
-            family: parse_family(&family[i]).map_err(BindError::from)?,
-            kind: parse_type(&kind[i]).map_err(BindError::from)?,
+            family: ModeFamily::parse("family", &family[i]).map_err(BindError::from)?,
+            kind: ModeType::parse("type", &kind[i]).map_err(BindError::from)?,
         });
     }
     let shapes: Vec<Vec<[f64; 6]>> = (0..nm)

@@ -99,6 +99,13 @@ pub struct NyquistResult {
 /// Per-thread scratch for sweeps of models of one size.
 pub struct Scratch {
     eig: ComplexEig,
+    /// Open-loop size (4 per contact) and the indices of its coupled directions: an
+    /// uncoupled direction's row of `G = A Y` is zero, so its eigenvalue is exactly 0 and
+    /// the others are those of the coupled block `G[S, S]` (G is block-triangular once S
+    /// is ordered first). The sweep tracks those; the zero branch never crosses +1.
+    full: usize,
+    idx: Vec<usize>,
+    gs: Vec<C64>,
     y: Vec<C64>,
     g: Vec<C64>,
     lam: Vec<C64>,
@@ -113,12 +120,22 @@ pub struct Scratch {
 }
 
 impl Scratch {
+    /// Scratch for an open loop of size `dim` (all directions coupled; [`nyquist`] refits it
+    /// to the model's coupled directions).
     pub fn new(dim: usize) -> Self {
+        Self::for_indices(dim, (0..dim).collect())
+    }
+
+    fn for_indices(full: usize, idx: Vec<usize>) -> Self {
         let z = C64::new(0.0, 0.0);
+        let dim = idx.len();
         Self {
             eig: ComplexEig::new(dim),
-            y: vec![z; dim * dim],
-            g: vec![z; dim * dim],
+            full,
+            gs: vec![z; dim * dim],
+            idx,
+            y: vec![z; full * full],
+            g: vec![z; full * full],
             lam: vec![z; dim],
             prev: vec![z; dim],
             prev2: vec![z; dim],
@@ -131,24 +148,48 @@ impl Scratch {
         }
     }
 
-    fn fit(&mut self, dim: usize) {
-        if self.eig.dim() != dim {
-            *self = Scratch::new(dim);
+    /// Fit to `model`; returns the number of tracked branches (coupled directions).
+    fn fit(&mut self, model: &Model) -> usize {
+        let mask = model.directions.mask();
+        let idx: Vec<usize> = (0..model.dim()).filter(|&i| mask[i % DOF]).collect();
+        if self.full != model.dim() || self.idx != idx {
+            *self = Scratch::for_indices(model.dim(), idx);
         }
+        self.idx.len()
+    }
+
+    /// Eigenvalues of the coupled block of `self.g` into `self.lam`.
+    fn coupled_eigenvalues(&mut self) -> Result<()> {
+        let (m, n) = (self.full, self.idx.len());
+        if n == m {
+            return self.eig.eigenvalues(&self.g, &mut self.lam);
+        }
+        for (a, &i) in self.idx.iter().enumerate() {
+            for (b, &j) in self.idx.iter().enumerate() {
+                self.gs[a * n + b] = self.g[i * m + j];
+            }
+        }
+        self.eig.eigenvalues(&self.gs, &mut self.lam)
     }
 
     /// Eigenvalues of `G` at `f` into `self.lam`.
     fn eval(&mut self, model: &Model, f: f64) -> Result<()> {
         model.open_loop_into(f, &mut self.y, &mut self.g);
-        self.eig.eigenvalues(&self.g, &mut self.lam)
+        self.coupled_eigenvalues()
     }
 
     /// Same at grid point `k` of `cache` (mobilities taken from the cache where present).
     fn eval_cached(&mut self, model: &Model, f: f64, cache: &GridCache, k: usize) -> Result<()> {
         let mm = model.dim() * model.dim();
-        match &cache.wheel {
-            Some(w) => self.y[..mm].copy_from_slice(&w[k * mm..(k + 1) * mm]),
-            None => model.wheel.mobility_into(f, &mut self.y),
+        let nm = cache.n_modes;
+        match (&cache.wheel, &cache.transfer) {
+            (Some(w), _) => self.y[..mm].copy_from_slice(&w[k * mm..(k + 1) * mm]),
+            (None, Some(h)) if model.wheel.n_modes() == nm => {
+                model
+                    .wheel
+                    .mobility_with_transfer(f, &h[k * nm..(k + 1) * nm], &mut self.y)
+            }
+            _ => model.wheel.mobility_into(f, &mut self.y),
         }
         if !model.rail.is_rigid() {
             match &cache.rail {
@@ -157,7 +198,7 @@ impl Scratch {
             }
         }
         model.close_with_contact(f, &self.y, &mut self.g);
-        self.eig.eigenvalues(&self.g, &mut self.lam)
+        self.coupled_eigenvalues()
     }
 }
 
@@ -169,6 +210,10 @@ pub struct GridCache {
     grid: Vec<f64>,
     dim: usize,
     wheel: Option<Vec<C64>>,
+    /// Modal transfer functions per grid point (`n_modes` each) when the shapes change per
+    /// run: the mobility is then one multiply-add per mode and entry.
+    transfer: Option<Vec<[f64; 2]>>,
+    n_modes: usize,
     rail: Option<Vec<M4>>,
 }
 
@@ -192,12 +237,22 @@ impl GridCache {
             }
             v
         });
+        let nm = wheel.n_modes();
+        let transfer = (!store_wheel).then(|| {
+            let mut v = vec![[0.0; 2]; grid.len() * nm];
+            for (k, &f) in grid.iter().enumerate() {
+                wheel.transfer_into(f, &mut v[k * nm..(k + 1) * nm]);
+            }
+            v
+        });
         let rail_y =
             (!rail.is_rigid()).then(|| grid.iter().map(|&f| rail.track_mobility(f)).collect());
         Ok(Self {
             grid,
             dim: m,
             wheel: wheel_y,
+            transfer,
+            n_modes: nm,
             rail: rail_y,
         })
     }
@@ -250,12 +305,11 @@ pub fn nyquist_cached(
 ) -> Result<NyquistResult> {
     o.validate()?;
     model.rail.validate(o.f_min, o.f_max)?;
-    let n = model.dim();
-    s.fit(n);
+    let n = s.fit(model);
     let own;
     let grid: &[f64] = match cache {
         Some(c) => {
-            if c.dim != n {
+            if c.dim != model.dim() {
                 return Err(Error::input(
                     "cache",
                     "built for another number of contacts",

@@ -152,9 +152,34 @@ impl WheelModes {
         &self.shapes[mode * m..(mode + 1) * m]
     }
 
+    /// The modal transfer functions `h_r = iω/(ω_r² − ω² + 2iζ_rω_rω)` at `frequency` (Hz) as
+    /// `[Re, Im]` per mode (zero for the members of a rotating pair, added pairwise instead).
+    /// They depend on the frequencies and damping only: a Monte Carlo study whose shapes change
+    /// per run keeps them per grid frequency ([`crate::nyquist::GridCache`]).
+    pub fn transfer_into(&self, frequency: f64, h: &mut [[f64; 2]]) {
+        let w = TAU * frequency;
+        for (r, out) in h.iter_mut().enumerate().take(self.frequency.len()) {
+            *out = if self.rotating[r] {
+                [0.0; 2]
+            } else {
+                transfer(TAU * self.frequency[r], self.damping[r], w)
+            };
+        }
+    }
+
     /// Write the mobility at `frequency` (Hz) into `out`, an `m × m` row-major buffer
     /// with `m = 4 n_contacts` (symmetric: the packed upper triangle is summed, then mirrored).
     pub fn mobility_into(&self, frequency: f64, out: &mut [C64]) {
+        self.mobility_with(frequency, None, out)
+    }
+
+    /// [`WheelModes::mobility_into`] with the transfer functions of [`WheelModes::transfer_into`]
+    /// at `frequency` given (the same numbers, bit for bit).
+    pub fn mobility_with_transfer(&self, frequency: f64, h: &[[f64; 2]], out: &mut [C64]) {
+        self.mobility_with(frequency, Some(h), out)
+    }
+
+    fn mobility_with(&self, frequency: f64, h: Option<&[[f64; 2]]>, out: &mut [C64]) {
         let m = self.n_contacts * DOF;
         let len = m * (m + 1) / 2;
         let w = TAU * frequency;
@@ -170,12 +195,10 @@ impl WheelModes {
             if self.rotating[r] {
                 continue;
             }
-            let wr = TAU * self.frequency[r];
-            // h = iω / (a + ib) = ω (b + ia) / (a² + b²)
-            let a = wr * wr - w * w;
-            let b = 2.0 * self.damping[r] * wr * w;
-            let k = w / (a * a + b * b);
-            let (hr, hi) = (k * b, k * a);
+            let [hr, hi] = match h {
+                Some(h) => h[r],
+                None => transfer(TAU * self.frequency[r], self.damping[r], w),
+            };
             for q in 0..len {
                 re[q] += hr * o[q];
                 im[q] += hi * o[q];
@@ -277,4 +300,13 @@ mod tests {
         assert!((y[5] - C64::new(0.04 * peak, 0.0)).norm() < 1e-12 * peak);
         assert!((y[6] - y[9]).norm() == 0.0 && (y[6].re - 0.02 * peak).abs() < 1e-12 * peak);
     }
+}
+
+/// `h = iω / (a + ib) = ω (b + ia) / (a² + b²)` with `a = ω_r² − ω²`, `b = 2ζω_rω`.
+#[inline]
+fn transfer(wr: f64, zeta: f64, w: f64) -> [f64; 2] {
+    let a = wr * wr - w * w;
+    let b = 2.0 * zeta * wr * w;
+    let k = w / (a * a + b * b);
+    [k * b, k * a]
 }

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Write x60.toml and manchester-v1.toml (run from this directory; the TOML files are the
+"""Write crates/curving/src/vehicles/x60.toml and manchester-v1.toml (the TOML files are the
 source of truth that is embedded in the crate, this script only avoids hand-typing the
 repetitive elements). Every number is explained in the header of the file it goes to."""
 
@@ -142,5 +142,8 @@ def manchester():
 
 
 if __name__ == "__main__":
-    open("x60.toml", "w").write(x60())
-    open("manchester-v1.toml", "w").write(manchester())
+    from pathlib import Path
+
+    out = Path(__file__).resolve().parents[1] / "crates" / "curving" / "src" / "vehicles"
+    (out / "x60.toml").write_text(x60())
+    (out / "manchester-v1.toml").write_text(manchester())
