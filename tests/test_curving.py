@@ -138,7 +138,7 @@ def test_bad_vehicle_files(tmp_path):
     p.write_text(curving.Vehicle.builtin("bogie").to_toml().replace("nominal_radius", "nominal_radios", 1))
     with pytest.raises(squeal.InputError, match="nominal_radios"):
         curving.Vehicle.from_toml(p)
-    with pytest.raises(squeal.InputError, match="path"):
+    with pytest.raises(squeal.InputError, match="missing.toml: cannot read"):
         curving.Vehicle.from_toml(tmp_path / "missing.toml")
 
 

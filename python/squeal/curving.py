@@ -20,7 +20,7 @@ from __future__ import annotations
 import math
 import os
 from dataclasses import dataclass
-from typing import Any, Mapping, Sequence
+from typing import Any, Mapping
 
 import polars as pl
 
@@ -32,6 +32,13 @@ __all__ = ["Vehicle", "Track", "TwoCone", "CurvingResult", "solve", "balance_spe
 
 def _bad(name: str, reason: str) -> InputError:
     return InputError(f"invalid argument `{name}`: {reason}")
+
+
+def _number(name: str, value: Any) -> float:
+    """A real number (its value is checked in Rust)."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise _bad(name, f"must be a number, got {value!r}")
+    return float(value)
 
 
 def _real(name: str, value: Any, *, positive: bool = False, non_negative: bool = False) -> float:
@@ -50,64 +57,20 @@ def _real(name: str, value: Any, *, positive: bool = False, non_negative: bool =
 # --- vehicles ----------------------------------------------------------------------------
 
 
-def _toml_value(v: Any, where: str) -> str:
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, int):
-        return repr(v)
-    if isinstance(v, float):
-        if math.isnan(v):
-            return "nan"
-        if math.isinf(v):
-            return "inf" if v > 0 else "-inf"
-        return repr(v)
-    if isinstance(v, str):
-        return '"' + v.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n") + '"'
-    if isinstance(v, Mapping):
-        return "{ " + ", ".join(f"{_toml_key(k, where)} = {_toml_value(x, f'{where}.{k}')}" for k, x in v.items()) + " }"
-    if isinstance(v, Sequence):
-        return "[" + ", ".join(_toml_value(x, f"{where}[{i}]") for i, x in enumerate(v)) + "]"
-    try:  # numpy scalars
-        return _toml_value(v.item(), where)
-    except AttributeError:
-        raise _bad(where, f"unsupported value {v!r}") from None
-
-
-def _toml_key(k: Any, where: str) -> str:
-    if not isinstance(k, str):
-        raise _bad(where, f"keys must be strings, got {k!r}")
-    return k if k.replace("_", "").replace("-", "").isalnum() else _toml_value(k, where)
-
-
-def _dict_to_toml(d: Mapping[str, Any]) -> str:
-    """Top-level scalars first, then each list of tables as ``[[key]]`` blocks."""
-    head, blocks = [], []
-    for k, v in d.items():
-        key = _toml_key(k, "vehicle")
-        if isinstance(v, Sequence) and not isinstance(v, str) and v and all(isinstance(x, Mapping) for x in v):
-            for i, item in enumerate(v):
-                lines = [f"[[{key}]]"]
-                lines += [f"{_toml_key(a, f'{k}[{i}]')} = {_toml_value(b, f'{k}[{i}].{a}')}" for a, b in item.items()]
-                blocks.append("\n".join(lines))
-        else:
-            head.append(f"{key} = {_toml_value(v, k)}")
-    return "\n".join(head) + "\n\n" + "\n\n".join(blocks) + "\n"
-
-
 class Vehicle:
     """A vehicle or train: rigid bodies, wheelsets and suspension elements (see
     ``docs/curving.md`` for the format). Build with :meth:`builtin`, :meth:`from_toml` or
-    :meth:`from_dict`; the data are validated on construction."""
+    :meth:`from_dict`; the data are parsed and validated once, in Rust (``_native``)."""
 
-    def __init__(self, text: str, source: str) -> None:
-        info = _squeal.curving_parse_vehicle(text, source)
-        self._text = text
-        self._source = source
-        self.name: str = info["name"]
-        self.description: str = info["description"]
-        self.bodies: list[str] = list(info["bodies"])
-        self.wheelsets: list[str] = list(info["wheelsets"])
-        self.mass: float = float(info["mass"])
+    def __init__(self, native: "_squeal._Vehicle") -> None:
+        if not isinstance(native, _squeal._Vehicle):
+            raise _bad("vehicle", "build it with Vehicle.builtin, Vehicle.from_toml or Vehicle.from_dict")
+        self._native = native
+        self.name: str = native.name
+        self.description: str = native.description
+        self.bodies: list[str] = list(native.bodies)
+        self.wheelsets: list[str] = list(native.wheelsets)
+        self.mass: float = native.mass
         """Total mass (kg)."""
 
     @classmethod
@@ -115,28 +78,25 @@ class Vehicle:
         """A built-in vehicle: ``x60``, ``manchester-v1``, ``wheelset``, ``bogie``."""
         if not isinstance(name, str):
             raise _bad("name", f"must be a string, got {name!r}")
-        return cls(_squeal.curving_builtin_text(name), f"builtin:{name}")
+        return cls(_squeal._Vehicle.builtin(name))
 
     @classmethod
     def from_toml(cls, path: str | os.PathLike[str]) -> "Vehicle":
         """Read a TOML vehicle file."""
-        try:
-            with open(path, encoding="utf-8") as f:
-                text = f.read()
-        except OSError as e:
-            raise _bad("path", str(e)) from None
-        return cls(text, os.fspath(path))
+        if not isinstance(path, (str, os.PathLike)):
+            raise _bad("path", f"must be a file path, got {path!r}")
+        return cls(_squeal._Vehicle.read(os.fspath(path)))
 
     @classmethod
     def from_dict(cls, d: Mapping[str, Any]) -> "Vehicle":
         """The same structure as the TOML file, as nested dicts and lists."""
         if not isinstance(d, Mapping):
             raise _bad("d", f"must be a mapping, got {type(d).__name__}")
-        return cls(_dict_to_toml(d), "<dict>")
+        return cls(_squeal._Vehicle.from_dict(dict(d)))
 
     def to_toml(self) -> str:
         """The vehicle's TOML text."""
-        return self._text
+        return self._native.toml
 
     def __repr__(self) -> str:
         return (f"Vehicle({self.name!r}: {len(self.bodies)} bodies, {len(self.wheelsets)} wheelsets, "
@@ -173,40 +133,44 @@ class Track:
                  rail: str | None = None, inclination: float = 1 / 40,
                  friction: float | tuple[float, float] = 0.35, gauge_face_friction: float | None = None,
                  rail_distance: float = 1.5) -> None:
-        if isinstance(radius, bool) or not isinstance(radius, (int, float)) or math.isnan(radius) or radius <= 0:
-            raise _bad("radius", f"must be > 0 (math.inf for tangent track), got {radius!r}")
-        cant = _real("cant", cant, non_negative=True)
-        rail_distance = _real("rail_distance", rail_distance, positive=True)
-        if cant >= rail_distance:
-            raise _bad("cant", "must be smaller than rail_distance")
-        if direction not in ("left", "right"):
+        # Only types are checked here; every value is checked once, by the Rust track.
+        mu = tuple(friction) if isinstance(friction, (tuple, list)) else (friction, friction)
+        if len(mu) != 2:
+            raise _bad("friction", "must be a number or a (left, right) pair")
+        if not isinstance(direction, str):
             raise _bad("direction", f'must be "left" or "right", got {direction!r}')
-        if rail is not None and (not isinstance(rail, str) or not rail.strip()):
+        if rail is not None and not isinstance(rail, str):
             raise _bad("rail", f"must be a profile name or None, got {rail!r}")
-        if isinstance(friction, (tuple, list)):
-            if len(friction) != 2:
-                raise _bad("friction", "must be a number or a (left, right) pair")
-            mu = (_real("friction", friction[0], non_negative=True), _real("friction", friction[1], non_negative=True))
-        else:
-            m = _real("friction", friction, non_negative=True)
-            mu = (m, m)
-        gff = None if gauge_face_friction is None else _real("gauge_face_friction", gauge_face_friction, non_negative=True)
-        for k, v in (("radius", float(radius)), ("cant", cant), ("direction", direction),
-                     ("gauge", _real("gauge", gauge, positive=True)), ("rail", rail or "60E1"),
-                     ("inclination", _real("inclination", inclination)), ("friction", mu),
-                     ("gauge_face_friction", gff), ("rail_distance", rail_distance)):
+        values = {"radius": _number("radius", radius), "cant": _number("cant", cant), "direction": direction,
+                  "gauge": _number("gauge", gauge), "rail": rail or "60E1",
+                  "inclination": _number("inclination", inclination),
+                  "friction": (_number("friction", mu[0]), _number("friction", mu[1])),
+                  "gauge_face_friction": None if gauge_face_friction is None
+                  else _number("gauge_face_friction", gauge_face_friction),
+                  "rail_distance": _number("rail_distance", rail_distance)}
+        native = _squeal._Track(values["radius"], values["cant"], **{k: v for k, v in values.items()
+                                                                   if k not in ("radius", "cant")})
+        for k, v in values.items():
             object.__setattr__(self, k, v)
+        object.__setattr__(self, "_native", native)
 
     @property
     def cant_angle(self) -> float:
         """Cant angle ``asin(cant / rail_distance)`` (rad, unsigned)."""
-        return math.asin(self.cant / self.rail_distance)
+        return self._native.cant_angle
+
+    def cant_deficiency(self, speed: float) -> float:
+        """Non-compensated lateral acceleration in the track plane at ``speed`` (m/s²),
+        positive towards the outside of the curve."""
+        return self._native.cant_deficiency_acceleration(_real("speed", speed, positive=True))
 
 
 def balance_speed(track: Track) -> float:
     """Speed (m/s) with no resultant of gravity and centrifugal force in the plane of the
-    rails: ``V² = g R tan(asin(h/s))``."""
-    return math.sqrt(9.81 * track.radius * math.tan(track.cant_angle))
+    rails: ``V² = g R tan(asin(h/s))`` (the curving crate's ``Track::balance_speed``)."""
+    if not isinstance(track, Track):
+        raise _bad("track", f"must be a squeal.curving.Track, got {type(track).__name__}")
+    return track._native.balance_speed
 
 
 @dataclass(frozen=True)
@@ -289,9 +253,7 @@ def solve(vehicle: Vehicle, track: Track, speed: float, *, creep_model: str = "s
     if not (isinstance(flange, (int, float)) and (math.isinf(flange) or flange > 0)):
         raise _bad("flange_clearance", f"must be > 0 or inf, got {flange!r}")
     r = _squeal.curving_solve(
-        vehicle._text, vehicle._source, track.radius, track.direction, track.cant, track.gauge,
-        track.rail_distance, track.rail, track.inclination, track.friction, track.gauge_face_friction,
-        speed, creep_model, two_cone, _real("conicity", g.conicity, non_negative=True),
+        vehicle._native, track._native, speed, creep_model, two_cone, _real("conicity", g.conicity, non_negative=True),
         _real("flange_angle", g.flange_angle, positive=True), float(flange), tolerance, max_iterations,
         bool(level))
     side = pl.col("side").replace_strict({0: "left", 1: "right"}, return_dtype=pl.String)

@@ -1,5 +1,6 @@
 //! The validated vehicle model built from a [`VehicleSpec`].
 
+use serde::Deserialize as _;
 use crate::spec::{SuspensionSpec, VehicleSpec};
 use contact::error::{finite, non_negative, positive};
 use contact::{Error, Result};
@@ -114,6 +115,17 @@ impl Vehicle {
                 line,
                 reason: e.message().to_string(),
             }
+        })?;
+        Vehicle::from_spec(&spec)
+    }
+
+    /// A vehicle from an already parsed TOML value (e.g. converted from a Python dict);
+    /// `file` names the source in error messages.
+    pub fn from_value(value: toml::Value, file: &str) -> Result<Vehicle> {
+        let spec = VehicleSpec::deserialize(value).map_err(|e| Error::Parse {
+            file: PathBuf::from(file),
+            line: 0,
+            reason: e.message().to_string(),
         })?;
         Vehicle::from_spec(&spec)
     }

@@ -1,52 +1,197 @@
-//! Bindings of the curving link: vehicle parsing and the steady curving solve.
-//!
-//! Vehicles cross the boundary as TOML text (the Python `Vehicle` keeps it); results come
-//! back as a dict of numpy arrays that `squeal.curving` turns into polars DataFrames.
+//! Bindings of the curving link: the vehicle and track handles (`_Vehicle`, `_Track`, each
+//! validated once in Rust when built) and the steady curving solve, whose results come back
+//! as a dict of numpy arrays that `squeal.curving` turns into polars DataFrames.
 
-use crate::error::{BindError, detached, guarded};
+use crate::error::{BindError, BindResult, detached, guarded};
 use curving::cone::TwoConeParams;
 use curving::{CreepModel, Direction, GeometryModel, SolveOptions, Track, Vehicle, builtin};
 use numpy::PyArray1;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
+use std::sync::Arc;
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(curving_builtin_names, m)?)?;
-    m.add_function(wrap_pyfunction!(curving_builtin_text, m)?)?;
-    m.add_function(wrap_pyfunction!(curving_parse_vehicle, m)?)?;
     m.add_function(wrap_pyfunction!(curving_solve, m)?)?;
+    m.add_class::<PyVehicle>()?;
+    m.add_class::<PyTrack>()?;
     Ok(())
+}
+
+/// A vehicle (bodies, wheelsets, suspension), parsed and checked once.
+#[pyclass(name = "_Vehicle", module = "squeal._squeal", frozen)]
+pub struct PyVehicle {
+    inner: Arc<Vehicle>,
+    /// Its TOML text (for a vehicle built from a dict: the toml crate's rendering of it).
+    text: String,
+}
+
+/// A Python value (nested dicts, lists, numbers, strings) as a TOML value; `at` names the key.
+fn to_toml(v: &Bound<'_, PyAny>, at: &str) -> BindResult<toml::Value> {
+    let bad = |why: &str| BindError::from(contact::Error::input(at, why));
+    Ok(if v.is_instance_of::<PyBool>() {
+        toml::Value::Boolean(v.extract().map_err(|_| bad("not a boolean"))?)
+    } else if v.is_instance_of::<PyInt>() {
+        toml::Value::Integer(v.extract().map_err(|_| bad("integer out of range"))?)
+    } else if v.is_instance_of::<PyFloat>() {
+        toml::Value::Float(v.extract().map_err(|_| bad("not a number"))?)
+    } else if v.is_instance_of::<PyString>() {
+        toml::Value::String(v.extract().map_err(|_| bad("not a string"))?)
+    } else if let Ok(d) = v.cast::<PyDict>() {
+        let mut t = toml::map::Map::new();
+        for (k, x) in d.iter() {
+            let k: String = k.extract().map_err(|_| bad("keys must be strings"))?;
+            let path = if at.is_empty() { k.clone() } else { format!("{at}.{k}") };
+            t.insert(k, to_toml(&x, &path)?);
+        }
+        toml::Value::Table(t)
+    } else if v.is_instance_of::<PyList>() || v.is_instance_of::<PyTuple>() {
+        let mut a = Vec::new();
+        for (i, x) in v.try_iter().map_err(|_| bad("not a sequence"))?.enumerate() {
+            let x = x.map_err(|_| bad("not a sequence"))?;
+            a.push(to_toml(&x, &format!("{at}[{i}]"))?);
+        }
+        toml::Value::Array(a)
+    } else if let Ok(x) = v.extract::<f64>() {
+        toml::Value::Float(x) // numpy scalars and other numbers
+    } else {
+        let ty = v.get_type().name().map(|n| n.to_string()).unwrap_or_default();
+        return Err(bad(&format!("unsupported value of type {ty}")));
+    })
+}
+
+fn vehicle(v: Vehicle, text: String) -> PyVehicle {
+    PyVehicle {
+        inner: Arc::new(v),
+        text,
+    }
+}
+
+#[pymethods]
+impl PyVehicle {
+    /// A built-in vehicle by name.
+    #[staticmethod]
+    fn builtin(name: &str) -> PyResult<PyVehicle> {
+        let text = guarded(|| Ok(builtin::text(name)?))?;
+        let v = guarded(|| Ok(Vehicle::from_toml_str(text, &format!("builtin:{name}"))?))?;
+        Ok(vehicle(v, text.to_string()))
+    }
+
+    /// A vehicle from TOML text; `file` names the source in errors.
+    #[staticmethod]
+    fn from_toml(text: &str, file: &str) -> PyResult<PyVehicle> {
+        let v = guarded(|| Ok(Vehicle::from_toml_str(text, file)?))?;
+        Ok(vehicle(v, text.to_string()))
+    }
+
+    /// A vehicle from a TOML file.
+    #[staticmethod]
+    fn read(path: std::path::PathBuf) -> PyResult<PyVehicle> {
+        let text = std::fs::read_to_string(&path)
+            .map_err(|e| BindError::from(contact::Error::io(&path, "read", e)))?;
+        Self::from_toml(&text, &path.display().to_string())
+    }
+
+    /// A vehicle from nested dicts and lists with the TOML file's structure.
+    #[staticmethod]
+    fn from_dict(d: &Bound<'_, PyDict>) -> PyResult<PyVehicle> {
+        let value = to_toml(d.as_any(), "")?;
+        let text = toml::to_string(&value).unwrap_or_default();
+        let v = guarded(|| Ok(Vehicle::from_value(value, "<dict>")?))?;
+        Ok(vehicle(v, text))
+    }
+
+    #[getter]
+    fn name(&self) -> &str {
+        &self.inner.name
+    }
+    #[getter]
+    fn description(&self) -> &str {
+        &self.inner.description
+    }
+    #[getter]
+    fn bodies(&self) -> Vec<String> {
+        let v = &self.inner;
+        v.bodies[..v.first_wheelset].iter().map(|b| b.name.clone()).collect()
+    }
+    #[getter]
+    fn wheelsets(&self) -> Vec<String> {
+        let v = &self.inner;
+        v.bodies[v.first_wheelset..].iter().map(|b| b.name.clone()).collect()
+    }
+    /// Total mass (kg).
+    #[getter]
+    fn mass(&self) -> f64 {
+        self.inner.mass()
+    }
+    #[getter]
+    fn toml(&self) -> &str {
+        &self.text
+    }
+}
+
+/// A constant curve and its rails, checked once (`curving::Track::validate`).
+#[pyclass(name = "_Track", module = "squeal._squeal", frozen)]
+pub struct PyTrack {
+    inner: Track,
+}
+
+#[pymethods]
+impl PyTrack {
+    #[new]
+    #[pyo3(signature = (radius, cant, *, direction, gauge, rail_distance, rail, inclination, friction,
+        gauge_face_friction))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        radius: f64,
+        cant: f64,
+        direction: &str,
+        gauge: f64,
+        rail_distance: f64,
+        rail: String,
+        inclination: f64,
+        friction: (f64, f64),
+        gauge_face_friction: Option<f64>,
+    ) -> PyResult<PyTrack> {
+        Ok(guarded(|| {
+            // `Track::new` checks with the defaults, then every field again as given.
+            let mut t = Track::new(1.0, Direction::parse(direction)?, 0.0)?;
+            t.radius = radius;
+            t.cant = cant;
+            t.gauge = gauge;
+            t.rail_distance = rail_distance;
+            t.rail = rail;
+            t.inclination = inclination;
+            t.friction = [friction.0, friction.1];
+            t.gauge_face_friction = gauge_face_friction;
+            t.validate()?;
+            Ok(PyTrack { inner: t })
+        })?)
+    }
+
+    /// Speed (m/s) at which gravity and centrifugal force have no resultant in the plane of
+    /// the rails, `V² = g R tan α`.
+    #[getter]
+    fn balance_speed(&self) -> f64 {
+        self.inner.balance_speed()
+    }
+
+    /// Cant angle (rad, unsigned).
+    #[getter]
+    fn cant_angle(&self) -> f64 {
+        self.inner.cant_angle().abs()
+    }
+
+    /// Non-compensated lateral acceleration at `speed` (m/s²), positive outwards.
+    fn cant_deficiency_acceleration(&self, speed: f64) -> f64 {
+        self.inner.cant_deficiency_acceleration(speed)
+    }
 }
 
 /// Names of the built-in vehicles.
 #[pyfunction]
 fn curving_builtin_names() -> Vec<&'static str> {
     builtin::names()
-}
-
-/// TOML text of a built-in vehicle.
-#[pyfunction]
-fn curving_builtin_text(name: &str) -> PyResult<&'static str> {
-    Ok(guarded(|| Ok(builtin::text(name)?))?)
-}
-
-/// Validate a vehicle; returns a summary dict.
-#[pyfunction]
-fn curving_parse_vehicle<'py>(
-    py: Python<'py>,
-    text: &str,
-    file: &str,
-) -> PyResult<Bound<'py, PyDict>> {
-    let v = guarded(|| Ok(Vehicle::from_toml_str(text, file)?))?;
-    let d = PyDict::new(py);
-    d.set_item("name", &v.name)?;
-    d.set_item("description", &v.description)?;
-    let names: Vec<&str> = v.bodies.iter().map(|b| b.name.as_str()).collect();
-    d.set_item("bodies", names[..v.first_wheelset].to_vec())?;
-    d.set_item("wheelsets", names[v.first_wheelset..].to_vec())?;
-    d.set_item("mass", v.mass())?;
-    d.set_item("elements", v.elements.len())?;
-    Ok(d)
 }
 
 fn arr<'py>(py: Python<'py>, v: Vec<f64>) -> Bound<'py, PyArray1<f64>> {
@@ -59,23 +204,13 @@ fn iarr<'py>(py: Python<'py>, v: Vec<i64>) -> Bound<'py, PyArray1<i64>> {
 
 /// Solve; every argument is SI and already type-checked by `squeal.curving`.
 #[pyfunction]
-#[pyo3(signature = (text, file, radius, direction, cant, gauge, rail_distance, rail, inclination,
-    friction, gauge_face_friction, speed, creep_model, two_cone, conicity, flange_angle, flange_clearance,
+#[pyo3(signature = (vehicle, track, speed, creep_model, two_cone, conicity, flange_angle, flange_clearance,
     tolerance, max_iterations, level))]
 #[allow(clippy::too_many_arguments)]
 fn curving_solve<'py>(
     py: Python<'py>,
-    text: &str,
-    file: &str,
-    radius: f64,
-    direction: &str,
-    cant: f64,
-    gauge: f64,
-    rail_distance: f64,
-    rail: &str,
-    inclination: f64,
-    friction: (f64, f64),
-    gauge_face_friction: Option<f64>,
+    vehicle: PyRef<'_, PyVehicle>,
+    track: PyRef<'_, PyTrack>,
     speed: f64,
     creep_model: &str,
     two_cone: bool,
@@ -86,23 +221,9 @@ fn curving_solve<'py>(
     max_iterations: usize,
     level: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let (text, file, direction, rail, creep_model) = (
-        text.to_string(),
-        file.to_string(),
-        direction.to_string(),
-        rail.to_string(),
-        creep_model.to_string(),
-    );
+    let creep_model = creep_model.to_string();
+    let (vehicle, track) = (vehicle.inner.clone(), track.inner.clone());
     let (vehicle, s) = detached(py, move || {
-        let vehicle = Vehicle::from_toml_str(&text, &file)?;
-        let mut track = Track::new(radius, Direction::parse(&direction)?, cant)?;
-        track.gauge = gauge;
-        track.rail_distance = rail_distance;
-        track.rail = rail;
-        track.inclination = inclination;
-        track.friction = [friction.0, friction.1];
-        track.gauge_face_friction = gauge_face_friction;
-        track.validate()?;
         let mut o = SolveOptions {
             creep: CreepModel::parse(&creep_model)?,
             geometry: if two_cone {
