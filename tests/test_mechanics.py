@@ -163,7 +163,6 @@ def test_materials_and_zone_api():
         (dict(model="fastsim", bound="round"), "bound"),
         (dict(model="she", nx=10), "nx"),
         (dict(friction=sc.ExponentialFriction(0.3, 0.4, 0.5)), "speed"),
-        (dict(friction=sc.FallingFriction(0.3, kappa=0.0)), "kappa"),
     ],
 )
 def test_bad_input_names_argument(change, name):
@@ -173,6 +172,20 @@ def test_bad_input_names_argument(change, name):
     model = kw.pop("model")
     with pytest.raises(squeal.InputError, match=f"`{name}`"):
         sc.creep_force(model, **kw)
+
+
+@pytest.mark.parametrize("build, name", [
+    (lambda: sc.FallingFriction(0.3, kappa=0.0), "kappa"),
+    (lambda: sc.FallingFriction(-0.3, kappa=0.01), "mu0"),
+    (lambda: sc.FallingFriction(0.3, kappa=0.01, lambda_=1.5), "lambda_"),
+    (lambda: sc.FallingFriction(0.3, kappa="0.01"), "kappa"),
+    (lambda: sc.ConstantFriction(math.nan), "friction"),  # the coefficient, as creep_force(friction=) names it
+    (lambda: sc.ExponentialFriction(0.3, 1.4, 0.5), "a_ratio"),
+])
+def test_friction_laws_are_checked_when_built(build, name):
+    """A friction law is validated once, in Rust, when it is built; the error names the field."""
+    with pytest.raises(squeal.InputError, match=f"`{name}"):
+        build()
 
 
 def test_bad_input_other_entry_points():

@@ -56,8 +56,8 @@ class ConstantFriction:
 
     mu: float
 
-    def _native(self) -> tuple:
-        return ("constant", float(self.mu), 0.0, 0.0, False)
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "_native", _squeal._FrictionLaw.constant(_num("mu", self.mu)))
 
 
 @dataclass(frozen=True)
@@ -75,14 +75,9 @@ class FallingFriction:
     include_spin: bool = False
 
     def __post_init__(self) -> None:
-        _num("mu0", self.mu0)
-        _num("kappa", self.kappa)
-        lam = _num("lambda_", self.lambda_)
-        if not 0.0 <= lam <= 1.0:
-            raise InputError(f"invalid argument `lambda_`: must be in [0, 1], got {lam!r}")
-
-    def _native(self) -> tuple:
-        return ("falling", float(self.mu0), float(self.lambda_), float(self.kappa), bool(self.include_spin))
+        # the values are checked once, by the Rust law (errors name mu0, kappa, lambda)
+        object.__setattr__(self, "_native", _squeal._FrictionLaw.falling(
+            _num("mu0", self.mu0), _num("kappa", self.kappa), _num("lambda_", self.lambda_), bool(self.include_spin)))
 
 
 @dataclass(frozen=True)
@@ -95,23 +90,26 @@ class ExponentialFriction:
     b_decay: float
     include_spin: bool = False
 
-    def _native(self) -> tuple:
-        return ("exponential", float(self.mu0), float(self.a_ratio), float(self.b_decay), bool(self.include_spin))
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "_native", _squeal._FrictionLaw.exponential(
+            _num("mu0", self.mu0), _num("a_ratio", self.a_ratio), _num("b_decay", self.b_decay),
+            bool(self.include_spin)))
 
 
 FrictionLike = Union[float, ConstantFriction, FallingFriction, ExponentialFriction]
 
 
-def _friction(friction: Any) -> tuple:
+def _friction(friction: Any) -> "_squeal._FrictionLaw":
+    """The native law of a friction argument (a number is a constant μ)."""
     if isinstance(friction, (ConstantFriction, FallingFriction, ExponentialFriction)):
-        return friction._native()
+        return friction._native
     if isinstance(friction, (int, float, np.floating)) and not isinstance(friction, bool):
-        return ConstantFriction(float(friction))._native()
+        return ConstantFriction(float(friction))._native
     raise InputError(f"invalid argument `friction`: a number or a friction law, got {type(friction).__name__}")
 
 
 def _static_mu(friction: Any) -> float:
-    return _friction(friction)[1]
+    return _friction(friction).static_mu
 
 
 # --- normal contact -------------------------------------------------------------------

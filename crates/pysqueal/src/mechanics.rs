@@ -2,7 +2,7 @@
 //! Arguments are plain numbers and 1-D float arrays; tables and objects are built in
 //! `squeal._mechanics`.
 
-use crate::error::{BindResult, detached};
+use crate::error::{BindError, BindResult, detached};
 use contact::mechanics::{
     self as m, Bound as TractionBound, CreepModel, Fastsim, FrictionLaw, Hertz, LinearContact,
     Patch, Saturation,
@@ -10,39 +10,65 @@ use contact::mechanics::{
 use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
 
-type Friction = (String, f64, f64, f64, bool);
 type Arrays3<'py> = (
     Bound<'py, PyArray1<f64>>,
     Bound<'py, PyArray1<f64>>,
     Bound<'py, PyArray1<f64>>,
 );
 
-fn friction_law(f: &Friction) -> BindResult<FrictionLaw> {
-    let (kind, p1, p2, p3, spin) = (f.0.as_str(), f.1, f.2, f.3, f.4);
-    let law = match kind {
-        "constant" => FrictionLaw::Constant { mu: p1 },
-        "falling" => FrictionLaw::Falling {
-            mu0: p1,
-            lambda: p2,
-            kappa: p3,
-            include_spin: spin,
-        },
-        "exponential" => FrictionLaw::Exponential {
-            mu0: p1,
-            a_ratio: p2,
-            b_decay: p3,
-            include_spin: spin,
-        },
-        _ => {
-            return Err(contact::Error::input(
-                "friction",
-                format!("unknown friction law {kind:?}"),
-            )
-            .into());
+/// A friction law, checked once when built; each law has its own named constructor (no
+/// positional slots whose meaning changes with the law).
+#[pyclass(name = "_FrictionLaw", module = "squeal._squeal", frozen)]
+pub struct PyFrictionLaw {
+    pub inner: FrictionLaw,
+}
+
+fn law(l: FrictionLaw) -> PyResult<PyFrictionLaw> {
+    l.validate().map_err(BindError::from)?;
+    Ok(PyFrictionLaw { inner: l })
+}
+
+#[pymethods]
+impl PyFrictionLaw {
+    /// Constant `mu`.
+    #[staticmethod]
+    fn constant(mu: f64) -> PyResult<PyFrictionLaw> {
+        law(FrictionLaw::Constant { mu })
+    }
+
+    /// The paper's eq. (1): `μ0 (1 − λ e^{−κ/γ})`.
+    #[staticmethod]
+    #[pyo3(signature = (mu0, kappa, lambda_, include_spin))]
+    fn falling(mu0: f64, kappa: f64, lambda_: f64, include_spin: bool) -> PyResult<PyFrictionLaw> {
+        // Python spells the argument `lambda_`: the name in the error follows it.
+        contact::error::unit_interval("lambda_", lambda_).map_err(BindError::from)?;
+        law(FrictionLaw::Falling {
+            mu0,
+            lambda: lambda_,
+            kappa,
+            include_spin,
+        })
+    }
+
+    /// Polach (2005): `μ0 ((1 − A) e^{−B w} + A)`, slip velocity `w` (m/s).
+    #[staticmethod]
+    fn exponential(mu0: f64, a_ratio: f64, b_decay: f64, include_spin: bool) -> PyResult<PyFrictionLaw> {
+        law(FrictionLaw::Exponential {
+            mu0,
+            a_ratio,
+            b_decay,
+            include_spin,
+        })
+    }
+
+    /// The static (zero-slip) coefficient.
+    #[getter]
+    fn static_mu(&self) -> f64 {
+        match self.inner {
+            FrictionLaw::Constant { mu } => mu,
+            FrictionLaw::Falling { mu0, .. } | FrictionLaw::Exponential { mu0, .. } => mu0,
         }
-    };
-    law.validate()?;
-    Ok(law)
+    }
 }
 
 pub(crate) fn creep_model(
@@ -181,7 +207,7 @@ fn mech_creep_forces<'py>(
     xi: PyReadonlyArray1<'py, f64>,
     eta: PyReadonlyArray1<'py, f64>,
     phi: PyReadonlyArray1<'py, f64>,
-    friction: Friction,
+    friction: PyRef<'_, PyFrictionLaw>,
     speed: f64,
     nx: usize,
     ny: usize,
@@ -189,12 +215,13 @@ fn mech_creep_forces<'py>(
     k_a: f64,
     k_s: f64,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let friction = friction.inner;
     let (xi, eta, phi) = (vec_of(&xi), vec_of(&eta), vec_of(&phi));
     let model = model.to_string();
     let bound = bound.to_string();
     let out = detached(py, move || {
         let model = creep_model(&model, nx, ny, &bound, k_a, k_s)?;
-        let law = friction_law(&friction)?;
+        let law = friction;
         law.check_speed(speed)?;
         let patch = Patch::new(normal_force, a, b, shear_modulus, poisson)?;
         let mut out = Vec::with_capacity(4 * xi.len());
@@ -262,17 +289,18 @@ fn mech_linearise(
     xi: f64,
     eta: f64,
     phi: f64,
-    friction: Friction,
+    friction: PyRef<'_, PyFrictionLaw>,
     nx: usize,
     ny: usize,
     bound: &str,
     k_a: f64,
     k_s: f64,
 ) -> PyResult<(f64, Vec<f64>, Vec<f64>)> {
+    let friction = friction.inner;
     let (model, bound) = (model.to_string(), bound.to_string());
     detached(py, move || {
         let model = creep_model(&model, nx, ny, &bound, k_a, k_s)?;
-        let law = friction_law(&friction)?;
+        let law = friction;
         let patch = Patch::new(normal_force, a, b, shear_modulus, poisson)?;
         Ok(lc_tuple(m::linearise(
             &model,
@@ -363,6 +391,7 @@ fn mech_linearise_fastsim_falling<'py>(
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<PyFrictionLaw>()?;
     m.add_function(wrap_pyfunction!(mech_hertz, m)?)?;
     m.add_function(wrap_pyfunction!(mech_hertz_from_semi_axes, m)?)?;
     m.add_function(wrap_pyfunction!(mech_hertz_zone, m)?)?;
