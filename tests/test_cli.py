@@ -87,7 +87,7 @@ def test_reproduce_paper_inputs_small(tmp_path, monkeypatch):
     t1 = study.run(s, tmp_path / "a", paper_inputs=True, runs=3, threads=1, progress=False, echo=lambda *_: None)
     for name in ("table3", "runs", "instabilities", "summary", "wheel_modes"):
         assert (tmp_path / "a" / f"{name}.parquet").is_file()
-    for fig in ("fig2_wheel_mobility.png", "fig4_creep_curves.png", "fig5_instabilities.png"):
+    for fig in ("fig2_wheel_mobility.png", "fig4_creep_curves.png", "fig5_instabilities.png", "fig6_probability.png"):
         assert (tmp_path / "a" / fig).stat().st_size > 10_000
     assert {"case", "run", "frequency", "margin", "mode", "mechanism"} <= set(t1["instabilities"].columns)
     assert t1["runs"].height == 9 and (t1["runs"]["n_unstable"] >= 0).all()

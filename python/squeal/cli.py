@@ -20,6 +20,7 @@ _THREADS = click.option("--threads", type=click.IntRange(min=0), default=0, show
 _PAPER = click.option("--paper-inputs", is_flag=True,
                       help="Feed the paper's Table 3 into the squeal step instead of our curving results.")
 _QUIET = click.option("--no-progress", is_flag=True, help="No progress bar.")
+_NOFIG = click.option("--no-figures", is_flag=True, help="Write the tables only (no PNG figures; faster).")
 
 
 @click.group()
@@ -28,22 +29,27 @@ def cli() -> None:
     """squeal: railway curve-squeal prediction (Alfi et al.'s two-step method)."""
 
 
-def _study(study, out: Path, runs, seed, threads, paper_inputs, no_progress) -> None:
+def _study(study, out: Path, runs, seed, threads, paper_inputs, no_progress, no_figures=False) -> None:
     import polars as pl
 
     from squeal import study as st
 
     t0 = time.perf_counter()
     tables = st.run(study, out, paper_inputs=paper_inputs, threads=threads, runs=runs, seed=seed,
-                    progress=not no_progress, echo=click.echo)
+                    progress=not no_progress, figures=not no_figures, echo=click.echo)
     with pl.Config(tbl_rows=40, tbl_cols=10, fmt_str_lengths=200, tbl_hide_dataframe_shape=True,
                    tbl_width_chars=160):
         t3 = tables["table3"].pivot("case", index=["quantity", "unit"], values=["ours", "paper"])
         click.echo("\nSteady state of the studied wheel, ours beside the paper's Table 3:")
         click.echo(t3)
+        edited = tables["table3"].group_by("case", maintain_order=True).agg(pl.col("paper").is_null().all())
+        edited = edited.filter(pl.col("paper"))["case"].to_list()
+        if edited:
+            click.echo(f"(no paper values for {', '.join(edited)}: not one of the paper's own operating points)")
         click.echo("\nSqueal (Monte Carlo, runs with at least one instability):")
         click.echo(tables["summary"])
-    click.echo(f"\nwrote {out}/ (tables *.parquet, figures *.png) in {time.perf_counter() - t0:.1f} s")
+    what = "tables *.parquet" + ("" if no_figures else ", figures *.png")
+    click.echo(f"\nwrote {out}/ ({what}) in {time.perf_counter() - t0:.1f} s")
 
 
 @cli.command()
@@ -53,11 +59,12 @@ def _study(study, out: Path, runs, seed, threads, paper_inputs, no_progress) -> 
 @_THREADS
 @_PAPER
 @_QUIET
-def reproduce(out, runs, seed, threads, paper_inputs, no_progress) -> None:
+@_NOFIG
+def reproduce(out, runs, seed, threads, paper_inputs, no_progress, no_figures) -> None:
     """Run the paper's study (its three cases) with the built-in data."""
     from squeal import case
 
-    _study(case.paper_study(), out, runs, seed, threads, paper_inputs, no_progress)
+    _study(case.paper_study(), out, runs, seed, threads, paper_inputs, no_progress, no_figures)
 
 
 @cli.command()
@@ -68,11 +75,12 @@ def reproduce(out, runs, seed, threads, paper_inputs, no_progress) -> None:
 @_THREADS
 @_PAPER
 @_QUIET
-def run(case_file, out, runs, seed, threads, paper_inputs, no_progress) -> None:
+@_NOFIG
+def run(case_file, out, runs, seed, threads, paper_inputs, no_progress, no_figures) -> None:
     """Run a user case file (see `squeal example`)."""
     from squeal import case
 
-    _study(case.load(case_file), out, runs, seed, threads, paper_inputs, no_progress)
+    _study(case.load(case_file), out, runs, seed, threads, paper_inputs, no_progress, no_figures)
 
 
 @cli.command()

@@ -1,5 +1,7 @@
-"""Figures of the study, drawn like the paper's: Figure 2 (wheel mobility), Figure 4 (creep
-curves with their range and the steady points) and Figure 5 (unstable frequencies per run)."""
+"""Figures of the study, drawn like the paper's: Figure 2 (wheel receptance), Figure 4
+(creep curves with their range and the steady points), Figure 5 (unstable frequencies per
+run, by mechanism) and a chart of the probability of squeal per mode and case (Wilson 95 %
+intervals). Every figure uses :mod:`squeal._style`; each function returns its Figure."""
 
 from __future__ import annotations
 
@@ -8,108 +10,225 @@ from pathlib import Path
 import numpy as np
 import polars as pl
 
-from squeal import contact, wheel
+from squeal import _style, contact, outputs, wheel
+from squeal._fig_wheel import figure2
+
+__all__ = ["all_figures", "creep_band", "figure2", "figure4", "figure5", "figure6"]
+
+ETA_POINTS = 81  # the curves are smooth in η: 81 points draw them as well as 160 did
 
 
-def _plt():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
+def _case_title(op) -> str:
+    return f"{op.name}: μ0 = {op.friction:g}, V = {op.speed * 3.6:.0f} km/h"
 
 
 def creep_band(op, s, study, runs: pl.DataFrame, eta: np.ndarray) -> dict[str, np.ndarray]:
-    """−Fy/N over ``eta`` for the extreme sampled κ and ξ of the runs (the grey band), the
-    nominal curve with and without falling friction, and each run's steady point."""
+    """−Fy/N over ``eta`` for the extreme sampled κ and ξ of the runs (the grey band: the
+    envelope of the 3 × 3 curves at the lowest, nominal and highest κ and ξ), the nominal curve
+    with and without falling friction, and each run's steady point."""
     grid = study.fastsim_grid
-    curves = []
     k_lo, k_hi = runs["kappa"].min(), runs["kappa"].max()
     x_lo, x_hi = runs["xi"].min(), runs["xi"].max()
+    curves = []
     for kappa in (k_lo, s.kappa, k_hi):
-        for xi in (x_lo, s.xi, x_hi):
-            c = contact.creep_curve("fastsim", eta=eta, normal_force=s.normal_force, a=s.a, b=s.b, xi=xi, phi=s.phi,
-                                    friction=contact.FallingFriction(op.friction, kappa, study.lambda_),
-                                    nx=grid, ny=grid)
-            curves.append(-c["fy_over_n"].to_numpy())
+        fr = contact.FallingFriction(op.friction, kappa, study.lambda_)
+        # one vectorised call per κ: the three ξ as one broadcast (ξ, η) grid
+        xi = np.array([x_lo, s.xi, x_hi])[:, None] * np.ones_like(eta)[None, :]
+        _, fy, _ = contact.creep_force("fastsim", normal_force=s.normal_force, a=s.a, b=s.b, xi=xi,
+                                       eta=np.broadcast_to(eta, xi.shape), phi=s.phi, friction=fr, nx=grid, ny=grid)
+        curves.extend(-fy / s.normal_force)
     nominal = contact.creep_curve("fastsim", eta=eta, normal_force=s.normal_force, a=s.a, b=s.b, xi=s.xi, phi=s.phi,
                                   friction=contact.FallingFriction(op.friction, s.kappa, study.lambda_),
                                   nx=grid, ny=grid)
     pts = []
     for r in runs.iter_rows(named=True):
         k = (r["normal_load"] / s.normal_force) ** (1 / 3)
-        fx, fy, mz = contact.creep_force("fastsim", normal_force=r["normal_load"], a=s.a * k, b=s.b * k, xi=r["xi"],
-                                         eta=r["eta"], phi=r["phi"],
-                                         friction=contact.FallingFriction(op.friction, r["kappa"], r["lambda"]),
-                                         nx=grid, ny=grid)
-        pts.append((r["eta"], -float(np.asarray(fy)) / r["normal_load"]))
+        _, fy, _ = contact.creep_force("fastsim", normal_force=r["normal_load"], a=s.a * k, b=s.b * k, xi=r["xi"],
+                                       eta=r["eta"], phi=r["phi"],
+                                       friction=contact.FallingFriction(op.friction, r["kappa"], r["lambda"]),
+                                       nx=grid, ny=grid)
+        pts.append((r["eta"], -float(fy) / r["normal_load"]))
     a = np.array(curves)
     return {"lo": a.min(axis=0), "hi": a.max(axis=0), "nominal": -nominal["fy_over_n"].to_numpy(),
-            "constant": -nominal["fy_over_n_mu0"].to_numpy(), "points": np.array(pts)}
+            "constant": -nominal["fy_over_n_mu0"].to_numpy(), "points": np.array(pts).reshape(-1, 2)}
 
 
-def figure4(study, steadies, runs: pl.DataFrame, path: Path) -> Path:
-    plt = _plt()
+@_style.styled
+def figure4(study, steadies, runs: pl.DataFrame, path: Path | None = None):
+    """Lateral creep curves per case (the paper's Fig. 4) with the fixed inputs stated."""
     n = len(study.cases)
-    fig, axes = plt.subplots(1, n, figsize=(4.2 * n, 3.8), squeeze=False)
-    for ax, op in zip(axes[0], study.cases):
+    fig, _ = _style.new_figure(4.6, width=max(_style.WIDTH, 3.6 * n))
+    route = {"curving": "full chain (our curving)", "paper Table 3": "paper's Table 3 inputs"}
+    for k, op in enumerate(study.cases):
+        ax = fig.add_subplot(1, n, k + 1)
         s = steadies[op.name]
-        eta = np.linspace(0.0, max(0.02, 2.2 * abs(s.eta)), 160) * (1 if s.eta >= 0 else -1)
+        eta = np.linspace(0.0, max(0.02, 2.2 * abs(s.eta)), ETA_POINTS) * (1 if s.eta >= 0 else -1)
         band = creep_band(op, s, study, runs.filter(pl.col("case") == op.name), eta)
-        ax.fill_between(eta, band["lo"], band["hi"], color="0.8", label="range (κ, ξ of the runs)")
-        ax.plot(eta, band["nominal"], "k-", lw=1, label="falling friction, nominal")
-        ax.plot(eta, band["constant"], "k--", lw=0.8, label="constant μ0")
-        ax.plot(band["points"][:, 0], band["points"][:, 1], "k.", ms=3, label="steady state of each run")
-        ax.set_title(f"{op.name}: μ0 = {op.friction}, V = {op.speed * 3.6:.0f} km/h", fontsize=9)
+        ax.fill_between(eta, band["lo"], band["hi"], color="0.82", lw=0, label="range over the runs' κ, ξ")
+        ax.plot(eta, band["nominal"], "k-", label="falling friction, nominal")
+        ax.plot(eta, band["constant"], "k--", lw=0.7, label="constant μ0")
+        ax.plot(band["points"][:, 0], band["points"][:, 1], ".", color=_style.MECHANISM["falling_friction"]["color"],
+                ms=3, label="steady state of each run")
+        ax.set_title(_case_title(op))
         ax.set_xlabel("lateral creepage η (–)")
-        ax.grid(True, lw=0.3)
-    axes[0][0].set_ylabel("normalised lateral creep force −Fy/N (–)")
-    axes[0][0].legend(fontsize=6, loc="lower right")
-    fig.tight_layout()
-    fig.savefig(path, dpi=150)
-    plt.close(fig)
-    return path
+        ax.set_ylabel("lateral creep force −Fy/N (–)")
+        ax.set_ylim(bottom=min(0.0, float(band["lo"].min()) - 0.02), top=op.friction * 1.12)
+        ax.legend(loc="lower right")
+        ax.text(0.03, 0.97, f"{route.get(s.source, s.source)}\nξ = {s.xi:.4f}, φ = {s.phi:.4f} 1/m\n"
+                f"N = {s.normal_force / 1e3:.1f} kN, a = {s.a * 1e3:.2f} mm, b = {s.b * 1e3:.2f} mm\n"
+                f"κ = {s.kappa:.4f} ({study.kappa_method}), λ = {study.lambda_:g}",
+                transform=ax.transAxes, va="top", ha="left", fontsize=_style.FONT - 1.5,
+                bbox=dict(boxstyle="round,pad=0.3", fc="white", ec="0.7", lw=0.5))
+    _style.caption(fig, f"FASTSIM ({study.fastsim_grid}×{study.fastsim_grid} cells) with the falling friction "
+                   "μ = μ0(1 − λ e^(−κ/γ)) of eq. (1) at each case's nominal ξ, φ and N (box); the band spans the "
+                   "curves at the lowest and highest κ and ξ sampled in the runs. The curves do not start at zero: "
+                   "at η = 0 the spin creepage φ alone produces a lateral force (spin–lateral coupling, "
+                   "Kalker's C23), so −Fy/N(0) ≠ 0.")
+    if path is not None:
+        _style.save(fig, path, rect=(0, 0.09, 1, 1))
+    return fig
 
 
-def figure5(study, tables: dict[str, pl.DataFrame], modal_table: Path, path: Path) -> Path:
-    """Each black dot is an unstable frequency of one run (runs stacked vertically); the wheel
-    axial mobility at the nominal contact point in the background."""
-    plt = _plt()
-    table = wheel.read_modal_table(modal_table)
-    f = np.linspace(study.f_min, study.f_max, 6000)
+def _mobility(table, study, points: int = 2500):
+    f = np.linspace(study.f_min, study.f_max, points)
+    modes_f = table.frequencies["frequency"].to_numpy()
+    f = np.union1d(f, modes_f[(modes_f > study.f_min) & (modes_f < study.f_max)])  # peaks at their height
     mob = wheel.point_mobility(table, f)
-    n = len(study.cases)
-    fig, axes = plt.subplots(n, 1, figsize=(10, 2.8 * n), squeeze=False, sharex=True)
+    return f, {d: np.abs(mob[d].to_numpy()) for d in ("axial", "radial")}
+
+
+@_style.styled
+def figure5(study, tables: dict[str, pl.DataFrame], modal_table: Path, path: Path | None = None):
+    """Unstable frequencies of every run (one row per run), coloured by mechanism, the
+    unstable modes labelled, the wheel's axial and radial mobility behind; a case without
+    instabilities is one line."""
+    table = wheel.read_modal_table(modal_table)
     inst, runs = tables["instabilities"], tables["runs"]
-    for ax, op in zip(axes[:, 0], study.cases):
+    counts = outputs.squealing_runs(runs)
+    cases = [(op, inst.filter(pl.col("case") == op.name)) for op in study.cases]
+    heights = [2.9 if i.height else 0.42 for _, i in cases]
+    fig, gs = _style.new_figure(sum(heights) + 1.3, height_ratios=heights, nrows=len(cases), ncols=1)
+    f = mob = None
+    last = None
+    for k, (op, i) in enumerate(cases):
+        ax = fig.add_subplot(gs[k, 0], sharex=last)
+        c = counts.filter(pl.col("case") == op.name)
+        nr, sq = (c["runs"][0], c["squealing"][0]) if c.height else (0, 0)
+        if not i.height:
+            hi = c["high"][0] if c.height else float("nan")
+            ax.text(0.5, 0.5, f"{_case_title(op)} — no instability in {nr} runs "
+                    f"(95 % upper bound of the squeal probability {hi:.0%})", transform=ax.transAxes,
+                    ha="center", va="center")
+            ax.set_yticks([])
+            ax.grid(False)
+            for side in ("left", "right", "top"):
+                ax.spines[side].set_visible(False)
+            ax.tick_params(labelbottom=False)
+            last = last or ax
+            continue
+        if f is None:
+            f, mob = _mobility(table, study)
         bg = ax.twinx()
-        bg.semilogy(f, np.abs(mob["axial"].to_numpy()), color="0.75", lw=0.7)
-        bg.set_ylabel("|Y| axial (m/(s·N))", color="0.5", fontsize=7)
-        bg.tick_params(labelsize=6, colors="0.5")
+        for d, st in _style.DIRECTION.items():
+            bg.semilogy(f, mob[d], color=st["color"], ls=st["ls"], lw=0.6, alpha=0.35, label=f"wheel |Y| {d}")
+        bg.set_ylabel("wheel mobility |Y| (m/(s·N))", color="0.3")
+        bg.grid(False)
         ax.set_zorder(bg.get_zorder() + 1)
         ax.patch.set_visible(False)
-        i = inst.filter(pl.col("case") == op.name)
-        nr = runs.filter(pl.col("case") == op.name).height
-        squealing = i["run"].n_unique() if i.height else 0
-        ax.plot(i["frequency"].to_numpy(), i["run"].to_numpy(), "k.", ms=4)
-        ax.set_ylim(-1, nr)
+        for mech, st in _style.MECHANISM.items():
+            m = i.filter(pl.col("mechanism") == mech)
+            if m.height:
+                ax.scatter(m["frequency"].to_numpy(), m["run"].to_numpy(), s=14, c=st["color"], marker=st["marker"],
+                           edgecolors="none", label=st["label"], zorder=3)
+        ax.set_ylim(-1, nr + 0.12 * nr + 4)  # head room for the mode labels
+        lab = i.group_by("mode_label").agg(pl.col("mode_frequency").min()).sort("mode_frequency")
+        _style.place_labels(ax, lab["mode_frequency"].to_list(), [nr] * lab.height, lab["mode_label"].to_list(),
+                            pad_points=1.0)
         ax.set_ylabel("run")
-        ax.set_title(f"{op.name}: μ0 = {op.friction}, V = {op.speed * 3.6:.0f} km/h — "
-                     f"{squealing}/{nr} runs unstable", fontsize=9)
-        ax.grid(True, lw=0.3)
-    axes[-1, 0].set_xlabel("frequency (Hz)")
-    axes[-1, 0].set_xlim(study.f_min, study.f_max)
-    fig.tight_layout()
-    fig.savefig(path, dpi=150)
-    plt.close(fig)
-    return path
+        ax.set_title(f"{_case_title(op)} — {sq}/{nr} runs unstable")
+        h1, l1 = ax.get_legend_handles_labels()
+        h2, l2 = bg.get_legend_handles_labels()
+        ax.legend(h1 + h2, l1 + l2, loc="center right", framealpha=0.9)
+        last = last or ax
+    axes = [a for a in fig.axes if a.get_ylabel() == "run"] or fig.axes
+    for a in fig.axes:
+        a.set_xlim(study.f_min, study.f_max)
+    fig.axes[-1].tick_params(labelbottom=True)
+    axes[-1].set_xlabel("frequency (Hz)")
+    _style.caption(fig, "Each marker is one instability (a Nyquist crossing) of one Monte Carlo run; colour and "
+                   "marker give the mechanism: falling friction if the dominant mode (or its degenerate pair) has "
+                   "negative effective damping on its own, mode coupling if it needs other modes. Labels: the "
+                   "dominant wheel modes. Background: the wheel's point mobility at the contact point.")
+    if path is not None:
+        _style.save(fig, path, rect=(0, 0.5 / fig.get_figheight(), 1, 1))
+    return fig
+
+
+@_style.styled
+def figure6(study, tables: dict[str, pl.DataFrame], path: Path | None = None):
+    """Probability of squeal per mode and case, with Wilson 95 % intervals; the first group
+    is any mode (the share of runs with at least one instability)."""
+    prob = tables.get("probability")
+    if prob is None:
+        prob = outputs.probability(tables["runs"], tables["instabilities"])
+    counts = outputs.squealing_runs(tables["runs"])
+    modes = (prob.group_by("mode_label").agg(pl.col("mode_frequency").min()).sort("mode_frequency")
+             ["mode_label"].to_list())
+    cats = ["any mode", *modes]
+    names = [op.name for op in study.cases]
+    w = 0.8 / max(1, len(names))
+    fig, _ = _style.new_figure(4.4, width=max(_style.WIDTH, 0.42 * len(cats) * max(1, len(names)) + 2))
+    ax = fig.add_subplot(1, 1, 1)
+    x = np.arange(len(cats))
+    for k, (name, col) in enumerate(zip(names, _style.CASE_COLOURS * 4)):
+        c = counts.filter(pl.col("case") == name)
+        if not c.height:
+            continue
+        p = prob.filter(pl.col("case") == name)
+        row = {m: r for m, r in zip(p["mode_label"], p.iter_rows(named=True))}
+        val, low, high = [c["squealing"][0] / c["runs"][0]], [c["low"][0]], [c["high"][0]]
+        for m in modes:
+            r = row.get(m)
+            # a mode never unstable in this case: 0 with its Wilson upper bound
+            lo_, hi_ = outputs_interval(0, c["runs"][0]) if r is None else (r["probability_low"], r["probability_high"])
+            val.append(0.0 if r is None else r["probability"])
+            low.append(lo_)
+            high.append(hi_)
+        val, low, high = map(np.asarray, (val, low, high))
+        xs = x - 0.4 + w * (k + 0.5)
+        ax.bar(xs, val, w * 0.92, color=col, label=f"{name} ({c['squealing'][0]}/{c['runs'][0]} runs squeal)")
+        ax.errorbar(xs, val, yerr=[val - low, high - val], fmt="none", ecolor="0.15", elinewidth=0.7, capsize=1.5)
+    ax.set_xticks(x, cats, rotation=45, ha="right")
+    ax.set_xlim(-0.6, len(cats) - 0.4)
+    ax.set_ylim(0, 1.05)
+    ax.set_xlabel("unstable wheel mode (by frequency)")
+    ax.set_ylabel("probability of squeal per run (–)")
+    ax.set_title("Probability of an instability per mode and case (Monte Carlo, Wilson 95 % intervals)")
+    ax.legend(loc="upper right")
+    ax.grid(axis="x", visible=False)
+    _style.caption(fig, "Bars: share of the Monte Carlo runs of a case in which the mode is unstable; whiskers: "
+                   "Wilson 95 % score interval (it stays in [0, 1] and is not empty for 0 or all runs). A missing "
+                   "bar is 0: the whisker then shows the upper bound.")
+    if path is not None:
+        _style.save(fig, path, rect=(0, 0.06, 1, 1))
+    return fig
+
+
+def outputs_interval(k: int, n: int) -> tuple[float, float]:
+    lo, hi = outputs.wilson(pl.lit(k, pl.Float64), pl.lit(n, pl.Float64))
+    r = pl.select(lo.alias("lo"), hi.alias("hi")).row(0)
+    return float(r[0]), float(r[1])
 
 
 def all_figures(study, steadies, tables, modal_table: Path, out: Path) -> list[Path]:
     t = wheel.read_modal_table(modal_table)
-    return [
-        wheel.plot_mobility(t, out / "fig2_wheel_mobility.png", f_max=study.f_max),
-        figure4(study, steadies, tables["runs"], out / "fig4_creep_curves.png"),
-        figure5(study, tables, modal_table, out / "fig5_instabilities.png"),
-    ]
+    wheel_name = "user" if study.modal_table else study.wheel
+    bc = "modal table " + Path(study.modal_table).name if study.modal_table else "hub bore fixed (axle fit)"
+    paths = [out / "fig2_wheel_mobility.png", out / "fig4_creep_curves.png", out / "fig5_instabilities.png",
+             out / "fig6_probability.png"]
+    figure2(t, paths[0], f_max=study.f_max, wheel=wheel_name, boundary=bc)
+    figure4(study, steadies, tables["runs"], paths[1])
+    figure5(study, tables, modal_table, paths[2])
+    figure6(study, tables, paths[3])
+    return paths
+

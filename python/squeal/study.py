@@ -24,7 +24,7 @@ from pathlib import Path
 import numpy as np
 import polars as pl
 
-from squeal import contact, curving, profiles, stability, wheel
+from squeal import contact, curving, outputs, profiles, stability, wheel
 from squeal.case import OperatingPoint, Study
 from squeal.errors import InputError
 
@@ -186,14 +186,15 @@ def _wheel_side(study: Study) -> str:
 
 
 def table3(steadies: dict[str, Steady], study: Study) -> pl.DataFrame:
-    """Ours beside the paper's Table 3, in the paper's units."""
+    """Ours beside the paper's Table 3, in the paper's units; the paper's values only for
+    its own operating points (not beside an edited speed, friction or track)."""
     rows = []
     units = {"angle_of_attack": ("mrad", 1e3), "contact_angle": ("deg", 180 / math.pi),
              "normal_force": ("kN", 1e-3), "xi": ("-", 1.0), "eta": ("-", 1.0), "phi": ("1/m", 1.0)}
     for op in study.cases:
         s = steadies[op.name]
         for q, (unit, f) in units.items():
-            paper = getattr(op.paper, q) * f if op.paper is not None else None
+            paper = getattr(op.paper, q) * f if op.paper is not None and outputs.is_paper_point(study, op) else None
             rows.append({"case": op.name, "quantity": q, "unit": unit, "ours": getattr(s, q) * f, "paper": paper,
                          "source": s.source})
         rows.append({"case": op.name, "quantity": "kappa", "unit": "-", "ours": s.kappa, "paper": None,
@@ -248,8 +249,9 @@ def run(study: Study, out: str | Path, *, paper_inputs: bool = False, threads: i
         "wheel_modes": wheel.read_modal_table(table).frequencies,
     }
     tables["summary"] = summary(tables["runs"], tables["instabilities"])
+    tables["probability"] = outputs.probability(tables["runs"], tables["instabilities"])
     for name, df in tables.items():
-        df.write_parquet(out / f"{name}.parquet")
+        outputs.write(df, out / f"{name}.parquet")  # units in the file metadata (docs/outputs.md)
     if figures:
         from squeal import figures as fig
 

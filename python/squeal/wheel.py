@@ -304,44 +304,23 @@ def plot_mobility(
     *,
     f_min: float = 10.0,
     f_max: float | None = None,
-    points: int = 4000,
+    points: int = 3000,
     title: str | None = None,
-    dpi: int = 150,
+    dpi: int | None = None,
+    kind: str = "mobility",
+    log_frequency: bool = False,
 ) -> Path:
-    """Plot the axial and radial point mobility at the nominal contact point (as the
-    paper's Figure 2) to a PNG; modes with n ≥ 2 labelled at their peaks."""
+    """Plot the axial and radial point mobility (``kind="mobility"``, m/(s·N)) or receptance
+    (``"receptance"``, m/N, as the paper's Figure 2) at the nominal contact point to a PNG,
+    every visibly driven mode labelled once (:func:`squeal.figures.figure2`)."""
     p = Path(path)
     if not p.parent.is_dir():
         raise _bad("path", f"directory {p.parent} does not exist")
-    import matplotlib
+    if kind not in ("mobility", "receptance"):
+        raise _bad("kind", f"must be 'mobility' or 'receptance', got {kind!r}")
+    from squeal._fig_wheel import figure2
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    top = float(table.frequencies["frequency"].max()) if f_max is None else _positive("f_max", f_max)
-    f = np.linspace(_positive("f_min", f_min), top, int(points))
-    f = np.union1d(f, table.frequencies["frequency"].filter(table.frequencies["frequency"] > f_min).to_numpy())
-    mob = point_mobility(table, f)
-    fig, ax = plt.subplots(figsize=(10, 5.5))
-    for name, style in (("axial", "-"), ("radial", "--")):
-        ax.semilogy(f, np.abs(mob[name].to_numpy()), style, lw=0.9, label=name)
-    j = table.nearest_point(0.0)
-    for i, row in enumerate(table.frequencies.iter_rows(named=True)):
-        if row["n"] < 2 or row["family"] == "sin" or not f_min < row["frequency"] < top:
-            continue
-        c = 1 if row["type"] == "axial" else 2
-        if abs(table.shapes[i, j, c]) < 0.02:
-            continue  # weakly driven at this point: no visible peak
-        k = int(np.argmin(np.abs(f - row["frequency"])))
-        y = abs(mob["axial" if c == 1 else "radial"][k])
-        ax.annotate(table.label(i), (row["frequency"], y), fontsize=6, ha="center", va="bottom")
-    ax.set_xlabel("frequency (Hz)")
-    ax.set_ylabel("point mobility |Y| (m/(s·N))")
-    ax.set_xlim(0, top)
-    ax.grid(True, which="both", lw=0.3)
-    ax.legend()
-    ax.set_title(title or f"wheel point mobility at y = {table.points['y'][j] * 1e3:.0f} mm")
-    fig.tight_layout()
-    fig.savefig(p, dpi=int(dpi))
-    plt.close(fig)
+    top = None if f_max is None else _positive("f_max", f_max)
+    figure2(table, p, kind=kind, log_frequency=log_frequency, f_min=_positive("f_min", f_min), f_max=top,
+            points=int(points), title=title, dpi=dpi)
     return p

@@ -1,0 +1,124 @@
+"""One look for every figure of squeal: sizes, fonts, colours per mechanism and case, a
+caption under the axes, and mode labels placed so that they do not overlap.
+
+Every figure module draws through :func:`new_figure` and :func:`save`, so a change here
+changes all of them.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+DPI = 150
+WIDTH = 10.0  # in: a full page width at readable font sizes
+FONT = 8.5
+RC = {
+    "font.size": FONT,
+    "axes.titlesize": FONT + 0.5,
+    "axes.labelsize": FONT,
+    "legend.fontsize": FONT - 1,
+    "xtick.labelsize": FONT - 0.5,
+    "ytick.labelsize": FONT - 0.5,
+    "axes.grid": True,
+    "grid.linewidth": 0.3,
+    "grid.color": "0.85",
+    "axes.spines.top": False,
+    "lines.linewidth": 0.9,
+    "savefig.dpi": DPI,
+}
+
+# Colour-blind safe (Okabe-Ito); marker as a second cue for grey-scale prints.
+MECHANISM = {
+    "falling_friction": {"color": "#D55E00", "marker": "o", "label": "falling friction (mode alone unstable)"},
+    "mode_coupling": {"color": "#0072B2", "marker": "s", "label": "mode coupling (mode alone stable)"},
+}
+CASE_COLOURS = ("#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9")
+DIRECTION = {"axial": {"color": "#0072B2", "ls": "-"}, "radial": {"color": "#009E73", "ls": "--"}}
+BACKGROUND = "0.6"
+
+
+def plt():
+    """pyplot on the non-interactive Agg backend (figures are written, never shown)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as pyplot
+
+    return pyplot
+
+
+def new_figure(height: float, width: float = WIDTH, **gridspec):
+    """A figure with the house style; ``gridspec`` goes to ``add_gridspec``."""
+    p = plt()
+    with p.rc_context(RC):
+        fig = p.figure(figsize=(width, height))
+        gs = fig.add_gridspec(**gridspec) if gridspec else None
+    return fig, gs
+
+
+def styled(fn):
+    """Run a drawing function inside the house rc settings (fonts of text created later)."""
+    import functools
+
+    @functools.wraps(fn)
+    def wrap(*a, **k):
+        with plt().rc_context(RC):
+            return fn(*a, **k)
+
+    return wrap
+
+
+def caption(fig, text: str, *, height: float = 0.0) -> None:
+    """Caption text under the axes (left aligned, wrapped to the figure width); ``height``
+    is the fraction of the figure kept free for it by the layout."""
+    import textwrap
+
+    chars = int(fig.get_figwidth() * 72 / (FONT * 0.52))
+    fig.text(0.01, 0.005, textwrap.fill(text, chars), ha="left", va="bottom", fontsize=FONT - 0.5,
+             color="0.2", gid="caption")
+    if height:
+        fig.subplots_adjust(bottom=height)
+
+
+def save(fig, path: str | Path, *, rect: Sequence[float] | None = None, dpi: int | None = None) -> Path:
+    """Lay out (``rect`` leaves room for a caption), write the PNG and close the figure."""
+    p = Path(path)
+    with plt().rc_context(RC):
+        if rect is not None:
+            fig.tight_layout(rect=rect)
+        fig.savefig(p, dpi=int(dpi or DPI))
+    plt().close(fig)
+    return p
+
+
+def place_labels(ax, x: Sequence[float], y: Sequence[float], labels: Sequence[str], *, fontsize: float = FONT - 2,
+                 pad_points: float = 3.0, color: str = "0.15"):
+    """Label points ``(x, y)`` (data coordinates) without overlaps: greedily, left to right,
+    each label goes to the lowest row above its point where it clears every label already
+    placed; a thin leader joins a raised label to its point. Returns the Text artists."""
+    import numpy as np
+
+    fig = ax.figure
+    fig.canvas.draw()  # fixes the transforms (log axes, limits)
+    px = ax.transData.transform(np.column_stack([x, y]))
+    scale = fig.dpi / 72.0
+    h = (fontsize + 1.5) * scale
+    placed: list[tuple[float, float, float, float]] = []  # x0, x1, y0, y1 in pixels
+    texts = []
+    for k in np.argsort(px[:, 0], kind="stable"):
+        w = (0.58 * fontsize * len(labels[k]) + 2) * scale
+        x0, x1 = px[k, 0] - w / 2, px[k, 0] + w / 2
+        lift = pad_points * scale
+        while any(x0 < b1 and b0 < x1 and px[k, 1] + lift < c1 and c0 < px[k, 1] + lift + h
+                  for b0, b1, c0, c1 in placed):
+            lift += h
+        placed.append((x0, x1, px[k, 1] + lift, px[k, 1] + lift + h))
+        raised = lift > pad_points * scale * 1.5
+        t = ax.annotate(labels[k], (x[k], y[k]), xytext=(0, lift / scale), textcoords="offset points",
+                        ha="center", va="bottom", fontsize=fontsize, color=color, annotation_clip=True,
+                        arrowprops=dict(arrowstyle="-", lw=0.3, color="0.6", shrinkA=0, shrinkB=1)
+                        if raised else None)
+        texts.append(t)
+    return texts
+

@@ -1,0 +1,161 @@
+"""Figures and outputs of the study: each figure is produced with its axes labels and legend
+entries (checked on the matplotlib Figure objects, not on pixels), probability.parquet equals
+the README's polars snippet, units are stored, and --no-figures writes the tables only."""
+
+import re
+from pathlib import Path
+
+import polars as pl
+import pytest
+from click.testing import CliRunner
+
+from squeal import _style, case, figures, outputs, study, wheel
+from squeal.cli import cli
+
+ROOT = Path(__file__).resolve().parents[1]
+FIGS = ("fig2_wheel_mobility.png", "fig4_creep_curves.png", "fig5_instabilities.png", "fig6_probability.png")
+
+
+@pytest.fixture(scope="module")
+def small(tmp_path_factory):
+    """The paper study on the paper's inputs with 4 runs per case (Case 1 squeals in most)."""
+    out = tmp_path_factory.mktemp("study")
+    mp = pytest.MonkeyPatch()
+    mp.setenv("SQUEAL_CACHE", str(out / "cache"))
+    s = case.paper_study()
+    t = study.run(s, out, paper_inputs=True, runs=4, threads=1, progress=False, figures=False, echo=lambda *_: None)
+    steadies = {op.name: study.with_kappa(s, op, study.steady_state(s, op, paper_inputs=True)) for op in s.cases}
+    yield s, t, steadies, study.modal_table(s), out
+    mp.undo()
+
+
+def _legend(ax) -> list[str]:
+    lg = ax.get_legend()
+    return [t.get_text() for t in lg.get_texts()] if lg else []
+
+
+def _overlap(texts) -> bool:
+    r = texts[0].figure.canvas.get_renderer()
+    boxes = [t.get_window_extent(r) for t in texts]
+    return any(a.overlaps(b) for i, a in enumerate(boxes) for b in boxes[i + 1:])
+
+
+def test_figure2_receptance_labels_once_including_n0_and_n1(small, tmp_path):
+    s, _, _, table, _ = small
+    t = wheel.read_modal_table(table)
+    fig = figures.figure2(t, tmp_path / "f2.png", f_max=s.f_max)
+    ax = fig.axes[0]
+    assert ax.get_xlabel() == "frequency (Hz)" and ax.get_ylabel() == "point receptance |H| (m/N)"
+    assert _legend(ax) == ["axial (u_y)", "radial (u_z)"]
+    assert "x60 wheel" in ax.get_title() and "hub bore fixed" in ax.get_title() and "ζ = " in ax.get_title()
+    labels = [c for c in ax.texts]
+    names = [c.get_text() for c in labels]
+    assert len(names) == len(set(names)), names  # no duplicates
+    assert {"(0,0)", "(1,0)", "(2,0)"} <= set(names)  # the modes reported unstable
+    assert not _overlap(labels)
+    assert (tmp_path / "f2.png").stat().st_size > 20_000
+    mob = figures.figure2(t, None, kind="mobility", log_frequency=True, f_max=s.f_max).axes[0]
+    assert mob.get_xscale() == "log" and mob.get_ylabel() == "point mobility |Y| (m/(s·N))"
+
+
+def test_figure4_every_panel_has_legend_label_and_inputs(small):
+    s, t, steadies, _, _ = small
+    fig = figures.figure4(s, steadies, t["runs"])
+    panels = [a for a in fig.axes if a.get_xlabel()]
+    assert len(panels) == 3
+    for ax, op in zip(panels, s.cases):
+        assert ax.get_ylabel() == "lateral creep force −Fy/N (–)"
+        assert _legend(ax) == ["range over the runs' κ, ξ", "falling friction, nominal", "constant μ0",
+                               "steady state of each run"]
+        box = " ".join(x.get_text() for x in ax.texts)
+        for sym in ("ξ =", "φ =", "N =", "a =", "b =", "κ =", "paper's Table 3 inputs"):
+            assert sym in box, (sym, box)
+        assert op.name in ax.get_title()
+    cap = [x.get_text() for x in fig.texts if x.get_gid() == "caption"]
+    assert cap and "spin" in cap[0] and "η = 0" in cap[0]
+
+
+def test_figure5_mechanism_legend_and_compact_stable_cases(small):
+    s, t, _, table, _ = small
+    inst = t["instabilities"]
+    fig = figures.figure5(s, t, table)
+    unstable = set(inst["case"])
+    assert "Case 1" in unstable  # else the test proves little
+    main = [a for a in fig.axes if a.get_ylabel() == "run"]
+    assert len(main) == len(unstable)
+    for ax in main:
+        entries = _legend(ax)
+        name = ax.get_title().split(":")[0]
+        mechs = set(inst.filter(pl.col("case") == name)["mechanism"])
+        assert {_style.MECHANISM[m]["label"] for m in mechs} <= set(entries)
+        assert {"wheel |Y| axial", "wheel |Y| radial"} <= set(entries)
+        labels = {x.get_text() for x in ax.texts}
+        assert set(inst.filter(pl.col("case") == name)["mode_label"]) == labels
+    right = [a for a in fig.axes if a.get_ylabel().startswith("wheel mobility")]
+    assert len(right) == len(unstable)
+    compact = [a for a in fig.axes if any("no instability" in x.get_text() for x in a.texts)]
+    assert len(compact) == 3 - len(unstable)
+    assert max(a.get_position().height for a in compact or main) <= min(a.get_position().height for a in main)
+
+
+def test_figure6_probability_bars(small):
+    s, t, _, _, _ = small
+    fig = figures.figure6(s, t)
+    ax = fig.axes[0]
+    assert ax.get_ylabel() == "probability of squeal per run (–)"
+    assert ax.get_xlabel() == "unstable wheel mode (by frequency)"
+    ticks = [x.get_text() for x in ax.get_xticklabels()]
+    assert ticks[0] == "any mode" and set(ticks[1:]) == set(t["probability"]["mode_label"])
+    assert [e.split(" (")[0] for e in _legend(ax)] == ["Case 1", "Case 2", "Case 3"]
+
+
+def _readme_snippet() -> str:
+    text = (ROOT / "README.md").read_text()
+    m = re.search(r"### Post-processing with polars.*?```python\n(.*?)```", text, re.S)
+    return m.group(1)
+
+
+def test_probability_parquet_equals_the_readme_snippet(small):
+    _, t, _, _, out = small
+    ns: dict = {}
+    code = _readme_snippet().replace('"results/', f'"{out}/')
+    exec(code, ns)
+    written = pl.read_parquet(out / "probability.parquet")
+    assert written.equals(t["probability"])
+    assert ns["probability"].equals(written), (ns["probability"], written)
+    assert (written["probability_low"] <= written["probability"]).all()
+    assert (written["probability"] <= written["probability_high"]).all()
+    # a known Wilson value: 0 of 50 -> [0, 0.0714]; 1 of 4 -> [0.0456, 0.6994]
+    lo, hi = outputs.wilson(pl.lit(1.0), pl.lit(4.0))
+    assert pl.select(lo, hi).row(0) == pytest.approx((0.04558, 0.69936), abs=1e-5)
+
+
+def test_every_parquet_stores_the_units_of_its_columns(small):
+    *_, out = small
+    for p in out.glob("*.parquet"):
+        cols = pl.read_parquet_schema(p)
+        assert set(outputs.units_of(p)) == set(cols), p.name
+    assert outputs.units_of(out / "runs.parquet")["speed"] == "m/s"
+    doc = (ROOT / "docs" / "outputs.md").read_text()
+    for c in outputs.UNITS:
+        assert f"`{c}`" in doc, c
+
+
+def test_table3_paper_values_only_at_the_papers_operating_points(small):
+    import dataclasses
+
+    s, _, steadies, _, _ = small
+    edited = dataclasses.replace(s, cases=[dataclasses.replace(s.cases[0], friction=0.5), *s.cases[1:]])
+    t3 = study.table3(steadies, edited)
+    assert t3.filter(pl.col("case") == "Case 1")["paper"].null_count() == 7
+    assert t3.filter((pl.col("case") == "Case 2") & (pl.col("quantity") != "kappa"))["paper"].null_count() == 0
+
+
+def test_no_figures_writes_tables_only(tmp_path, monkeypatch):
+    monkeypatch.setenv("SQUEAL_CACHE", str(tmp_path / "cache"))
+    r = CliRunner().invoke(cli, ["reproduce", "--paper-inputs", "--runs", "2", "--threads", "1", "--no-progress",
+                                 "--no-figures", "--out", str(tmp_path / "o")])
+    assert r.exit_code == 0, r.output
+    for name in ("table3", "runs", "instabilities", "summary", "wheel_modes", "probability"):
+        assert (tmp_path / "o" / f"{name}.parquet").is_file()
+    assert not list((tmp_path / "o").glob("*.png"))
