@@ -1,9 +1,22 @@
 //! What drives an instability: the dominant wheel mode at a Nyquist crossing and whether it
-//! (or the most fed-back combination of its degenerate cos/sin group) is negatively damped by
-//! the contact's velocity feedback.
+//! (or its degenerate cos/sin group) is unstable on its own, coupled to the rail through the
+//! full linearised contact — or needs other wheel modes.
+//!
+//! The modal equation of mode `r` alone is `(ω_r² − ω² + 2iζω_rω) q = iω ψᵀK(ω)ψ q`, where
+//! `K = (I − A Y_r)⁻¹ A` is the contact law `A(ω)` (creep velocity *and* normal-load terms)
+//! closed through the rail mobility `Y_r`: the force per wheel contact velocity. Near ω_r,
+//! `Re ψᵀKψ` acts as negative damping, so the effective damping ratio is
+//! `ζ − Re ψᵀKψ / (2ω_r)`; for a degenerate group, `ψᵀKψ` is the group's matrix and its
+//! eigenvalue of largest real part decides (degenerate perturbation: each eigenvector is a
+//! mode of the group). On a rigid rail with only velocity terms this is the old rule,
+//! `ζ − ψᵀA_vψ/(2ω_r)`. The old rule, without the rail and the normal-load terms, labelled the
+//! same (1,0) instability of Case 1 `mode_coupling` whenever the lateral creep slope was near
+//! zero: the group's "most fed-back" member was then the sin member, which the contact does
+//! not touch, giving ζ_eff = ζ exactly, while the instability came from the friction force's
+//! normal-load variation (μ ΔN) through the rail's normal response.
 
 use crate::coupling::{Law, Model};
-use crate::eig::RealEig;
+use crate::eig::ComplexEig;
 use crate::nyquist::{Crossing, Instability};
 use crate::wheel::{DOF, WheelModes};
 use num_complex::Complex64 as C64;
@@ -12,9 +25,13 @@ use std::f64::consts::TAU;
 /// Objective mechanism classification of an instability.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Mechanism {
-    /// The dominant wheel mode is negatively damped by the contact: `ψᵀ A_v ψ > 2 ζ ω` (its
-    /// effective damping ratio is negative); for a degenerate cos/sin pair, its most
-    /// fed-back combination is (see `group_feedback`).
+    /// The dominant wheel mode (or a combination of its degenerate cos/sin group), alone on
+    /// the rail with the full contact, is negatively damped: a single-mode friction
+    /// instability. The energy comes from the falling creep slope or, where that slope is
+    /// near zero, from the friction force's normal-load variation through the rail; either
+    /// way, in the paper's cases it needs the falling friction (with λ = 0 the creep slope
+    /// damps it). Caveat: on a flexible rail a contact with zero creep slope can destabilise
+    /// one mode through the normal-load variation alone; it is labelled so too.
     FallingFriction,
     /// The dominant mode (or degenerate group) alone is stable: the instability needs modes
     /// of different frequencies exchanging energy through the contact coupling.
@@ -34,67 +51,121 @@ impl Mechanism {
 /// sin members of an axisymmetric wheel's (n, m) mode have equal frequencies by symmetry).
 const DEGENERATE: f64 = 1e-6;
 
-/// Largest velocity feedback `cᵀ(ΨᵀA_vΨ)c` over unit combinations `c` of the modes degenerate
-/// with mode `r` (itself alone: `ψᵀA_vψ`). Any combination of a degenerate group is a mode, so
-/// the group is negatively damped when its most fed-back combination is — e.g. the
-/// combination whose contact motion lies along the creep direction. On a rotating wheel the
-/// pair is split and its travelling waves are used instead.
-fn group_feedback(wheel: &WheelModes, laws: &[Law], r: usize) -> f64 {
+/// `K = (I − A Y_r)⁻¹ A` at angular frequency `w` (row-major `dim × dim`): the contact force
+/// per unit wheel velocity at the contacts with the rail's response condensed in (`K = A` on a
+/// rigid rail). If `I − A Y_r` is singular the rail is left out (`K = A`).
+fn condensed_law(model: &Model, laws: &[Law], w: f64) -> Vec<C64> {
+    let m = model.dim();
+    let inv_iw = C64::new(0.0, -1.0 / w);
+    let mut a = vec![C64::new(0.0, 0.0); m * m];
+    for (c, (av, au)) in laws.iter().enumerate() {
+        for i in 0..DOF {
+            for j in 0..DOF {
+                a[(c * DOF + i) * m + c * DOF + j] = C64::from(av[i][j]) + inv_iw * au[i][j];
+            }
+        }
+    }
+    if model.rail.is_rigid() {
+        return a;
+    }
+    let mut yr = vec![C64::new(0.0, 0.0); m * m];
+    model.add_rail(&model.rail.track_mobility(w / TAU), &mut yr);
+    // Solve (I − A Y_r) K = A by Gaussian elimination with partial pivoting (m ≤ 8 or so).
+    let mut lhs = vec![C64::new(0.0, 0.0); m * m];
+    for i in 0..m {
+        for j in 0..m {
+            let mut v = if i == j { C64::new(1.0, 0.0) } else { C64::new(0.0, 0.0) };
+            for k in 0..m {
+                v -= a[i * m + k] * yr[k * m + j];
+            }
+            lhs[i * m + j] = v;
+        }
+    }
+    let mut rhs = a.clone();
+    for col in 0..m {
+        let p = (col..m)
+            .max_by(|&x, &y| lhs[x * m + col].norm().total_cmp(&lhs[y * m + col].norm()))
+            .unwrap_or(col);
+        if lhs[p * m + col].norm() == 0.0 {
+            return a;
+        }
+        for j in 0..m {
+            lhs.swap(col * m + j, p * m + j);
+            rhs.swap(col * m + j, p * m + j);
+        }
+        let d = lhs[col * m + col];
+        for r in col + 1..m {
+            let f = lhs[r * m + col] / d;
+            if f == C64::new(0.0, 0.0) {
+                continue;
+            }
+            for j in 0..m {
+                let (u, v) = (lhs[col * m + j], rhs[col * m + j]);
+                lhs[r * m + j] -= f * u;
+                rhs[r * m + j] -= f * v;
+            }
+        }
+    }
+    for col in (0..m).rev() {
+        let d = lhs[col * m + col];
+        for j in 0..m {
+            let mut v = rhs[col * m + j];
+            for k in col + 1..m {
+                v -= lhs[col * m + k] * rhs[k * m + j];
+            }
+            rhs[col * m + j] = v / d;
+        }
+    }
+    rhs
+}
+
+/// `ψ_kᵀ K ψ_l` over the stacked contact shapes of modes `k` and `l`.
+fn modal_k(wheel: &WheelModes, k_mat: &[C64], k: usize, l: usize) -> C64 {
+    let (pk, pl) = (wheel.stacked_shape(k), wheel.stacked_shape(l));
+    let m = pk.len();
+    let mut v = C64::new(0.0, 0.0);
+    for i in 0..m {
+        if pk[i] == 0.0 {
+            continue;
+        }
+        for j in 0..m {
+            v += pk[i] * k_mat[i * m + j] * pl[j];
+        }
+    }
+    v
+}
+
+/// Largest real part of the feedback `ψᵀKψ` over the degenerate group of mode `r` (itself
+/// alone: `Re ψᵀKψ`): the eigenvalues of the group's matrix `ΨᵀKΨ`, each belonging to a
+/// combination of the group that is a mode. On a rotating wheel the pair is split and
+/// vibrates as two travelling waves (ψ_c ± iψ_s)/√2 at different frequencies; the feedback
+/// of each is the mean of the members' (the cross terms cancel for a quadrature pair).
+fn group_feedback(wheel: &WheelModes, k_mat: &[C64], r: usize) -> f64 {
     let fr = wheel.frequency()[r];
     if wheel.pair_shift(r).is_some() {
-        // A rotating pair vibrates as two travelling waves (ψ_c ± iψ_s)/√2 of different
-        // frequencies; the feedback of each is the mean of the members' (the symmetric part
-        // gives no cross term for a quadrature combination).
-        let p = wheel.pairs().iter().find(|p| p.cos == r || p.sin == r);
-        if let Some(p) = p {
-            let fb = |k: usize| -> f64 {
-                let mut v = 0.0;
-                for (ci, (av, _)) in laws.iter().enumerate() {
-                    let pk = wheel.shape(k, ci);
-                    for i in 0..DOF {
-                        for j in 0..DOF {
-                            v += pk[i] * av[i][j] * pk[j];
-                        }
-                    }
-                }
-                v
-            };
-            return 0.5 * (fb(p.cos) + fb(p.sin));
+        if let Some(p) = wheel.pairs().iter().find(|p| p.cos == r || p.sin == r) {
+            return 0.5 * (modal_k(wheel, k_mat, p.cos, p.cos) + modal_k(wheel, k_mat, p.sin, p.sin)).re;
         }
     }
     let group: Vec<usize> = (0..wheel.n_modes())
         .filter(|&k| (wheel.frequency()[k] - fr).abs() <= DEGENERATE * fr)
         .collect();
     let g = group.len();
-    let mut m = vec![0.0; g * g];
+    let own = modal_k(wheel, k_mat, r, r).re;
+    if g <= 1 {
+        return own;
+    }
+    let mut d = vec![C64::new(0.0, 0.0); g * g];
     for (p, &k) in group.iter().enumerate() {
         for (q, &l) in group.iter().enumerate() {
-            for (ci, (av, _)) in laws.iter().enumerate() {
-                let (pk, pl) = (wheel.shape(k, ci), wheel.shape(l, ci));
-                for i in 0..DOF {
-                    for j in 0..DOF {
-                        // symmetric part: only it enters the energy balance cᵀ S c
-                        m[p * g + q] += 0.5 * (pk[i] * av[i][j] * pl[j] + pl[i] * av[i][j] * pk[j]);
-                    }
-                }
-            }
+            d[p * g + q] = modal_k(wheel, k_mat, k, l);
         }
     }
-    let own = group.iter().position(|&k| k == r).unwrap_or(0);
-    if g == 1 {
-        return m[0];
-    }
-    let mut eig = RealEig::new(g);
-    for p in 0..g {
-        for q in 0..g {
-            eig.matrix()[(p, q)] = m[p * g + q];
-        }
-    }
-    // Symmetric: real eigenvalues. A solver failure (not seen for g = 2) falls back to the
-    // dominant mode alone.
-    match eig.eigenvalues() {
-        Ok(l) => l.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max),
-        Err(_) => m[own * g + own],
+    let mut out = vec![C64::new(0.0, 0.0); g];
+    // A solver failure (not seen for g = 2) falls back to the dominant mode alone.
+    match ComplexEig::new(g).eigenvalues(&d, &mut out) {
+        Ok(()) => out.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max),
+        Err(_) => own,
     }
 }
 
@@ -134,7 +205,8 @@ pub(crate) fn describe(model: &Model, c: &Crossing) -> Instability {
     }
     let r = best.0;
     let wr = TAU * wheel.frequency()[r];
-    let effective_damping = wheel.damping()[r] - group_feedback(wheel, &laws, r) / (2.0 * wr);
+    let k_mat = condensed_law(model, &laws, w);
+    let effective_damping = wheel.damping()[r] - group_feedback(wheel, &k_mat, r) / (2.0 * wr);
     Instability {
         frequency: c.frequency,
         margin: c.real,
