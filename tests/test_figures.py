@@ -75,27 +75,27 @@ def test_figure4_every_panel_has_legend_label_and_inputs(small):
     assert cap and "spin" in cap[0] and "η = 0" in cap[0]
 
 
-def test_figure5_mechanism_legend_and_compact_stable_cases(small):
+def test_figure5_mechanism_legend_mode_labels_and_compact_stable_cases(small):
     s, t, _, table, _ = small
     inst = t["instabilities"]
     fig = figures.figure5(s, t, table)
-    unstable = set(inst["case"])
+    unstable = [op.name for op in s.cases if op.name in set(inst["case"])]
     assert "Case 1" in unstable  # else the test proves little
     main = [a for a in fig.axes if a.get_ylabel() == "run"]
-    assert len(main) == len(unstable)
+    assert [a.get_title().split(":")[0] for a in main] == unstable  # stable cases take no panel
+    entries = [x.get_text() for x in fig.legends[0].get_texts()]
+    assert {_style.MECHANISM[m]["label"] for m in set(inst["mechanism"])} <= set(entries)
+    assert {"wheel |Y| axial", "wheel |Y| radial"} <= set(entries)
     for ax in main:
-        entries = _legend(ax)
         name = ax.get_title().split(":")[0]
-        mechs = set(inst.filter(pl.col("case") == name)["mechanism"])
-        assert {_style.MECHANISM[m]["label"] for m in mechs} <= set(entries)
-        assert {"wheel |Y| axial", "wheel |Y| radial"} <= set(entries)
-        labels = {x.get_text() for x in ax.texts}
-        assert set(inst.filter(pl.col("case") == name)["mode_label"]) == labels
-    right = [a for a in fig.axes if a.get_ylabel().startswith("wheel mobility")]
-    assert len(right) == len(unstable)
-    compact = [a for a in fig.axes if any("no instability" in x.get_text() for x in a.texts)]
-    assert len(compact) == 3 - len(unstable)
-    assert max(a.get_position().height for a in compact or main) <= min(a.get_position().height for a in main)
+        assert ax.get_xlabel() == "frequency (Hz)"
+        assert {x.get_text() for x in ax.texts} == set(inst.filter(pl.col("case") == name)["mode_label"])
+        assert not _overlap(ax.texts)
+    assert len([a for a in fig.axes if a.get_ylabel() == "wheel mobility |Y| (m/(s·N))"]) == len(unstable)
+    cap = " ".join(x.get_text() for x in fig.texts if x.get_gid() == "caption")
+    for op in s.cases:
+        if op.name not in unstable:
+            assert f"{op.name}: μ0 = {op.friction:g}" in cap.replace("\n", " ") and "no instability" in cap
 
 
 def test_figure6_probability_bars(small):

@@ -19,9 +19,9 @@ def damping_text(table) -> str:
     lo = sorted(set(f.filter(f["n"] < 2)["damping"].to_list()))
     hi = sorted(set(f.filter(f["n"] >= 2)["damping"].to_list()))
     if len(lo) == 1 and len(hi) == 1:
-        return f"ζ = {lo[0]:.0e} (n = 0, 1), {hi[0]:.0e} (n ≥ 2)" if lo != hi else f"ζ = {lo[0]:.0e}"
+        return f"ζ = {lo[0]:g} (n = 0, 1), {hi[0]:g} (n ≥ 2)" if lo != hi else f"ζ = {lo[0]:g}"
     d = f["damping"]
-    return f"ζ = {d.min():.0e} … {d.max():.0e}"
+    return f"ζ = {d.min():g} … {d.max():g}"
 
 
 def mode_peaks(table, f: np.ndarray, curves: dict[str, np.ndarray], f_min: float, f_max: float,
@@ -84,18 +84,19 @@ def figure2(table, path: str | Path | None = None, *, kind: str = "receptance", 
     lo = min(c[c > 0].min() for c in curves.values())
     hi = max(c.max() for c in curves.values())
     ax.set_ylim(lo * 0.5, hi * 30)  # head room for the stacked labels
-    peaks = mode_peaks(table, f, curves, f_min, top)
-    if peaks:
-        _style.place_labels(ax, [p[0] for p in peaks], [p[1] for p in peaks], [p[2] for p in peaks])
     y0 = table.points["y"][table.nearest_point(0.0)]
     ax.set_xlabel("frequency (Hz)")
     ax.set_ylabel(f"point {kind} |{'H' if kind == 'receptance' else 'Y'}| ({_UNIT[kind]})")
     ax.legend(loc="lower right")
     ax.set_title(title or f"{wheel} wheel, {boundary}, {damping_text(table)}: "
                  f"point {kind} at the nominal contact point (y = {y0 * 1e3:.0f} mm)")
-    _style.caption(fig, "Mode labels (n,m): n nodal diameters, m nodal circles of an axial mode; (n,R) radial, "
+    bottom = _style.caption(fig, "Mode labels (n,m): n nodal diameters, m nodal circles of an axial mode; (n,R) radial, "
                    "(n,C) circumferential. Each degenerate cos/sin pair is one peak. Modes that barely move the "
                    "contact point (< 2 % of the largest shape value) are not labelled.")
+    _style.layout(fig, (0, bottom, 1, 1))
+    peaks = mode_peaks(table, f, curves, f_min, top)
+    if peaks:
+        _style.place_labels(ax, [p[0] for p in peaks], [p[1] for p in peaks], [p[2] for p in peaks])
     if path is not None:
-        _style.save(fig, path, rect=(0, 0.05, 1, 1), dpi=dpi)
+        _style.save(fig, path, dpi=dpi)
     return fig

@@ -24,6 +24,7 @@ RC = {
     "grid.linewidth": 0.3,
     "grid.color": "0.85",
     "axes.spines.top": False,
+    "axes.spines.right": False,
     "lines.linewidth": 0.9,
     "savefig.dpi": DPI,
 }
@@ -69,20 +70,28 @@ def styled(fn):
     return wrap
 
 
-def caption(fig, text: str, *, height: float = 0.0) -> None:
-    """Caption text under the axes (left aligned, wrapped to the figure width); ``height``
-    is the fraction of the figure kept free for it by the layout."""
+def caption(fig, text: str) -> float:
+    """Caption text under the axes (left aligned, wrapped to the figure width). Returns the
+    fraction of the figure height it takes: the bottom of the ``rect`` for the layout."""
     import textwrap
 
-    chars = int(fig.get_figwidth() * 72 / (FONT * 0.52))
-    fig.text(0.01, 0.005, textwrap.fill(text, chars), ha="left", va="bottom", fontsize=FONT - 0.5,
-             color="0.2", gid="caption")
-    if height:
-        fig.subplots_adjust(bottom=height)
+    chars = int(fig.get_figwidth() * 72 / ((FONT - 0.5) * 0.55))
+    wrapped = textwrap.fill(text, chars)
+    fig.text(0.01, 0.008, wrapped, ha="left", va="bottom", fontsize=FONT - 0.5, color="0.2", gid="caption")
+    lines = wrapped.count("\n") + 1
+    return (lines * (FONT - 0.5) * 1.3 / 72 + 0.12) / fig.get_figheight()
+
+
+def layout(fig, rect: Sequence[float] = (0, 0, 1, 1)) -> None:
+    """Fix the axes positions once (``rect`` leaves room for a caption): labels placed after
+    it by :func:`place_labels` see the final transforms, and :func:`save` needs no second pass."""
+    with plt().rc_context(RC):
+        fig.tight_layout(rect=rect)
 
 
 def save(fig, path: str | Path, *, rect: Sequence[float] | None = None, dpi: int | None = None) -> Path:
-    """Lay out (``rect`` leaves room for a caption), write the PNG and close the figure."""
+    """Lay out (unless done by :func:`layout`; ``rect`` leaves room for a caption), write the
+    PNG and close the figure (it stays inspectable)."""
     p = Path(path)
     with plt().rc_context(RC):
         if rect is not None:
@@ -99,8 +108,7 @@ def place_labels(ax, x: Sequence[float], y: Sequence[float], labels: Sequence[st
     placed; a thin leader joins a raised label to its point. Returns the Text artists."""
     import numpy as np
 
-    fig = ax.figure
-    fig.canvas.draw()  # fixes the transforms (log axes, limits)
+    fig = ax.figure  # call after the layout (see `layout`): the transforms must be final
     px = ax.transData.transform(np.column_stack([x, y]))
     scale = fig.dpi / 72.0
     h = (fontsize + 1.5) * scale

@@ -15,7 +15,7 @@ from squeal._fig_wheel import figure2
 
 __all__ = ["all_figures", "creep_band", "figure2", "figure4", "figure5", "figure6"]
 
-ETA_POINTS = 81  # the curves are smooth in η: 81 points draw them as well as 160 did
+ETA_POINTS = 160
 
 
 def _case_title(op) -> str:
@@ -72,20 +72,19 @@ def figure4(study, steadies, runs: pl.DataFrame, path: Path | None = None):
         ax.set_title(_case_title(op))
         ax.set_xlabel("lateral creepage η (–)")
         ax.set_ylabel("lateral creep force −Fy/N (–)")
-        ax.set_ylim(bottom=min(0.0, float(band["lo"].min()) - 0.02), top=op.friction * 1.12)
+        ax.set_ylim(bottom=min(0.0, float(band["lo"].min()) - 0.02), top=op.friction * 1.45)  # room for the box
         ax.legend(loc="lower right")
         ax.text(0.03, 0.97, f"{route.get(s.source, s.source)}\nξ = {s.xi:.4f}, φ = {s.phi:.4f} 1/m\n"
                 f"N = {s.normal_force / 1e3:.1f} kN, a = {s.a * 1e3:.2f} mm, b = {s.b * 1e3:.2f} mm\n"
                 f"κ = {s.kappa:.4f} ({study.kappa_method}), λ = {study.lambda_:g}",
                 transform=ax.transAxes, va="top", ha="left", fontsize=_style.FONT - 1.5,
                 bbox=dict(boxstyle="round,pad=0.3", fc="white", ec="0.7", lw=0.5))
-    _style.caption(fig, f"FASTSIM ({study.fastsim_grid}×{study.fastsim_grid} cells) with the falling friction "
+    bottom = _style.caption(fig, f"FASTSIM ({study.fastsim_grid}×{study.fastsim_grid} cells) with the falling friction "
                    "μ = μ0(1 − λ e^(−κ/γ)) of eq. (1) at each case's nominal ξ, φ and N (box); the band spans the "
-                   "curves at the lowest and highest κ and ξ sampled in the runs. The curves do not start at zero: "
-                   "at η = 0 the spin creepage φ alone produces a lateral force (spin–lateral coupling, "
-                   "Kalker's C23), so −Fy/N(0) ≠ 0.")
+                   "curves at the lowest and highest κ and ξ sampled in the runs. The curves start slightly off zero: "
+                   "at η = 0 the spin creepage φ alone gives a lateral force (Kalker's C23 spin–lateral coupling).")
     if path is not None:
-        _style.save(fig, path, rect=(0, 0.09, 1, 1))
+        _style.save(fig, path, rect=(0, bottom, 1, 1))
     return fig
 
 
@@ -100,38 +99,25 @@ def _mobility(table, study, points: int = 2500):
 @_style.styled
 def figure5(study, tables: dict[str, pl.DataFrame], modal_table: Path, path: Path | None = None):
     """Unstable frequencies of every run (one row per run), coloured by mechanism, the
-    unstable modes labelled, the wheel's axial and radial mobility behind; a case without
-    instabilities is one line."""
+    unstable modes labelled, the wheel's axial and radial mobility behind; the cases without
+    instabilities take one line of text each under the panels."""
     table = wheel.read_modal_table(modal_table)
     inst, runs = tables["instabilities"], tables["runs"]
-    counts = outputs.squealing_runs(runs)
-    cases = [(op, inst.filter(pl.col("case") == op.name)) for op in study.cases]
-    heights = [2.9 if i.height else 0.42 for _, i in cases]
-    fig, gs = _style.new_figure(sum(heights) + 1.3, height_ratios=heights, nrows=len(cases), ncols=1)
-    f = mob = None
-    last = None
-    for k, (op, i) in enumerate(cases):
-        ax = fig.add_subplot(gs[k, 0], sharex=last)
-        c = counts.filter(pl.col("case") == op.name)
-        nr, sq = (c["runs"][0], c["squealing"][0]) if c.height else (0, 0)
-        if not i.height:
-            hi = c["high"][0] if c.height else float("nan")
-            ax.text(0.5, 0.5, f"{_case_title(op)} — no instability in {nr} runs "
-                    f"(95 % upper bound of the squeal probability {hi:.0%})", transform=ax.transAxes,
-                    ha="center", va="center")
-            ax.set_yticks([])
-            ax.grid(False)
-            for side in ("left", "right", "top"):
-                ax.spines[side].set_visible(False)
-            ax.tick_params(labelbottom=False)
-            last = last or ax
-            continue
-        if f is None:
-            f, mob = _mobility(table, study)
+    counts = {r["case"]: r for r in outputs.squealing_runs(runs).iter_rows(named=True)}
+    busy = [(op, inst.filter(pl.col("case") == op.name)) for op in study.cases]
+    quiet = [op for op, i in busy if not i.height]
+    busy = [(op, i) for op, i in busy if i.height]
+    fig, gs = _style.new_figure(2.9 * len(busy) + 0.3 * len(quiet) + 1.2, nrows=max(1, len(busy)), ncols=1)
+    f, mob = _mobility(table, study) if busy else (None, None)
+    panels = []
+    for k, (op, i) in enumerate(busy):
+        ax = fig.add_subplot(gs[k, 0])
+        nr, sq = counts[op.name]["runs"], counts[op.name]["squealing"]
         bg = ax.twinx()
         for d, st in _style.DIRECTION.items():
             bg.semilogy(f, mob[d], color=st["color"], ls=st["ls"], lw=0.6, alpha=0.35, label=f"wheel |Y| {d}")
         bg.set_ylabel("wheel mobility |Y| (m/(s·N))", color="0.3")
+        bg.spines["right"].set_visible(True)
         bg.grid(False)
         ax.set_zorder(bg.get_zorder() + 1)
         ax.patch.set_visible(False)
@@ -140,27 +126,42 @@ def figure5(study, tables: dict[str, pl.DataFrame], modal_table: Path, path: Pat
             if m.height:
                 ax.scatter(m["frequency"].to_numpy(), m["run"].to_numpy(), s=14, c=st["color"], marker=st["marker"],
                            edgecolors="none", label=st["label"], zorder=3)
-        ax.set_ylim(-1, nr + 0.12 * nr + 4)  # head room for the mode labels
-        lab = i.group_by("mode_label").agg(pl.col("mode_frequency").min()).sort("mode_frequency")
-        _style.place_labels(ax, lab["mode_frequency"].to_list(), [nr] * lab.height, lab["mode_label"].to_list(),
-                            pad_points=1.0)
+        ax.set_ylim(-1, nr * 1.3 + 4)  # head room for the mode labels
+        ax.set_xlim(study.f_min, study.f_max)
         ax.set_ylabel("run")
+        ax.set_xlabel("frequency (Hz)")
         ax.set_title(f"{_case_title(op)} — {sq}/{nr} runs unstable")
-        h1, l1 = ax.get_legend_handles_labels()
-        h2, l2 = bg.get_legend_handles_labels()
-        ax.legend(h1 + h2, l1 + l2, loc="center right", framealpha=0.9)
-        last = last or ax
-    axes = [a for a in fig.axes if a.get_ylabel() == "run"] or fig.axes
-    for a in fig.axes:
-        a.set_xlim(study.f_min, study.f_max)
-    fig.axes[-1].tick_params(labelbottom=True)
-    axes[-1].set_xlabel("frequency (Hz)")
-    _style.caption(fig, "Each marker is one instability (a Nyquist crossing) of one Monte Carlo run; colour and "
-                   "marker give the mechanism: falling friction if the dominant mode (or its degenerate pair) has "
-                   "negative effective damping on its own, mode coupling if it needs other modes. Labels: the "
-                   "dominant wheel modes. Background: the wheel's point mobility at the contact point.")
+        panels.append((ax, bg, i, nr))
+    lines = [f"{_case_title(op)}: no instability in {counts[op.name]['runs']} runs (95 % upper bound of the squeal "
+             f"probability {counts[op.name]['high']:.0%})." for op in quiet if op.name in counts]
+    text = " ".join(lines) + (" " if lines else "")
+    bottom = _style.caption(fig, text + "Each marker is one instability (a Nyquist crossing) of one Monte Carlo run; colour "
+                   "and marker give the mechanism: falling friction if the dominant mode (or its degenerate pair), "
+                   "alone on the rail, is negatively damped by the contact; mode coupling if it needs other modes. "
+                   "Labels: the dominant wheel modes. Background: the wheel's point mobility at the contact point.")
+    if panels:
+        handles, labels = [], []
+        for a in (panels[0][0], panels[0][1]):
+            h, lab = a.get_legend_handles_labels()
+            handles, labels = handles + h, labels + lab
+        seen = {lab for lab in labels}
+        for ax, bg, _, _ in panels[1:]:  # a mechanism that appears only in a later case
+            for h, lab in zip(*ax.get_legend_handles_labels()):
+                if lab not in seen:
+                    handles.append(h)
+                    labels.append(lab)
+                    seen.add(lab)
+        fig.legend(handles, labels, loc="upper center", ncol=len(labels), frameon=False,
+                   bbox_to_anchor=(0.5, 1.0))
+        _style.layout(fig, (0, bottom, 1, 1 - 0.3 / fig.get_figheight()))
+        for ax, _, i, nr in panels:
+            lab = i.group_by("mode_label").agg(pl.col("mode_frequency").min()).sort("mode_frequency")
+            _style.place_labels(ax, lab["mode_frequency"].to_list(), [nr] * lab.height, lab["mode_label"].to_list(),
+                                pad_points=1.0)
+    else:
+        fig.add_subplot(gs[0, 0]).axis("off")
     if path is not None:
-        _style.save(fig, path, rect=(0, 0.5 / fig.get_figheight(), 1, 1))
+        _style.save(fig, path)
     return fig
 
 
@@ -177,7 +178,7 @@ def figure6(study, tables: dict[str, pl.DataFrame], path: Path | None = None):
     cats = ["any mode", *modes]
     names = [op.name for op in study.cases]
     w = 0.8 / max(1, len(names))
-    fig, _ = _style.new_figure(4.4, width=max(_style.WIDTH, 0.42 * len(cats) * max(1, len(names)) + 2))
+    fig, _ = _style.new_figure(4.4)
     ax = fig.add_subplot(1, 1, 1)
     x = np.arange(len(cats))
     for k, (name, col) in enumerate(zip(names, _style.CASE_COLOURS * 4)):
@@ -187,10 +188,15 @@ def figure6(study, tables: dict[str, pl.DataFrame], path: Path | None = None):
         p = prob.filter(pl.col("case") == name)
         row = {m: r for m, r in zip(p["mode_label"], p.iter_rows(named=True))}
         val, low, high = [c["squealing"][0] / c["runs"][0]], [c["low"][0]], [c["high"][0]]
+        any_unstable = c["squealing"][0] > 0
         for m in modes:
             r = row.get(m)
             # a mode never unstable in this case: 0 with its Wilson upper bound
-            lo_, hi_ = outputs_interval(0, c["runs"][0]) if r is None else (r["probability_low"], r["probability_high"])
+            # (only for a case with instabilities: a case with none shows its bound once, at "any mode")
+            if r is not None:
+                lo_, hi_ = r["probability_low"], r["probability_high"]
+            else:
+                lo_, hi_ = outputs_interval(0, c["runs"][0]) if any_unstable else (0.0, 0.0)
             val.append(0.0 if r is None else r["probability"])
             low.append(lo_)
             high.append(hi_)
@@ -206,11 +212,12 @@ def figure6(study, tables: dict[str, pl.DataFrame], path: Path | None = None):
     ax.set_title("Probability of an instability per mode and case (Monte Carlo, Wilson 95 % intervals)")
     ax.legend(loc="upper right")
     ax.grid(axis="x", visible=False)
-    _style.caption(fig, "Bars: share of the Monte Carlo runs of a case in which the mode is unstable; whiskers: "
-                   "Wilson 95 % score interval (it stays in [0, 1] and is not empty for 0 or all runs). A missing "
-                   "bar is 0: the whisker then shows the upper bound.")
+    bottom = _style.caption(fig, "Bars: share of the Monte Carlo runs of a case in which the mode is unstable (any mode: "
+                   "runs with at least one instability); whiskers: Wilson 95 % score interval (it stays in [0, 1] "
+                   "and is not empty for 0 or all runs). A missing bar is 0; its whisker shows the upper bound "
+                   "(for a case without any instability once, at \"any mode\").")
     if path is not None:
-        _style.save(fig, path, rect=(0, 0.06, 1, 1))
+        _style.save(fig, path, rect=(0, bottom, 1, 1))
     return fig
 
 
