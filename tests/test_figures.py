@@ -35,8 +35,14 @@ def _legend(ax) -> list[str]:
 
 
 def _overlap(texts) -> bool:
-    r = texts[0].figure.canvas.get_renderer()
-    boxes = [t.get_window_extent(r) for t in texts]
+    """Whether any two label texts overlap (their text boxes, without the leader lines)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.text import Text
+
+    r = FigureCanvasAgg(texts[0].figure).get_renderer()
+    for t in texts:
+        t.update_positions(r)  # an annotation's text sits at its offset from the labelled point
+    boxes = [Text.get_window_extent(t, r) for t in texts]
     return any(a.overlaps(b) for i, a in enumerate(boxes) for b in boxes[i + 1:])
 
 
@@ -127,7 +133,7 @@ def test_probability_parquet_equals_the_readme_snippet(small):
     assert (written["probability"] <= written["probability_high"]).all()
     # a known Wilson value: 0 of 50 -> [0, 0.0714]; 1 of 4 -> [0.0456, 0.6994]
     lo, hi = outputs.wilson(pl.lit(1.0), pl.lit(4.0))
-    assert pl.select(lo, hi).row(0) == pytest.approx((0.04558, 0.69936), abs=1e-5)
+    assert pl.select(lo.alias("lo"), hi.alias("hi")).row(0) == pytest.approx((0.04558, 0.69936), abs=1e-5)
 
 
 def test_every_parquet_stores_the_units_of_its_columns(small):

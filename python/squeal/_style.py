@@ -111,7 +111,7 @@ def place_labels(ax, x: Sequence[float], y: Sequence[float], labels: Sequence[st
     fig = ax.figure  # call after the layout (see `layout`): the transforms must be final
     px = ax.transData.transform(np.column_stack([x, y]))
     scale = fig.dpi / 72.0
-    h = (fontsize + 1.5) * scale
+    h = (1.25 * fontsize + 1.0) * scale  # a text line's height with a little air
     placed: list[tuple[float, float, float, float]] = []  # x0, x1, y0, y1 in pixels
     texts = []
     for k in np.argsort(px[:, 0], kind="stable"):
