@@ -78,8 +78,10 @@ def figure2(table, path: str | Path | None = None, *, kind: str = "receptance", 
     for d, st in _style.DIRECTION.items():
         ax.plot(f, curves[d], lw=0.8, label=f"{d} (u_y)" if d == "axial" else f"{d} (u_z)", **st)
     ax.set_yscale("log")
+    _style.log_ticks(ax.yaxis)
     if log_frequency:
         ax.set_xscale("log")
+        _style.log_ticks(ax.xaxis)
     ax.set_xlim(f_min if log_frequency else 0.0, top)
     lo = min(c[c > 0].min() for c in curves.values())
     hi = max(c.max() for c in curves.values())

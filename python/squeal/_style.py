@@ -18,6 +18,7 @@ RC = {
     "axes.titlesize": FONT + 0.5,
     "axes.labelsize": FONT,
     "legend.fontsize": FONT - 1,
+    "legend.framealpha": 0.95,
     "xtick.labelsize": FONT - 0.5,
     "ytick.labelsize": FONT - 0.5,
     "axes.grid": True,
@@ -82,20 +83,41 @@ def caption(fig, text: str) -> float:
     return (lines * (FONT - 0.5) * 1.3 / 72 + 0.12) / fig.get_figheight()
 
 
-def layout(fig, rect: Sequence[float] = (0, 0, 1, 1)) -> None:
-    """Fix the axes positions once (``rect`` leaves room for a caption): labels placed after
-    it by :func:`place_labels` see the final transforms, and :func:`save` needs no second pass."""
-    with plt().rc_context(RC):
-        fig.tight_layout(rect=rect)
+_SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
 
 
-def save(fig, path: str | Path, *, rect: Sequence[float] | None = None, dpi: int | None = None) -> Path:
-    """Lay out (unless done by :func:`layout`; ``rect`` leaves room for a caption), write the
-    PNG and close the figure (it stays inspectable)."""
+def log_ticks(axis) -> None:
+    """Decade tick labels as plain text "10⁻⁴" (unicode superscripts): the default log
+    formatter renders each label with mathtext, whose parser is a large part of the
+    drawing time of a log axis."""
+    import math
+
+    from matplotlib.ticker import FuncFormatter, NullLocator
+
+    def fmt(v, _pos):
+        e = math.log10(v) if v > 0 else float("nan")
+        return f"10{str(round(e)).translate(_SUPERSCRIPT)}" if abs(e - round(e)) < 1e-9 else ""
+
+    axis.set_major_formatter(FuncFormatter(fmt))
+    axis.set_minor_locator(NullLocator())  # ~80 minor ticks per axis are half its drawing time
+
+
+def layout(fig, rect: Sequence[float] = (0, 0, 1, 1), *, left: float = 0.8, right: float = 0.25,
+           bottom: float = 0.5, top: float = 0.35, wspace: float = 0.3, hspace: float = 0.45) -> None:
+    """Fix the axes positions with margins in inches inside ``rect`` (figure fractions; its
+    bottom leaves room for a caption). Fixed margins instead of ``tight_layout``: that costs a
+    full text-measuring pass of the figure, as much as drawing it. Labels placed afterwards by
+    :func:`place_labels` see the final transforms. ``wspace``/``hspace``: fractions of the
+    mean axes width/height, as in matplotlib."""
+    w, h = fig.get_size_inches()
+    fig.subplots_adjust(left=rect[0] + left / w, right=rect[2] - right / w, bottom=rect[1] + bottom / h,
+                        top=rect[3] - top / h, wspace=wspace, hspace=hspace)
+
+
+def save(fig, path: str | Path, *, dpi: int | None = None) -> Path:
+    """Write the PNG (laid out by :func:`layout`) and close the figure (it stays inspectable)."""
     p = Path(path)
     with plt().rc_context(RC):
-        if rect is not None:
-            fig.tight_layout(rect=rect)
         fig.savefig(p, dpi=int(dpi or DPI))
     plt().close(fig)
     return p

@@ -83,8 +83,9 @@ def figure4(study, steadies, runs: pl.DataFrame, path: Path | None = None):
                    "μ = μ0(1 − λ e^(−κ/γ)) of eq. (1) at each case's nominal ξ, φ and N (box); the band spans the "
                    "curves at the lowest and highest κ and ξ sampled in the runs. The curves start slightly off zero: "
                    "at η = 0 the spin creepage φ alone gives a lateral force (Kalker's C23 spin–lateral coupling).")
+    _style.layout(fig, (0, bottom, 1, 1), wspace=0.32)
     if path is not None:
-        _style.save(fig, path, rect=(0, bottom, 1, 1))
+        _style.save(fig, path)
     return fig
 
 
@@ -116,6 +117,7 @@ def figure5(study, tables: dict[str, pl.DataFrame], modal_table: Path, path: Pat
         bg = ax.twinx()
         for d, st in _style.DIRECTION.items():
             bg.semilogy(f, mob[d], color=st["color"], ls=st["ls"], lw=0.6, alpha=0.35, label=f"wheel |Y| {d}")
+        _style.log_ticks(bg.yaxis)
         bg.set_ylabel("wheel mobility |Y| (m/(s·N))", color="0.3")
         bg.spines["right"].set_visible(True)
         bg.grid(False)
@@ -153,7 +155,7 @@ def figure5(study, tables: dict[str, pl.DataFrame], modal_table: Path, path: Pat
                     seen.add(lab)
         fig.legend(handles, labels, loc="upper center", ncol=len(labels), frameon=False,
                    bbox_to_anchor=(0.5, 1.0))
-        _style.layout(fig, (0, bottom, 1, 1 - 0.3 / fig.get_figheight()))
+        _style.layout(fig, (0, bottom, 1, 1 - 0.3 / fig.get_figheight()), right=0.85, hspace=0.55)
         for ax, _, i, nr in panels:
             lab = i.group_by("mode_label").agg(pl.col("mode_frequency").min()).sort("mode_frequency")
             _style.place_labels(ax, lab["mode_frequency"].to_list(), [nr] * lab.height, lab["mode_label"].to_list(),
@@ -216,8 +218,9 @@ def figure6(study, tables: dict[str, pl.DataFrame], path: Path | None = None):
                    "runs with at least one instability); whiskers: Wilson 95 % score interval (it stays in [0, 1] "
                    "and is not empty for 0 or all runs). A missing bar is 0; its whisker shows the upper bound "
                    "(for a case without any instability once, at \"any mode\").")
+    _style.layout(fig, (0, bottom, 1, 1), bottom=0.95)  # rotated mode labels
     if path is not None:
-        _style.save(fig, path, rect=(0, bottom, 1, 1))
+        _style.save(fig, path)
     return fig
 
 
