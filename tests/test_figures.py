@@ -165,3 +165,15 @@ def test_no_figures_writes_tables_only(tmp_path, monkeypatch):
     for name in ("table3", "runs", "instabilities", "summary", "wheel_modes", "probability"):
         assert (tmp_path / "o" / f"{name}.parquet").is_file()
     assert not list((tmp_path / "o").glob("*.png"))
+
+
+def test_run_edited_case_prints_paper_values_only_for_the_papers_points(tmp_path, monkeypatch):
+    monkeypatch.setenv("SQUEAL_CACHE", str(tmp_path / "cache"))
+    edited = tmp_path / "case.toml"
+    edited.write_text(case.example_text().replace("friction = 0.35\n", "friction = 0.5\n", 1))
+    r = CliRunner().invoke(cli, ["run", str(edited), "--paper-inputs", "--runs", "2", "--threads", "1",
+                                 "--no-progress", "--no-figures", "--out", str(tmp_path / "o")])
+    assert r.exit_code == 0, r.output
+    assert "paper_Case 1" not in r.output and "paper_Case 2" in r.output and "paper_Case 3" in r.output
+    assert "no paper values for Case 1" in r.output
+    assert (tmp_path / "o" / "probability.parquet").is_file() and not list((tmp_path / "o").glob("*.png"))

@@ -40,10 +40,12 @@ def _study(study, out: Path, runs, seed, threads, paper_inputs, no_progress, no_
     with pl.Config(tbl_rows=40, tbl_cols=10, fmt_str_lengths=200, tbl_hide_dataframe_shape=True,
                    tbl_width_chars=160):
         t3 = tables["table3"].pivot("case", index=["quantity", "unit"], values=["ours", "paper"])
-        click.echo("\nSteady state of the studied wheel, ours beside the paper's Table 3:")
-        click.echo(t3)
+        # the paper's column only for its own operating points (table3 leaves the others null)
         edited = tables["table3"].group_by("case", maintain_order=True).agg(pl.col("paper").is_null().all())
         edited = edited.filter(pl.col("paper"))["case"].to_list()
+        t3 = t3.drop([f"paper_{c}" for c in edited if f"paper_{c}" in t3.columns])
+        click.echo("\nSteady state of the studied wheel, ours beside the paper's Table 3:")
+        click.echo(t3)
         if edited:
             click.echo(f"(no paper values for {', '.join(edited)}: not one of the paper's own operating points)")
         click.echo("\nSqueal (Monte Carlo, runs with at least one instability):")
