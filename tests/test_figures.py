@@ -177,3 +177,13 @@ def test_run_edited_case_prints_paper_values_only_for_the_papers_points(tmp_path
     assert "paper_Case 1" not in r.output and "paper_Case 2" in r.output and "paper_Case 3" in r.output
     assert "no paper values for Case 1" in r.output
     assert (tmp_path / "o" / "probability.parquet").is_file() and not list((tmp_path / "o").glob("*.png"))
+
+
+def test_readme_has_a_working_polars_example_per_table(small):
+    *_, out = small
+    text = (ROOT / "README.md").read_text()
+    sec = text[text.index("### Post-processing with polars"):]
+    code = re.findall(r"```python\n(.*?)```", sec, re.S)[1]
+    for name in ("runs", "instabilities", "probability", "summary", "table3", "wheel_modes"):
+        assert f'"{name}.parquet"' in code, name
+    exec(code.replace('r = "results/"', f'r = "{out}/"'), {})
