@@ -108,7 +108,8 @@ def figure5(study, tables: dict[str, pl.DataFrame], modal_table: Path, path: Pat
     busy = [(op, inst.filter(pl.col("case") == op.name)) for op in study.cases]
     quiet = [op for op, i in busy if not i.height]
     busy = [(op, i) for op, i in busy if i.height]
-    fig, gs = _style.new_figure(2.9 * len(busy) + 0.3 * len(quiet) + 1.2, nrows=max(1, len(busy)), ncols=1)
+    height = 2.9 * len(busy) + 0.3 * len(quiet) + 1.2 if busy else 0.2 * len(quiet) + 0.3  # text only
+    fig, gs = _style.new_figure(height, nrows=max(1, len(busy)), ncols=1)
     f, mob = _mobility(table, study) if busy else (None, None)
     panels = []
     for k, (op, i) in enumerate(busy):
@@ -137,10 +138,11 @@ def figure5(study, tables: dict[str, pl.DataFrame], modal_table: Path, path: Pat
     lines = [f"{_case_title(op)}: no instability in {counts[op.name]['runs']} runs (95 % upper bound of the squeal "
              f"probability {counts[op.name]['high']:.0%})." for op in quiet if op.name in counts]
     text = " ".join(lines) + (" " if lines else "")
-    bottom = _style.caption(fig, text + "Each marker is one instability (a Nyquist crossing) of one Monte Carlo run; colour "
+    legend_text = ("Each marker is one instability (a Nyquist crossing) of one Monte Carlo run; colour "
                    "and marker give the mechanism: falling friction if the dominant mode (or its degenerate pair), "
                    "alone on the rail, is negatively damped by the contact; mode coupling if it needs other modes. "
                    "Labels: the dominant wheel modes. Background: the wheel's point mobility at the contact point.")
+    bottom = _style.caption(fig, text + legend_text if busy else text.strip())
     if panels:
         handles, labels = [], []
         for a in (panels[0][0], panels[0][1]):
@@ -207,7 +209,8 @@ def figure6(study, tables: dict[str, pl.DataFrame], path: Path | None = None):
         ax.bar(xs, val, w * 0.92, color=col, label=f"{name} ({c['squealing'][0]}/{c['runs'][0]} runs squeal)")
         ax.errorbar(xs, val, yerr=[val - low, high - val], fmt="none", ecolor="0.15", elinewidth=0.7, capsize=1.5)
     ax.set_xticks(x, cats, rotation=45, ha="right")
-    ax.set_xlim(-0.6, len(cats) - 0.4)
+    pad = max(0.0, (4 - len(cats)) / 2)  # a few categories keep a bar width like many
+    ax.set_xlim(-0.6 - pad, len(cats) - 0.4 + pad)
     ax.set_ylim(0, 1.05)
     ax.set_xlabel("unstable wheel mode (by frequency)")
     ax.set_ylabel("probability of squeal per run (–)")

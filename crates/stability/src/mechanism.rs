@@ -74,7 +74,11 @@ fn condensed_law(model: &Model, laws: &[Law], w: f64) -> Vec<C64> {
     let mut lhs = vec![C64::new(0.0, 0.0); m * m];
     for i in 0..m {
         for j in 0..m {
-            let mut v = if i == j { C64::new(1.0, 0.0) } else { C64::new(0.0, 0.0) };
+            let mut v = if i == j {
+                C64::new(1.0, 0.0)
+            } else {
+                C64::new(0.0, 0.0)
+            };
             for k in 0..m {
                 v -= a[i * m + k] * yr[k * m + j];
             }
@@ -144,7 +148,8 @@ fn group_feedback(wheel: &WheelModes, k_mat: &[C64], r: usize) -> f64 {
     let fr = wheel.frequency()[r];
     if wheel.pair_shift(r).is_some() {
         if let Some(p) = wheel.pairs().iter().find(|p| p.cos == r || p.sin == r) {
-            return 0.5 * (modal_k(wheel, k_mat, p.cos, p.cos) + modal_k(wheel, k_mat, p.sin, p.sin)).re;
+            return 0.5
+                * (modal_k(wheel, k_mat, p.cos, p.cos) + modal_k(wheel, k_mat, p.sin, p.sin)).re;
         }
     }
     let group: Vec<usize> = (0..wheel.n_modes())
