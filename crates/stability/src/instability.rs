@@ -4,9 +4,13 @@
 /// Objective mechanism classification of an instability.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Mechanism {
-    /// The dominant wheel mode is negatively damped by the contact: `ψᵀ A_v ψ > 2 ζ ω` (its
-    /// effective damping ratio is negative); for a degenerate cos/sin pair, its most
-    /// fed-back combination is (see `group_feedback`).
+    /// The dominant wheel mode (or a combination of its degenerate cos/sin group), alone on
+    /// the rail with the full contact, is negatively damped: a single-mode friction
+    /// instability. The energy comes from the falling creep slope or, where that slope is
+    /// near zero, from the friction force's normal-load variation through the rail; either
+    /// way, in the paper's cases it needs the falling friction (with λ = 0 the creep slope
+    /// damps it). Caveat: on a flexible rail a contact with zero creep slope can destabilise
+    /// one mode through the normal-load variation alone; it is labelled so too.
     FallingFriction,
     /// The dominant mode (or degenerate group) alone is stable: the instability needs modes
     /// of different frequencies exchanging energy through the contact coupling.
