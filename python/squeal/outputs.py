@@ -23,7 +23,7 @@ Z95 = 1.959963984540054
 UNITS: dict[str, str] = {
     "case": "", "run": "", "mode": "", "mode_label": "", "mechanism": "", "error": "", "n_unstable": "",
     "normal_load": "N", "speed": "m/s", "kappa": "-", "lambda": "-", "contact_angle": "rad",
-    "xi": "-", "eta": "-", "phi": "1/m", "lateral_position": "m",
+    "xi": "-", "eta": "-", "phi": "1/m", "lateral_position": "m", "mu": "-",
     "frequency": "Hz", "margin": "-", "mode_frequency": "Hz", "effective_damping": "-", "nodal_diameters": "",
     "mode_type": "",
     "runs": "", "failed": "", "squealing_runs": "", "instabilities": "",
