@@ -67,7 +67,18 @@ def equivalent_conicity(
 import numpy as np
 from numpy.typing import NDArray
 
-_Friction = tuple[str, float, float, float, bool]  # (kind, p1, p2, p3, include_spin)
+class _FrictionLaw:
+    """A friction law, checked once when built."""
+
+    @staticmethod
+    def constant(mu: float) -> _FrictionLaw: ...
+    @staticmethod
+    def falling(mu0: float, kappa: float, lambda_: float, include_spin: bool) -> _FrictionLaw: ...
+    @staticmethod
+    def exponential(mu0: float, a_ratio: float, b_decay: float, include_spin: bool) -> _FrictionLaw: ...
+    @property
+    def static_mu(self) -> float: ...
+
 _Hertz = tuple[float, float, float, float, float, float, float]  # a, b, approach, p0, k, A, B
 
 def mech_hertz(normal_force: float, curvature_long: float, curvature_lat: float, e_star: float) -> _Hertz: ...
@@ -79,7 +90,7 @@ def mech_contact_modulus(e1: float, nu1: float, e2: float, nu2: float) -> float:
 def mech_kalker_coefficients(a_over_b: float, poisson: float) -> tuple[float, float, float, float]: ...
 def mech_creep_forces(
     model: str, normal_force: float, a: float, b: float, shear_modulus: float, poisson: float,
-    xi: NDArray[np.float64], eta: NDArray[np.float64], phi: NDArray[np.float64], friction: _Friction,
+    xi: NDArray[np.float64], eta: NDArray[np.float64], phi: NDArray[np.float64], friction: _FrictionLaw,
     speed: float, nx: int, ny: int, bound: str, k_a: float, k_s: float,
 ) -> NDArray[np.float64]: ...  # flat [Fx, Fy, Mz, mu] per point
 def mech_saturation_creepage(
@@ -88,7 +99,7 @@ def mech_saturation_creepage(
 ) -> float: ...
 def mech_linearise(
     model: str, normal_force: float, speed: float, a: float, b: float, shear_modulus: float,
-    poisson: float, xi: float, eta: float, phi: float, friction: _Friction, nx: int, ny: int,
+    poisson: float, xi: float, eta: float, phi: float, friction: _FrictionLaw, nx: int, ny: int,
     bound: str, k_a: float, k_s: float,
 ) -> tuple[float, list[float], list[float]]: ...
 def mech_linearise_fastsim_falling(
@@ -151,21 +162,71 @@ import numpy as _np
 from numpy.typing import NDArray as _NDArray
 from typing import Any as _Any, Callable as _Callable
 
-# Rail spec: (kind, vertical[11], lateral[11], table_frequency, table_values.real, table_values.imag);
-# kind "modal": (kind, frequencies, damping, [], shapes (n, 4) flat, [])
-_RailSpec = tuple[str, list[float], list[float], list[float], list[float], list[float]]
+DIRECTIONS: list[str]
+PAPER_DIRECTIONS: list[str]
+RAIL_MODELS: list[str]
+BEAM_FIELDS: list[str]
+
 # Contact spec: (N, V, k_N, jacobian[9] row-major, steady_force[3], contact_angle)
 _ContactSpec = tuple[float, float, float, list[float], list[float], float]
 # degenerate pairs (cos, sin, n), angular speed (rad/s), rolling radius (m)
 _RotationSpec = tuple[list[tuple[int, int, int]], float, float | None]
 
-def _stability_rail_defaults() -> tuple[list[float], list[float]]: ...
-def _stability_rail_mobility(
-    spec: _RailSpec, frequency: _NDArray[_np.float64], contact_angle: float
-) -> _NDArray[_np.complex128]: ...
+class _Rail:
+    """A rail model, checked once when built."""
+
+    @staticmethod
+    def rigid() -> _Rail: ...
+    @staticmethod
+    def beam(model: str, vertical: dict[str, float], lateral: dict[str, float]) -> _Rail: ...
+    @staticmethod
+    def table(frequency: _NDArray[_np.float64], mobility: _NDArray[_np.complex128]) -> _Rail: ...
+    @staticmethod
+    def modal(frequency: _NDArray[_np.float64], damping: _NDArray[_np.float64],
+              shapes: _NDArray[_np.float64]) -> _Rail: ...
+    @staticmethod
+    def uic60() -> tuple[dict[str, float], dict[str, float]]: ...
+    @property
+    def model(self) -> str: ...
+    def mobility(self, frequency: _NDArray[_np.float64], contact_angle: float) -> _NDArray[_np.complex128]: ...
+
+class _ModalTable:
+    """A wheel's modal table, read and checked once."""
+
+    @staticmethod
+    def read(path: str) -> _ModalTable: ...
+    @property
+    def path(self) -> str: ...
+    @property
+    def n_modes(self) -> int: ...
+    def modes_at(
+        self, y: list[float], angle: list[float], side: str, damping_rule: str, low_damping: float,
+        per_mode: list[float],
+    ) -> tuple[list[float], list[float], list[float], list[int], list[str], list[tuple[int, int, int]],
+               float | None]: ...
+
+class _MonteCarlo:
+    """A Monte Carlo study, built and checked once, run chunk by chunk."""
+
+    def __init__(
+        self, *, nominal: dict[str, _Any], others: list[dict[str, _Any]], ranges: dict[str, _Any], seed: int,
+        rail: _Rail, f_min: float, f_max: float, base_points: int, directions: list[str], rotation: bool,
+        threads: int, table: _ModalTable | None = None, side: str = "left", damping_rule: str = "paper",
+        low_damping: float = 1e-3, frequency: list[float] | None = None, damping: list[float] | None = None,
+        shapes: list[float] | None = None, pairs: list[tuple[int, int, int]] = ...,
+        rolling_radius: float | None = None, contact_model: str = "fastsim", nx: int = 50, ny: int = 50,
+        bound: str = "parabolic", k_a: float = 1.0, k_s: float = 1.0, shear_modulus: float = ...,
+        poisson: float = 0.3,
+        linearise: _Callable[[dict[str, _Any]], tuple[float, float, float, tuple[float, ...], tuple[float, ...]]]
+        | None = None,
+    ) -> None: ...
+    @property
+    def python_calls(self) -> int: ...
+    def run(self, start: int, stop: int) -> dict[str, _Any]: ...
+
 def _stability_nyquist(
     frequency: list[float], damping: list[float], n_contacts: int, shapes: list[float],
-    contacts: list[_ContactSpec], rail_spec: _RailSpec, f_min: float, f_max: float, base_points: int,
+    contacts: list[_ContactSpec], rail: _Rail, f_min: float, f_max: float, base_points: int,
     directions: list[str], rot: _RotationSpec,
 ) -> dict[str, _Any]: ...
 def _stability_wheel_mobility(
@@ -174,39 +235,53 @@ def _stability_wheel_mobility(
 ) -> _NDArray[_np.complex128]: ...
 def _stability_poles(
     frequency: list[float], damping: list[float], n_contacts: int, shapes: list[float],
-    contacts: list[_ContactSpec], rail_spec: _RailSpec, directions: list[str], rot: _RotationSpec,
+    contacts: list[_ContactSpec], rail: _Rail, directions: list[str], rot: _RotationSpec,
 ) -> tuple[_NDArray[_np.float64], _NDArray[_np.float64]]: ...
-def _stability_monte_carlo(
-    frequency: list[float], damping: list[float], shapes: list[float],
-    linearise: _Callable[[dict[str, _Any]], tuple[float, float, float, list[float], list[float]]],
-    nominal: list[float], ranges: list[float], rail_spec: _RailSpec, f_min: float, f_max: float,
-    base_points: int, seed: int, start: int, stop: int, threads: int,
-    table: tuple[str, str, str, float] | None, directions: list[str], rot: _RotationSpec, rotation: bool,
-    others: list[list[float]],
-) -> dict[str, _Any]: ...
-def _stability_modes_from_table(
-    path: str, y: list[float], angle: list[float], side: str, damping: str, low_damping: float,
-    per_mode: list[float],
-) -> tuple[list[float], list[float], list[float], list[int], list[str], list[tuple[int, int, int]],
-           float | None]: ...
 
 # --- curving --------------------------------------------------------------------------
 
 def curving_builtin_names() -> list[str]: ...
-def curving_builtin_text(name: str) -> str: ...
-def curving_parse_vehicle(text: str, file: str) -> dict[str, object]: ...
+
+class _Vehicle:
+    """A vehicle, parsed and checked once."""
+
+    @staticmethod
+    def builtin(name: str) -> _Vehicle: ...
+    @staticmethod
+    def from_toml(text: str, file: str) -> _Vehicle: ...
+    @staticmethod
+    def read(path: str) -> _Vehicle: ...
+    @staticmethod
+    def from_dict(d: dict[str, object]) -> _Vehicle: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def description(self) -> str: ...
+    @property
+    def bodies(self) -> list[str]: ...
+    @property
+    def wheelsets(self) -> list[str]: ...
+    @property
+    def mass(self) -> float: ...
+    @property
+    def toml(self) -> str: ...
+
+class _Track:
+    """A constant curve and its rails, checked once."""
+
+    def __init__(
+        self, radius: float, cant: float, *, direction: str, gauge: float, rail_distance: float, rail: str,
+        inclination: float, friction: tuple[float, float], gauge_face_friction: float | None,
+    ) -> None: ...
+    @property
+    def balance_speed(self) -> float: ...
+    @property
+    def cant_angle(self) -> float: ...
+    def cant_deficiency_acceleration(self, speed: float) -> float: ...
+
 def curving_solve(
-    text: str,
-    file: str,
-    radius: float,
-    direction: str,
-    cant: float,
-    gauge: float,
-    rail_distance: float,
-    rail: str,
-    inclination: float,
-    friction: tuple[float, float],
-    gauge_face_friction: float | None,
+    vehicle: _Vehicle,
+    track: _Track,
     speed: float,
     creep_model: str,
     two_cone: bool,

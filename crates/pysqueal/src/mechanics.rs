@@ -326,7 +326,7 @@ fn mech_linearise_fastsim_falling<'py>(
     eta: PyReadonlyArray1<'py, f64>,
     phi: PyReadonlyArray1<'py, f64>,
     mu0: PyReadonlyArray1<'py, f64>,
-    lambda: PyReadonlyArray1<'py, f64>,
+    lambda_: PyReadonlyArray1<'py, f64>,
     kappa: PyReadonlyArray1<'py, f64>,
     shear_modulus: f64,
     poisson: f64,
@@ -343,7 +343,7 @@ fn mech_linearise_fastsim_falling<'py>(
         &eta,
         &phi,
         &mu0,
-        &lambda,
+        &lambda_,
         &kappa,
     ]
     .iter()
