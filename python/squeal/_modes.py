@@ -33,12 +33,6 @@ class WheelModes:
             s = s[:, None, :]
         if s.shape[0] != f.size or s.shape[2] != 4:
             raise _bad("shapes", f"must be (n_modes, 4) or (n_modes, n_contacts, 4) with n_modes = {f.size}, got {np.shape(shapes)}")
-        if z.shape != f.shape:
-            raise _bad("damping", f"shape {z.shape} differs from frequency {f.shape}")
-        if np.any(f <= 0):
-            raise _bad("frequency", "natural frequencies must be > 0 Hz")
-        if np.any(z < 0) or np.any(z >= 1):
-            raise _bad("damping", "damping ratios must satisfy 0 <= ζ < 1")
         self.frequency, self.damping, self.shapes = f, z, np.ascontiguousarray(s)
         n = f.size
         self.nodal_diameters = None if nodal_diameters is None else np.asarray(nodal_diameters, dtype=np.int64)
@@ -54,6 +48,9 @@ class WheelModes:
         if self.mode_type is not None:
             if len(self.mode_type) != n or any(t not in MODE_TYPES for t in self.mode_type):
                 raise _bad("mode_type", f"one of {MODE_TYPES} per mode")
+        # frequencies, damping ratios, pairs and radius are checked once, by the native modes
+        self._native = _squeal._WheelModes(self.frequency, self.damping, self.shapes, self.pairs,
+                                           self.rolling_radius)
 
     @classmethod
     def from_table(cls, path, y, contact_angle=0.0, *, side: str = "left", damping="paper",
@@ -85,18 +82,12 @@ class WheelModes:
     def n_contacts(self) -> int:
         return self.shapes.shape[1]
 
-    def _args(self):
-        return self.frequency.tolist(), self.damping.tolist(), self.n_contacts, self.shapes.ravel().tolist()
-
-    def _rot(self, rotation: float = 0.0):
-        return self.pairs, _scalar("rotation", rotation), self.rolling_radius
-
     def mobility(self, frequency, rotation: float = 0.0) -> np.ndarray:
         """Y(ω) = Σ iω ψψᵀ/(ω_r² − ω² + 2iζω_rω), complex ``(n, 4·n_contacts, 4·n_contacts)``;
         with ``rotation`` (rad/s) the pairs as travelling waves (see :func:`analyse`)."""
         f = _finite_array("frequency", frequency, (0, 1)).reshape(-1)
         m = 4 * self.n_contacts
-        y = _squeal._stability_wheel_mobility(*self._args(), self._rot(rotation), f)
+        y = self._native.mobility(np.ascontiguousarray(f), _scalar("rotation", rotation))
         return np.asarray(y).reshape(f.size, m, m)
 
 

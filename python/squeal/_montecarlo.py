@@ -252,8 +252,7 @@ class MonteCarloStudy:
             wheel = wheel.at([nominal.lateral_position, *(o.lateral_position for o in others)],
                              [nominal.contact_angle, *(o.contact_angle for o in others)])
         elif isinstance(wheel, WheelModes):
-            kw.update(frequency=wheel.frequency.tolist(), damping=wheel.damping.tolist(),
-                      shapes=wheel.shapes.ravel().tolist(), pairs=wheel.pairs, rolling_radius=wheel.rolling_radius)
+            kw["modes"] = wheel._native
         if not isinstance(wheel, WheelModes) or wheel.n_contacts != 1 + len(others):
             raise _bad("wheel", f"must be WheelModes with {1 + len(others)} contact point(s) or a TableWheel")
         if linearise is None:

@@ -169,8 +169,19 @@ BEAM_FIELDS: list[str]
 
 # Contact spec: (N, V, k_N, jacobian[9] row-major, steady_force[3], contact_angle)
 _ContactSpec = tuple[float, float, float, list[float], list[float], float]
-# degenerate pairs (cos, sin, n), angular speed (rad/s), rolling radius (m)
-_RotationSpec = tuple[list[tuple[int, int, int]], float, float | None]
+
+class _WheelModes:
+    """Wheel modes at the contact point(s), checked once."""
+
+    def __init__(
+        self, frequency: _NDArray[_np.float64], damping: _NDArray[_np.float64], shapes: _NDArray[_np.float64],
+        pairs: list[tuple[int, int, int]], rolling_radius: float | None,
+    ) -> None: ...
+    @property
+    def n_modes(self) -> int: ...
+    @property
+    def n_contacts(self) -> int: ...
+    def mobility(self, frequency: _NDArray[_np.float64], rotation: float) -> _NDArray[_np.complex128]: ...
 
 class _Rail:
     """A rail model, checked once when built."""
@@ -212,9 +223,7 @@ class _MonteCarlo:
         self, *, nominal: dict[str, _Any], others: list[dict[str, _Any]], ranges: dict[str, _Any], seed: int,
         rail: _Rail, f_min: float, f_max: float, base_points: int, directions: list[str], rotation: bool,
         threads: int, table: _ModalTable | None = None, side: str = "left", damping_rule: str = "paper",
-        low_damping: float = 1e-3, frequency: list[float] | None = None, damping: list[float] | None = None,
-        shapes: list[float] | None = None, pairs: list[tuple[int, int, int]] = ...,
-        rolling_radius: float | None = None, contact_model: str = "fastsim", nx: int = 50, ny: int = 50,
+        low_damping: float = 1e-3, modes: _WheelModes | None = None, contact_model: str = "fastsim", nx: int = 50, ny: int = 50,
         bound: str = "parabolic", k_a: float = 1.0, k_s: float = 1.0, shear_modulus: float = ...,
         poisson: float = 0.3,
         linearise: _Callable[[dict[str, _Any]], tuple[float, float, float, tuple[float, ...], tuple[float, ...]]]
@@ -225,17 +234,11 @@ class _MonteCarlo:
     def run(self, start: int, stop: int) -> dict[str, _Any]: ...
 
 def _stability_nyquist(
-    frequency: list[float], damping: list[float], n_contacts: int, shapes: list[float],
-    contacts: list[_ContactSpec], rail: _Rail, f_min: float, f_max: float, base_points: int,
-    directions: list[str], rot: _RotationSpec,
+    wheel: _WheelModes, rotation: float, contacts: list[_ContactSpec], rail: _Rail, f_min: float, f_max: float,
+    base_points: int, directions: list[str],
 ) -> dict[str, _Any]: ...
-def _stability_wheel_mobility(
-    frequency: list[float], damping: list[float], n_contacts: int, shapes: list[float], rot: _RotationSpec,
-    at: _NDArray[_np.float64],
-) -> _NDArray[_np.complex128]: ...
 def _stability_poles(
-    frequency: list[float], damping: list[float], n_contacts: int, shapes: list[float],
-    contacts: list[_ContactSpec], rail: _Rail, directions: list[str], rot: _RotationSpec,
+    wheel: _WheelModes, rotation: float, contacts: list[_ContactSpec], rail: _Rail, directions: list[str],
 ) -> tuple[_NDArray[_np.float64], _NDArray[_np.float64]]: ...
 
 # --- curving --------------------------------------------------------------------------

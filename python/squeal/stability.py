@@ -121,14 +121,15 @@ def analyse(
     cs = _contacts(contact, contact_angle, wheel.n_contacts)
     dirs = _directions(directions)
     if method == "poles":
-        f, g = _squeal._stability_poles(*wheel._args(), cs, rail._native, dirs, wheel._rot(rotation))
+        f, g = _squeal._stability_poles(wheel._native, _scalar("rotation", rotation), cs, rail._native, dirs)
         keep = (np.asarray(g) > 0) & (np.asarray(f) >= 0)
         return pl.DataFrame({"frequency": np.asarray(f)[keep], "growth_rate": np.asarray(g)[keep]})
     if method != "nyquist":
         raise _bad("method", f'must be "nyquist" or "poles", got {method!r}')
     if not isinstance(base_points, int) or base_points < 2:
         raise _bad("base_points", "must be an integer >= 2")
-    d = _squeal._stability_nyquist(*wheel._args(), cs, rail._native, a, b, base_points, dirs, wheel._rot(rotation))
+    d = _squeal._stability_nyquist(wheel._native, _scalar("rotation", rotation), cs, rail._native, a, b,
+                                   base_points, dirs)
     df = pl.DataFrame(
         {k: d[k] for k in ("frequency", "margin", "mode", "mode_frequency", "effective_damping", "mechanism", "branch")},
         schema={"frequency": pl.Float64, "margin": pl.Float64, "mode": pl.Int64, "mode_frequency": pl.Float64,
@@ -146,8 +147,8 @@ def crossings(wheel: WheelModes, contact, *, rail=None, f_min=50.0, f_max=10000.
     rail = _rail(rail)
     a, b = _band(f_min, f_max)
     cs = _contacts(contact, contact_angle, wheel.n_contacts)
-    d = _squeal._stability_nyquist(*wheel._args(), cs, rail._native, a, b, base_points, _directions(directions),
-                                   wheel._rot(rotation))
+    d = _squeal._stability_nyquist(wheel._native, _scalar("rotation", rotation), cs, rail._native, a, b,
+                                   base_points, _directions(directions))
     return pl.DataFrame(
         {"frequency": d["crossing_frequency"], "real": d["crossing_real"], "branch": d["crossing_branch"],
          "downward": d["crossing_downward"]},

@@ -8,6 +8,7 @@ mod curving;
 mod error;
 mod geometry;
 mod mechanics;
+mod modes;
 mod montecarlo;
 mod profiles;
 mod rail;
@@ -26,6 +27,7 @@ fn _squeal(m: &Bound<'_, PyModule>) -> PyResult<()> {
     wheel::register(m)?;
     stability::register(m)?;
     rail::register(m)?;
+    modes::register(m)?;
     table::register(m)?;
     montecarlo::register(m)?;
     curving::register(m)?;

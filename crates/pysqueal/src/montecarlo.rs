@@ -6,7 +6,8 @@
 
 use crate::error::{BindError, BindResult, detached};
 use crate::rail::PyRail;
-use crate::stability::{options, set_instabilities, wheel};
+use crate::modes::PyWheelModes;
+use crate::stability::{options, set_instabilities};
 use crate::table::{self, PyModalTable};
 use contact::Error;
 use contact::mechanics::LinearContact;
@@ -109,8 +110,7 @@ impl PyMonteCarlo {
     #[new]
     #[pyo3(signature = (*, nominal, others, ranges, seed, rail, f_min, f_max, base_points,
         directions, rotation, threads, table=None, side="left", damping_rule="paper",
-        low_damping=1e-3, frequency=None, damping=None, shapes=None, pairs=Vec::new(),
-        rolling_radius=None, contact_model="fastsim", nx=50, ny=50, bound="parabolic",
+        low_damping=1e-3, modes=None, contact_model="fastsim", nx=50, ny=50, bound="parabolic",
         k_a=1.0, k_s=1.0, shear_modulus=8.076923076923077e10, poisson=0.3, linearise=None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
@@ -130,11 +130,7 @@ impl PyMonteCarlo {
         side: &str,
         damping_rule: &str,
         low_damping: f64,
-        frequency: Option<Vec<f64>>,
-        damping: Option<Vec<f64>>,
-        shapes: Option<Vec<f64>>,
-        pairs: Vec<(usize, usize, u32)>,
-        rolling_radius: Option<f64>,
+        modes: Option<PyRef<'_, PyWheelModes>>,
         contact_model: &str,
         nx: usize,
         ny: usize,
@@ -171,23 +167,17 @@ impl PyMonteCarlo {
             mu: n0.mu,
             semi_axes: n0.semi_axes,
         };
-        let wheel_source = match (table, frequency, damping, shapes) {
-            (Some(t), None, None, None) => WheelSource::Table {
+        let wheel_source = match (table, modes) {
+            (Some(t), None) => WheelSource::Table {
                 table: (*t.inner).clone(),
                 side: Side::parse("side", side).map_err(BindError::from)?,
                 damping: table::damping(damping_rule, low_damping, Vec::new())?,
             },
-            (None, Some(f), Some(z), Some(s)) => WheelSource::Modes(wheel(
-                &f,
-                &z,
-                1 + others.len(),
-                &s,
-                &(pairs, 0.0, rolling_radius),
-            )?),
+            (None, Some(w)) => WheelSource::Modes((*w.inner).clone()),
             _ => {
                 return Err(BindError::from(Error::input(
                     "wheel",
-                    "give either a modal table or frequency, damping and shapes",
+                    "give either a modal table or wheel modes",
                 ))
                 .into());
             }

@@ -3,11 +3,11 @@
 //! study is `montecarlo.rs`, the rail `rail.rs`, the modal table `table.rs`.
 
 use crate::error::{BindResult, detached};
+use crate::modes::PyWheelModes;
 use crate::rail::PyRail;
 use contact::Error;
 use contact::mechanics::LinearContact;
-use num_complex::Complex64 as C64;
-use numpy::{PyArray1, PyReadonlyArray1};
+use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use squeal_core::Named;
@@ -15,11 +15,9 @@ use stability::coupling::{Contact, Directions, Model};
 use stability::nyquist::{Instability, NyquistOptions, Scratch, nyquist};
 use stability::poles::closed_loop_poles;
 use stability::rail::Rail;
-use stability::rotation::Pair;
 use stability::wheel::WheelModes;
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    m.add_function(wrap_pyfunction!(_stability_wheel_mobility, m)?)?;
     m.add_function(wrap_pyfunction!(_stability_nyquist, m)?)?;
     m.add_function(wrap_pyfunction!(_stability_poles, m)?)?;
     m.add("DIRECTIONS", squeal_core::names::Direction::names())?;
@@ -49,60 +47,6 @@ fn linear(c: &ContactSpec) -> BindResult<Contact> {
     })
 }
 
-/// Wheel mobility in the contact frame, flat `(n, m, m)` complex with `m = 4·n_contacts`
-/// (modal superposition; rotating pairs as travelling waves).
-#[pyfunction]
-fn _stability_wheel_mobility<'py>(
-    py: Python<'py>,
-    frequency: Vec<f64>,
-    damping: Vec<f64>,
-    n_contacts: usize,
-    shapes: Vec<f64>,
-    rot: RotationSpec,
-    at: PyReadonlyArray1<'py, f64>,
-) -> PyResult<Bound<'py, PyArray1<C64>>> {
-    let f = at.as_slice()?.to_vec();
-    let out = detached(py, move || {
-        let w = wheel(&frequency, &damping, n_contacts, &shapes, &rot)?;
-        let m = n_contacts * 4;
-        let mut out = vec![C64::new(0.0, 0.0); f.len() * m * m];
-        for (k, &x) in f.iter().enumerate() {
-            if !(x.is_finite() && x > 0.0) {
-                return Err(
-                    Error::input("frequency", format!("must be finite and > 0, got {x}")).into(),
-                );
-            }
-            w.mobility_into(x, &mut out[k * m * m..(k + 1) * m * m]);
-        }
-        Ok(out)
-    })?;
-    Ok(PyArray1::from_vec(py, out))
-}
-
-/// Degenerate pairs `(cos, sin, n)`, angular speed (rad/s) and rolling radius of a wheel.
-type RotationSpec = (Vec<(usize, usize, u32)>, f64, Option<f64>);
-
-pub(crate) fn wheel(
-    freq: &[f64],
-    damping: &[f64],
-    n_contacts: usize,
-    shapes: &[f64],
-    rot: &RotationSpec,
-) -> BindResult<WheelModes> {
-    let pairs = rot
-        .0
-        .iter()
-        .map(|&(cos, sin, n)| Pair { cos, sin, n })
-        .collect();
-    let mut w = WheelModes::new(freq.to_vec(), damping.to_vec(), n_contacts, shapes.to_vec())?
-        .with_pairs(pairs)?
-        .with_rotation(rot.1)?;
-    if let Some(r) = rot.2 {
-        w = w.with_rolling_radius(r)?;
-    }
-    Ok(w)
-}
-
 pub(crate) fn options(f_min: f64, f_max: f64, base_points: usize) -> NyquistOptions {
     let mut o = NyquistOptions {
         f_min,
@@ -113,18 +57,12 @@ pub(crate) fn options(f_min: f64, f_max: f64, base_points: usize) -> NyquistOpti
     o
 }
 
-#[allow(clippy::too_many_arguments)]
 fn model(
-    freq: &[f64],
-    damping: &[f64],
-    n_contacts: usize,
-    shapes: &[f64],
+    w: WheelModes,
     contacts: &[ContactSpec],
     rail: &Rail,
     directions: &[String],
-    rot: &RotationSpec,
 ) -> BindResult<Model> {
-    let w = wheel(freq, damping, n_contacts, shapes, rot)?;
     let cs = contacts
         .iter()
         .map(linear)
@@ -155,30 +93,18 @@ pub(crate) fn set_instabilities(py: Python<'_>, d: &Bound<'_, PyDict>, inst: &[&
 #[pyfunction]
 fn _stability_nyquist<'py>(
     py: Python<'py>,
-    frequency: Vec<f64>,
-    damping: Vec<f64>,
-    n_contacts: usize,
-    shapes: Vec<f64>,
+    wheel: PyRef<'_, PyWheelModes>,
+    rotation: f64,
     contacts: Vec<ContactSpec>,
     rail: PyRef<'_, PyRail>,
     f_min: f64,
     f_max: f64,
     base_points: usize,
     directions: Vec<String>,
-    rot: RotationSpec,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let rail = rail.inner.clone();
+    let (rail, wheel) = (rail.inner.clone(), wheel.turning(rotation)?);
     let r = detached(py, move || {
-        let m = model(
-            &frequency,
-            &damping,
-            n_contacts,
-            &shapes,
-            &contacts,
-            &rail,
-            &directions,
-            &rot,
-        )?;
+        let m = model(wheel, &contacts, &rail, &directions)?;
         Ok(nyquist(
             &m,
             &options(f_min, f_max, base_points),
@@ -215,27 +141,15 @@ fn _stability_nyquist<'py>(
 #[pyfunction]
 fn _stability_poles<'py>(
     py: Python<'py>,
-    frequency: Vec<f64>,
-    damping: Vec<f64>,
-    n_contacts: usize,
-    shapes: Vec<f64>,
+    wheel: PyRef<'_, PyWheelModes>,
+    rotation: f64,
     contacts: Vec<ContactSpec>,
     rail: PyRef<'_, PyRail>,
     directions: Vec<String>,
-    rot: RotationSpec,
 ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>)> {
-    let rail = rail.inner.clone();
+    let (rail, wheel) = (rail.inner.clone(), wheel.turning(rotation)?);
     let p = detached(py, move || {
-        let m = model(
-            &frequency,
-            &damping,
-            n_contacts,
-            &shapes,
-            &contacts,
-            &rail,
-            &directions,
-            &rot,
-        )?;
+        let m = model(wheel, &contacts, &rail, &directions)?;
         Ok(closed_loop_poles(&m)?)
     })?;
     Ok((
