@@ -183,3 +183,18 @@ def test_constants_come_from_the_engine():
     assert st.TimoshenkoRail().model == "timoshenko" and st.RigidRail().model == "rigid"
     assert set(_squeal.RAIL_MODELS) == {"rigid", "euler_bernoulli", "timoshenko", "table", "modal"}
     assert math.isclose(st.FallingFrictionContact().shear_modulus, 2.1e11 / 2.6)
+
+
+@pytest.mark.parametrize("paper_inputs, counts", [(True, [34, 0, 0]), (False, [16, 0, 0])])
+def test_reproduce_gives_the_readme_counts(tmp_path, monkeypatch, paper_inputs, counts):
+    """The README's results table (50 runs, seed 0): squealing runs per case on both routes,
+    and the same runs and instabilities on 1 and 2 threads. A regression pin of our own
+    numbers (not of the paper's): a change that moves them must say why in the README."""
+    monkeypatch.setenv("SQUEAL_CACHE", str(tmp_path / "cache"))
+    s = case.paper_study()
+    kw = dict(paper_inputs=paper_inputs, progress=False, figures=False, echo=lambda *_: None)
+    one = study.run(s, tmp_path / "one", threads=1, **kw)
+    two = study.run(s, tmp_path / "two", threads=2, **kw)
+    assert one["summary"]["squealing_runs"].to_list() == counts
+    assert one["runs"].height == 150 and one["instabilities"].height > 0
+    assert one["runs"].equals(two["runs"]) and one["instabilities"].equals(two["instabilities"])
