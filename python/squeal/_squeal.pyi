@@ -243,6 +243,8 @@ def _stability_poles(
 
 # --- curving --------------------------------------------------------------------------
 
+TRACK_DEFAULTS: dict[str, object]
+
 def curving_builtin_names() -> list[str]: ...
 
 class _Vehicle:

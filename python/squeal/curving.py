@@ -27,6 +27,9 @@ import polars as pl
 from squeal import _squeal
 from squeal.errors import InputError
 
+#: Track defaults (gauge, rail distance, rail, inclination, μ), defined once in the curving crate.
+_TRACK: dict = dict(_squeal.TRACK_DEFAULTS)
+
 __all__ = ["Vehicle", "Track", "TwoCone", "CurvingResult", "solve", "balance_speed", "builtin_names"]
 
 
@@ -121,18 +124,18 @@ class Track:
 
     radius: float
     cant: float
-    direction: str = "left"
-    gauge: float = 1.435
+    direction: str = _TRACK["direction"]
+    gauge: float = _TRACK["gauge"]
     rail: str | None = None
-    inclination: float = 1 / 40
-    friction: float | tuple[float, float] = 0.35
+    inclination: float = _TRACK["inclination"]
+    friction: float | tuple[float, float] = _TRACK["friction"]
     gauge_face_friction: float | None = None
-    rail_distance: float = 1.5
+    rail_distance: float = _TRACK["rail_distance"]
 
-    def __init__(self, radius: float, cant: float, *, direction: str = "left", gauge: float = 1.435,
-                 rail: str | None = None, inclination: float = 1 / 40,
-                 friction: float | tuple[float, float] = 0.35, gauge_face_friction: float | None = None,
-                 rail_distance: float = 1.5) -> None:
+    def __init__(self, radius: float, cant: float, *, direction: str = _TRACK["direction"],
+                 gauge: float = _TRACK["gauge"], rail: str | None = None, inclination: float = _TRACK["inclination"],
+                 friction: float | tuple[float, float] = _TRACK["friction"], gauge_face_friction: float | None = None,
+                 rail_distance: float = _TRACK["rail_distance"]) -> None:
         # Only types are checked here; every value is checked once, by the Rust track.
         mu = tuple(friction) if isinstance(friction, (tuple, list)) else (friction, friction)
         if len(mu) != 2:
@@ -142,7 +145,7 @@ class Track:
         if rail is not None and not isinstance(rail, str):
             raise _bad("rail", f"must be a profile name or None, got {rail!r}")
         values = {"radius": _number("radius", radius), "cant": _number("cant", cant), "direction": direction,
-                  "gauge": _number("gauge", gauge), "rail": rail or "60E1",
+                  "gauge": _number("gauge", gauge), "rail": rail or _TRACK["rail"],
                   "inclination": _number("inclination", inclination),
                   "friction": (_number("friction", mu[0]), _number("friction", mu[1])),
                   "gauge_face_friction": None if gauge_face_friction is None

@@ -15,6 +15,16 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(curving_solve, m)?)?;
     m.add_class::<PyVehicle>()?;
     m.add_class::<PyTrack>()?;
+    // The track defaults, written once (curving::Track::new): the Python API reads them.
+    let t = Track::new(1.0, Direction::Left, 0.0).map_err(BindError::from)?;
+    let d = PyDict::new(m.py());
+    d.set_item("direction", "left")?;
+    d.set_item("gauge", t.gauge)?;
+    d.set_item("rail_distance", t.rail_distance)?;
+    d.set_item("rail", &t.rail)?;
+    d.set_item("inclination", t.inclination)?;
+    d.set_item("friction", t.friction[0])?;
+    m.add("TRACK_DEFAULTS", d)?;
     Ok(())
 }
 
