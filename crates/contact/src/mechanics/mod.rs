@@ -6,6 +6,7 @@
 
 pub mod creep;
 pub mod elliptic;
+pub mod exact;
 pub mod fastsim;
 pub mod friction;
 pub mod hertz;
@@ -18,6 +19,7 @@ pub mod saturation;
 pub mod she;
 
 pub use creep::{CreepModel, creep_force};
+pub use exact::{ExactSolver, LocalFriction};
 pub use fastsim::{Bound, Fastsim};
 pub use friction::{FrictionLaw, PAPER_LAMBDA, total_creepage};
 pub use hertz::{

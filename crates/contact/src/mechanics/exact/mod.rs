@@ -1,0 +1,25 @@
+//! Exact rolling contact: Kalker's theory on a half-space grid, as CONTACT computes it
+//! (steady rolling, `T = 3`), for two bodies of equal elastic materials.
+//!
+//! * [`grid`]: the potential contact area and its elements;
+//! * [`influence`]: Love's / Cerruti's influence coefficients of uniform traction on a
+//!   rectangle;
+//! * [`convolution`]: FFT convolution with zero padding (rustfft);
+//! * [`normal`]: the normal problem (Polonsky–Keer constrained CG, total force prescribed);
+//! * [`tangential`]: the steady-rolling tangential problem (block Gauss–Seidel);
+//! * [`solver`]: [`ExactSolver`], the reusable solver of one patch;
+//! * [`coefficients`]: Kalker's C11…C33 from the solver's linear limit.
+
+pub mod coefficients;
+pub mod convolution;
+pub mod grid;
+pub mod influence;
+pub mod normal;
+pub mod solver;
+pub mod tangential;
+
+pub use coefficients::exact_creep_coefficients;
+pub use grid::Grid;
+pub use normal::NormalSolution;
+pub use solver::{ExactSolution, ExactSolver};
+pub use tangential::{LocalFriction, TangentialOptions, TangentialSolution};
