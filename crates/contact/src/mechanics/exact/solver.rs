@@ -125,11 +125,18 @@ impl ExactSolver {
         })
     }
 
-    /// Change the tangential iteration controls (`tol` > 0, `max_sweeps` ≥ 1).
+    /// Change the tangential iteration controls (`tol`, `gmres_rtol` > 0, counts ≥ 1).
     pub fn with_options(mut self, options: TangentialOptions) -> Result<Self> {
         positive("tol", options.tol)?;
-        if options.max_sweeps == 0 {
-            return Err(Error::input("max_sweeps", "must be >= 1"));
+        positive("gmres_rtol", options.gmres_rtol)?;
+        for (name, v) in [
+            ("max_newton", options.max_newton),
+            ("gmres_restart", options.gmres_restart),
+            ("gmres_max", options.gmres_max),
+        ] {
+            if v == 0 {
+                return Err(Error::input(name, "must be >= 1"));
+            }
         }
         self.options = options;
         Ok(self)

@@ -23,12 +23,13 @@
 //! `tol · max g`; a final FFT product gives the slip that is reported.
 
 use super::convolution::{Convolver, Spectrum};
+use super::gmres::{Operator, gmres};
 use super::grid::Grid;
 use crate::error::{Error, Result};
 
 /// Window of the in-sweep slip update: `WX` cells downstream, `WY` rows either side.
-pub const WX: usize = 8;
-pub const WY: usize = 3;
+pub const WX: usize = 1;
+pub const WY: usize = 1;
 
 /// Friction law applied element by element.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -140,7 +141,7 @@ impl RollingKernel {
         let byy = conv.spectrum(|x, y| b(x, y, 3));
         let mut window = Vec::new();
         for ky in -(WY as i64)..=(WY as i64) {
-            for kx in -(WX as i64)..=0 {
+            for kx in -(WX as i64)..=(WX as i64) {
                 window.push([b(kx, ky, 1), b(kx, ky, 2), b(kx, ky, 3)]);
             }
         }
@@ -154,7 +155,7 @@ impl RollingKernel {
 
     #[inline]
     fn w(&self, kx: i64, ky: i64) -> [f64; 3] {
-        self.window[((ky + WY as i64) as usize) * (WX + 1) + (kx + WX as i64) as usize]
+        self.window[((ky + WY as i64) as usize) * (2 * WX + 1) + (kx + WX as i64) as usize]
     }
 }
 
@@ -173,29 +174,157 @@ pub struct TangentialSolution {
     pub adhesion: Vec<bool>,
     pub n_adhesion: usize,
     pub n_slip: usize,
-    /// Gauss–Seidel sweeps used.
+    /// Newton steps used.
     pub sweeps: usize,
 }
 
 /// Iteration controls of the tangential solver.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TangentialOptions {
-    /// Stop when the largest traction change of a sweep is below `tol · max g`.
+    /// Stop when the largest residual traction `|p - Π(p - D⁻¹ s(p))|` is below `tol · max g`.
     pub tol: f64,
-    pub max_sweeps: usize,
+    /// Newton steps at most.
+    pub max_newton: usize,
+    /// GMRES: relative tolerance of each Newton step, restart length, products per step.
+    pub gmres_rtol: f64,
+    pub gmres_restart: usize,
+    pub gmres_max: usize,
 }
 
 impl Default for TangentialOptions {
     fn default() -> Self {
         Self {
             tol: 1e-9,
-            max_sweeps: 500,
+            max_newton: 60,
+            gmres_rtol: 1e-3,
+            gmres_restart: 40,
+            gmres_max: 400,
         }
     }
 }
 
-/// Solve the steady-rolling problem for the pressure `pn` on `grid`. `p` holds the initial
-/// traction guess on entry (zeros are fine) and is overwritten by `out`'s traction.
+/// Newton state: the residual `F(p) = p - Π(p - D⁻¹ s(p))` element by element (`Π` the exact
+/// element problem), its element Jacobians, and the operator of a Newton step.
+struct Newton<'a> {
+    nx: usize,
+    ny: usize,
+    pn: &'a [f64],
+    kernel: &'a RollingKernel,
+    conv: &'a mut Convolver,
+    friction: &'a LocalFriction,
+    wx: Vec<f64>,
+    wy: Vec<f64>,
+    d: [f64; 2],
+    /// `D⁻¹ E`: the upstream neighbour's share of the slip, relative to the element's own.
+    de: [f64; 2],
+    /// Element Jacobians `∂Π/∂q` (row-major 2 × 2) at the current iterate.
+    jp: Vec<[f64; 4]>,
+    slipping: Vec<bool>,
+    kx: Vec<f64>,
+    ky: Vec<f64>,
+}
+
+impl Newton<'_> {
+    /// `F(p)` into `f` (length 2n: x then y), the slip into `sx, sy`, and the element Jacobians.
+    fn residual(&mut self, p: &[f64], f: &mut [f64], sx: &mut [f64], sy: &mut [f64]) -> f64 {
+        let n = self.nx * self.ny;
+        let k = self.kernel;
+        self.conv
+            .apply2(&k.bxx, &k.bxy, &k.bxy, &k.byy, &p[..n], &p[n..], sx, sy);
+        let d = self.d;
+        let mut f2 = 0.0;
+        for i in 0..n {
+            sx[i] += self.wx[i];
+            sy[i] += self.wy[i];
+            if self.pn[i] <= 0.0 {
+                f[i] = p[i];
+                f[n + i] = p[n + i];
+                self.jp[i] = [0.0; 4];
+                self.slipping[i] = false;
+                continue;
+            }
+            let q = [p[i] - sx[i] / d[0], p[n + i] - sy[i] / d[1]];
+            let (pe, _, slip) = element(q, d, self.pn[i], self.friction);
+            f[i] = p[i] - pe[0];
+            f[n + i] = p[n + i] - pe[1];
+            f2 += f[i] * f[i] + f[n + i] * f[n + i];
+            self.slipping[i] = slip;
+            self.jp[i] = if slip {
+                let h = 1e-7 * q[0].hypot(q[1]);
+                let mut j = [0.0; 4];
+                for c in 0..2 {
+                    let (mut qp, mut qm) = (q, q);
+                    qp[c] += h;
+                    qm[c] -= h;
+                    let (a, _, _) = element(qp, d, self.pn[i], self.friction);
+                    let (b, _, _) = element(qm, d, self.pn[i], self.friction);
+                    j[c] = (a[0] - b[0]) / (2.0 * h);
+                    j[2 + c] = (a[1] - b[1]) / (2.0 * h);
+                }
+                j
+            } else {
+                [1.0, 0.0, 0.0, 1.0]
+            };
+        }
+        f2.sqrt()
+    }
+}
+
+impl Operator for Newton<'_> {
+    /// `J_F v = v - J_Π (v - D⁻¹ K v)` (`K v = B v/dx`); `v` outside the contact is kept.
+    fn apply(&mut self, v: &[f64], y: &mut [f64]) {
+        let n = self.nx * self.ny;
+        let k = self.kernel;
+        self.conv.apply2(
+            &k.bxx,
+            &k.bxy,
+            &k.bxy,
+            &k.byy,
+            &v[..n],
+            &v[n..],
+            &mut self.kx,
+            &mut self.ky,
+        );
+        for i in 0..n {
+            if self.pn[i] <= 0.0 {
+                y[i] = v[i];
+                y[n + i] = v[n + i];
+                continue;
+            }
+            let tx = v[i] - self.kx[i] / self.d[0];
+            let ty = v[n + i] - self.ky[i] / self.d[1];
+            let j = self.jp[i];
+            y[i] = v[i] - (j[0] * tx + j[1] * ty);
+            y[n + i] = v[n + i] - (j[2] * tx + j[3] * ty);
+        }
+    }
+
+    /// The same with `K` replaced by its own and upstream-neighbour terms (FASTSIM's
+    /// bidiagonal march): `y_I = r_I - J_Π,I D⁻¹E y_{I+e}`, marched from the leading edge.
+    fn precondition(&mut self, r: &[f64], y: &mut [f64]) {
+        let (nx, ny) = (self.nx, self.ny);
+        let n = nx * ny;
+        for j in 0..ny {
+            for i in (0..nx).rev() {
+                let m = j * nx + i;
+                if self.pn[m] <= 0.0 || i + 1 == nx {
+                    y[m] = r[m];
+                    y[n + m] = r[n + m];
+                    continue;
+                }
+                let ux = self.de[0] * y[m + 1];
+                let uy = self.de[1] * y[n + m + 1];
+                let jp = self.jp[m];
+                y[m] = r[m] - (jp[0] * ux + jp[1] * uy);
+                y[n + m] = r[n + m] - (jp[2] * ux + jp[3] * uy);
+            }
+        }
+    }
+}
+
+/// Solve the steady-rolling problem for the pressure `pn` on `grid`. A traction already in
+/// `out` (same grid) is the initial guess; otherwise FASTSIM's march with the element
+/// problem gives it.
 #[allow(clippy::too_many_arguments)]
 pub fn solve_tangential(
     grid: &Grid,
@@ -210,121 +339,160 @@ pub fn solve_tangential(
     let (nx, ny) = (grid.nx, grid.ny);
     let n = grid.len();
     let [xi, eta, phi] = creepage;
-    out.px.resize(n, 0.0);
-    out.py.resize(n, 0.0);
-    out.sx.resize(n, 0.0);
-    out.sy.resize(n, 0.0);
-    out.adhesion.clear();
-    out.adhesion.resize(n, false);
-    let (px, py, sx, sy) = (&mut out.px, &mut out.py, &mut out.sx, &mut out.sy);
     let mut wx = vec![0.0; n];
     let mut wy = vec![0.0; n];
     for j in 0..ny {
         for i in 0..nx {
-            let k = j * nx + i;
-            wx[k] = xi - phi * grid.y(j);
-            wy[k] = eta + phi * grid.x(i);
-            if pn[k] <= 0.0 {
-                px[k] = 0.0;
-                py[k] = 0.0;
-            }
+            wx[j * nx + i] = xi - phi * grid.y(j);
+            wy[j * nx + i] = eta + phi * grid.x(i);
         }
     }
     let d0 = kernel.w(0, 0);
+    let e0 = kernel.w(-1, 0);
     let d = [d0[0], d0[2]];
+    let de = [e0[0] / d[0], e0[2] / d[1]];
     let gmax = friction.mu_static() * pn.iter().copied().fold(0.0, f64::max);
-    let slip = |px: &[f64], py: &[f64], sx: &mut [f64], sy: &mut [f64], conv: &mut Convolver| {
-        conv.apply2(
-            &kernel.bxx, &kernel.bxy, &kernel.bxy, &kernel.byy, px, py, sx, sy,
-        );
-        for k in 0..n {
-            sx[k] += wx[k];
-            sy[k] += wy[k];
-        }
-    };
-    let mut sweeps = 0;
-    let mut change = f64::INFINITY;
-    while sweeps < opts.max_sweeps {
-        sweeps += 1;
-        slip(px, py, sx, sy, conv);
-        change = 0.0;
-        for i in (0..nx).rev() {
-            for j in 0..ny {
-                let k = j * nx + i;
-                if pn[k] <= 0.0 {
+    let mut p = vec![0.0; 2 * n];
+    let warm = out.px.len() == n && out.py.len() == n;
+    if warm {
+        p[..n].copy_from_slice(&out.px);
+        p[n..].copy_from_slice(&out.py);
+    } else {
+        // FASTSIM-like march: s_I = w_I + D p_I + E p_{I+e}, element problem exact.
+        for j in 0..ny {
+            for i in (0..nx).rev() {
+                let m = j * nx + i;
+                if pn[m] <= 0.0 {
                     continue;
                 }
-                let q = [px[k] - sx[k] / d[0], py[k] - sy[k] / d[1]];
-                let (p, _, _) = element(q, d, pn[k], friction);
-                let dpx = p[0] - px[k];
-                let dpy = p[1] - py[k];
-                if dpx == 0.0 && dpy == 0.0 {
-                    continue;
-                }
-                change = change.max(dpx.abs().max(dpy.abs()));
-                px[k] = p[0];
-                py[k] = p[1];
-                // slips of the elements visited after this one, within the window
-                let j0 = j.saturating_sub(WY);
-                let j1 = (j + WY).min(ny - 1);
-                let i0 = i.saturating_sub(WX);
-                for jj in j0..=j1 {
-                    let ky = jj as i64 - j as i64;
-                    let ie = if jj > j { i } else { i.saturating_sub(1) };
-                    if jj <= j && i == 0 {
-                        continue;
-                    }
-                    for ii in i0..=ie {
-                        let kx = ii as i64 - i as i64;
-                        let b = kernel.w(kx, ky);
-                        let m = jj * nx + ii;
-                        sx[m] += b[0] * dpx + b[1] * dpy;
-                        sy[m] += b[1] * dpx + b[2] * dpy;
-                    }
-                }
+                let (ux, uy) = if i + 1 < nx {
+                    (de[0] * p[m + 1], de[1] * p[n + m + 1])
+                } else {
+                    (0.0, 0.0)
+                };
+                let q = [-wx[m] / d[0] - ux, -wy[m] / d[1] - uy];
+                let (pe, _, _) = element(q, d, pn[m], friction);
+                p[m] = pe[0];
+                p[n + m] = pe[1];
             }
         }
-        if change <= opts.tol * gmax {
-            break;
+    }
+    for m in 0..n {
+        if pn[m] <= 0.0 {
+            p[m] = 0.0;
+            p[n + m] = 0.0;
         }
     }
-    // Final: the exact slip of the final traction, and the element states from it.
-    slip(px, py, sx, sy, conv);
+    let mut nw = Newton {
+        nx,
+        ny,
+        pn,
+        kernel,
+        conv,
+        friction,
+        wx,
+        wy,
+        d,
+        de,
+        jp: vec![[0.0; 4]; n],
+        slipping: vec![false; n],
+        kx: vec![0.0; n],
+        ky: vec![0.0; n],
+    };
+    let (mut sx, mut sy) = (vec![0.0; n], vec![0.0; n]);
+    let mut f = vec![0.0; 2 * n];
+    let mut rhs = vec![0.0; 2 * n];
+    let mut step = vec![0.0; 2 * n];
+    let mut trial = vec![0.0; 2 * n];
+    let mut fnorm = nw.residual(&p, &mut f, &mut sx, &mut sy);
+    let inf = |f: &[f64]| f.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    let mut finf = inf(&f);
+    let mut iters = 0;
+    let debug = std::env::var_os("EXACT_DEBUG").is_some();
+    while finf > opts.tol * gmax && iters < opts.max_newton {
+        iters += 1;
+        for (r, fi) in rhs.iter_mut().zip(&f) {
+            *r = -fi;
+        }
+        let (prods, rel) = gmres(
+            &mut nw,
+            &rhs,
+            &mut step,
+            opts.gmres_restart,
+            opts.gmres_max,
+            opts.gmres_rtol,
+        );
+        // the preconditioned solution is z; gmres returns x in the original variables
+        let mut alpha = 1.0;
+        let mut accepted = false;
+        for _ in 0..12 {
+            for k in 0..2 * n {
+                trial[k] = p[k] + alpha * step[k];
+            }
+            let fn_try = nw.residual(&trial, &mut f, &mut sx, &mut sy);
+            if fn_try < (1.0 - 1e-4 * alpha) * fnorm {
+                fnorm = fn_try;
+                accepted = true;
+                break;
+            }
+            alpha *= 0.5;
+        }
+        if debug {
+            eprintln!(
+                "newton {iters}: |F|inf {:.3e} gmres {prods} rel {rel:.1e} alpha {alpha} ok {accepted}",
+                finf / gmax
+            );
+        }
+        if !accepted {
+            // keep the last (smallest) step: the residual was evaluated there
+            fnorm = f.iter().map(|v| v * v).sum::<f64>().sqrt();
+        }
+        p.copy_from_slice(&trial);
+        finf = inf(&f);
+    }
     let da = grid.area();
+    out.px.clear();
+    out.px.extend_from_slice(&p[..n]);
+    out.py.clear();
+    out.py.extend_from_slice(&p[n..]);
+    out.sx.clone_from(&sx);
+    out.sy.clone_from(&sy);
+    out.adhesion.clear();
+    out.adhesion.resize(n, false);
     let (mut fx, mut fy, mut mz) = (0.0, 0.0, 0.0);
     let (mut nadh, mut nslip) = (0, 0);
     for j in 0..ny {
         let y = grid.y(j);
         for i in 0..nx {
-            let k = j * nx + i;
-            if pn[k] <= 0.0 {
-                sx[k] = 0.0;
-                sy[k] = 0.0;
+            let m = j * nx + i;
+            if pn[m] <= 0.0 {
+                out.sx[m] = 0.0;
+                out.sy[m] = 0.0;
                 continue;
             }
-            let g = friction.mu(sx[k].hypot(sy[k])).0 * pn[k];
-            // adhesion: traction strictly inside the bound (CONTACT's element count)
-            if px[k].hypot(py[k]) < g * (1.0 - 1e-9) {
-                out.adhesion[k] = true;
-                nadh += 1;
-            } else {
+            if nw.slipping[m] {
                 nslip += 1;
+            } else {
+                out.adhesion[m] = true;
+                nadh += 1;
             }
-            fx += px[k];
-            fy += py[k];
-            mz += grid.x(i) * py[k] - y * px[k];
+            fx += p[m];
+            fy += p[n + m];
+            mz += grid.x(i) * p[n + m] - y * p[m];
         }
     }
     out.force = [fx * da, fy * da, mz * da];
     out.n_adhesion = nadh;
     out.n_slip = nslip;
-    out.sweeps = sweeps;
-    if change > opts.tol * gmax {
+    out.sweeps = iters;
+    if finf > opts.tol * gmax {
+        out.px.clear(); // no warm start from a failed solve
+        out.py.clear();
         return Err(Error::Convergence {
-            what: "exact steady rolling (Gauss-Seidel)".into(),
-            iterations: sweeps,
-            residual: change / gmax.max(f64::MIN_POSITIVE),
-            detail: "largest traction change of the last sweep relative to max μ p_n".into(),
+            what: "exact steady rolling (Newton-GMRES)".into(),
+            iterations: iters,
+            residual: finf / gmax.max(f64::MIN_POSITIVE),
+            detail: "largest traction residual relative to max μ p_n".into(),
         });
     }
     Ok(())
