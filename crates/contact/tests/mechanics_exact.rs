@@ -73,10 +73,11 @@ fn explore_series() {
         let r = solver.solve(&patch, c, &LocalFriction::Coulomb { mu: MU });
         println!("{c:?} {:?}", r.map(|s| (s.tangential.force, s.tangential.sweeps, s.normal.iterations, s.normal.approach)));
     }
-    let rows = read_csv("squeal_c1.csv");
+    let rows = read_csv("squeal_c1_falling.csv");
+    let fr = LocalFriction::SlipVelocity { mu0: MU, a_ratio: 0.35, b_decay: std::f64::consts::LN_2 / 0.11667, speed: SPEED };
     for r in rows.iter().filter(|r| r.model == "exact" && r.series != "S5") {
         let t = std::time::Instant::now();
-        let s = solver.solve(&patch, r.creep, &LocalFriction::Coulomb { mu: MU }).unwrap();
+        let s = solver.solve(&patch, r.creep, &fr).unwrap();
         let f = s.tangential.force;
         println!(
             "{} eta {:.4} Fx {:.4} ({:.4}) Fy {:.4} ({:.4}) Mz {:.1} ({:.1}) adh {} ({}) sweeps {} {:?}",

@@ -1,5 +1,6 @@
 //! The creep-force models behind one entry point, and friction-law dispatch.
 
+use super::exact::ExactSolver;
 use super::fastsim::Fastsim;
 use super::friction::FrictionLaw;
 use super::patch::Patch;
@@ -18,6 +19,11 @@ pub enum CreepModel {
     Fastsim(Fastsim),
     /// Polach 2005 with `k_a`, `k_s` (1, 1 = Polach 1999).
     Polach { k_a: f64, k_s: f64 },
+    /// Kalker's exact theory on a half-space grid (steady rolling, as CONTACT), with its
+    /// reusable workspace. With [`FrictionLaw::Exponential`] the law is applied element by
+    /// element to the local slip speed (CONTACT's falling friction); every other law gives
+    /// one μ for the patch, as for the other models.
+    Exact(ExactSolver),
 }
 
 impl CreepModel {
@@ -52,6 +58,10 @@ impl CreepModel {
             CreepModel::ShenHedrickElkins => she_force(patch, creepage, mu),
             CreepModel::Fastsim(grid) => grid.force(patch, creepage, mu),
             CreepModel::Polach { k_a, k_s } => polach_force(patch, creepage, mu, *k_a, *k_s),
+            // NaN if the solver fails (the hot path has no error channel; `creep_force` reports it)
+            CreepModel::Exact(solver) => solver
+                .force_coulomb(patch, creepage, mu)
+                .unwrap_or([f64::NAN; 3]),
         }
     }
 
@@ -64,6 +74,11 @@ impl CreepModel {
         friction: &FrictionLaw,
         speed: f64,
     ) -> [f64; 3] {
+        if let CreepModel::Exact(solver) = self {
+            return solver
+                .force_law(patch, creepage, friction, speed)
+                .unwrap_or([f64::NAN; 3]);
+        }
         let mu = friction.mu(creepage, patch.a, patch.b, speed);
         self.force_mu(patch, creepage, mu)
     }
@@ -91,5 +106,8 @@ pub fn creep_force(
     friction.validate()?;
     friction.check_speed(speed)?;
     check_creepage(creepage)?;
+    if let CreepModel::Exact(solver) = model {
+        return solver.force_law(patch, creepage, friction, speed);
+    }
     Ok(model.force_law(patch, creepage, friction, speed))
 }

@@ -148,6 +148,24 @@ pub fn linearise(
         CreepModel::Polach { .. } => assemble(patch, speed, creepage, |c| {
             model.force_law(patch, c, friction, speed)
         }),
+        // Central differences as for Polach (the solver converges to 1e-9 of μ p0, so the
+        // difference error is ~1e-9 μN/(1e-7) ≈ 1e-2 N per unit creepage, i.e. ~1e-7 of the
+        // slope); failures are reported, not turned into NaN.
+        CreepModel::Exact(solver) => {
+            let mut err = None;
+            let lin = assemble(patch, speed, creepage, |c| {
+                solver
+                    .force_law(patch, c, friction, speed)
+                    .unwrap_or_else(|e| {
+                        err.get_or_insert(e);
+                        [f64::NAN; 3]
+                    })
+            })?;
+            match err {
+                Some(e) => Err(e),
+                None => Ok(lin),
+            }
+        }
     }
 }
 

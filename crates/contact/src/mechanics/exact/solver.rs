@@ -10,6 +10,7 @@ use super::tangential::{
     LocalFriction, RollingKernel, TangentialOptions, TangentialSolution, solve_tangential,
 };
 use crate::error::{Error, Result, positive};
+use crate::mechanics::friction::FrictionLaw;
 use crate::mechanics::hertz::{contact_modulus_shear, hertz_from_semi_axes, poisson_check};
 use crate::mechanics::patch::Patch;
 use std::fmt;
@@ -256,22 +257,52 @@ impl ExactSolver {
             } = w;
             let k = kernels.as_ref().expect("built above");
             let pn = &normal.as_ref().expect("solved above").1.pressure;
-            if tangential.px.len() != grid.len() {
+            let warm = tangential.px.len() == grid.len();
+            if !warm {
                 tangential.px.clear();
                 tangential.py.clear();
             }
-            solve_tangential(
-                &grid,
-                pn,
-                &k.rolling,
-                conv,
-                creepage,
-                friction,
-                &self.options,
-                tangential,
-            )?;
+            let mut run = |t: &mut TangentialSolution| {
+                solve_tangential(
+                    &grid,
+                    pn,
+                    &k.rolling,
+                    conv,
+                    creepage,
+                    friction,
+                    &self.options,
+                    t,
+                )
+            };
+            if let Err(e) = run(tangential) {
+                if !warm {
+                    return Err(e);
+                }
+                // a warm start from a far state can fail where the FASTSIM start does not
+                tangential.px.clear();
+                tangential.py.clear();
+                run(tangential)?;
+            }
             Ok(tangential.force)
         })
+    }
+
+    /// [`ExactSolver::force`] with Coulomb friction μ.
+    pub fn force_coulomb(&self, patch: &Patch, creepage: [f64; 3], mu: f64) -> Result<[f64; 3]> {
+        self.force(patch, creepage, &LocalFriction::Coulomb { mu })
+    }
+
+    /// Forces with a [`FrictionLaw`]: [`FrictionLaw::Exponential`] becomes the local
+    /// slip-velocity law ([`LocalFriction::SlipVelocity`], slip speed `V|s|` per element, `speed`
+    /// = `V` required); the other laws give one μ for the patch from the creepages (Coulomb).
+    pub fn force_law(
+        &self,
+        patch: &Patch,
+        creepage: [f64; 3],
+        friction: &FrictionLaw,
+        speed: f64,
+    ) -> Result<[f64; 3]> {
+        self.force(patch, creepage, &local_friction(friction, patch, creepage, speed)?)
     }
 
     /// The normal problem of an arbitrary gap `h` (m, at the element centres of `grid`,
@@ -293,6 +324,32 @@ impl ExactSolver {
         });
         solve_normal_with(grid, gap, normal_force, &mut conv, &an)
     }
+}
+
+/// The element-wise law that a [`FrictionLaw`] stands for in the exact model.
+pub fn local_friction(
+    friction: &FrictionLaw,
+    patch: &Patch,
+    creepage: [f64; 3],
+    speed: f64,
+) -> Result<LocalFriction> {
+    friction.validate()?;
+    Ok(match *friction {
+        FrictionLaw::Exponential {
+            mu0,
+            a_ratio,
+            b_decay,
+            ..
+        } => LocalFriction::SlipVelocity {
+            mu0,
+            a_ratio,
+            b_decay,
+            speed: positive("speed", speed)?,
+        },
+        _ => LocalFriction::Coulomb {
+            mu: friction.mu(creepage, patch.a, patch.b, speed),
+        },
+    })
 }
 
 /// The grid and (cached) normal solution of a Hertzian patch.
