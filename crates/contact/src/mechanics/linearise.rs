@@ -160,10 +160,10 @@ pub fn linearise(
                         err.get_or_insert(e);
                         [f64::NAN; 3]
                     })
-            })?;
+            });
             match err {
                 Some(e) => Err(e),
-                None => Ok(lin),
+                None => lin,
             }
         }
     }
