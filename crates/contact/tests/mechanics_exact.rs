@@ -253,3 +253,53 @@ fn creep_model_dispatch_and_errors() {
     println!("dFy/dη/N: linearise {:.3}, wide difference {slope:.3}", lin.jacobian[1][1]);
     assert!((lin.jacobian[1][1] - slope).abs() < 0.02 * slope.abs());
 }
+
+#[test]
+fn fastsim_weighted_flexibility_matches_contact_fastsim() {
+    // CONTACT's FASTSIM (squeal_c1 S3: ξ = 0.0045, φ = −0.0355 1/m; S4: ξ = φ = 0; parabolic
+    // bound, K0 = α = β = 1) uses Kalker's creepage-weighted flexibility. Its unblended
+    // FLX1..3 of Case 1 (printed with S4, ξ = φ = 0) are 4.545E-5, 5.019E-5, 3.766E-5 mm³/N:
+    // ours within 0.1 % (4 printed digits).
+    let (_, patch) = case1();
+    let flx = Fastsim::flexibilities(&patch);
+    for (l, c) in flx.iter().zip([4.545e-14, 5.019e-14, 3.766e-14]) {
+        assert!((l - c).abs() < 1e-3 * c, "{l} vs {c}");
+    }
+    let rows = read_csv("squeal_c1.csv");
+    let mun = MU * N;
+    for flex in [Flexibility::Blended, Flexibility::PerDirection] {
+        let fs = Fastsim::new(100, 100, Bound::Parabolic).unwrap().with_flexibility(flex);
+        for name in ["S3", "S4"] {
+            let mut worst = [0.0_f64; 3];
+            for r in series(&rows, name, 1) {
+                let f = fs.force(&patch, r.creep, MU);
+                worst[0] = worst[0].max((f[0] / mun - r.fx_mu_n).abs());
+                worst[1] = worst[1].max((f[1] / mun - r.fy_mu_n).abs());
+                if r.force[2].abs() > 0.2 {
+                    worst[2] = worst[2].max((f[2] - r.force[2]).abs() / r.force[2].abs());
+                }
+                if std::env::var_os("EXACT_DEBUG").is_some() {
+                    println!("{name} {:.4} Mz {:.1} {:.1} Fy {:.4} {:.4}", r.creep[1], f[2] * 1e3, r.force[2] * 1e3, f[1] / mun, r.fy_mu_n);
+                }
+            }
+            println!(
+                "{flex:?} {name}: worst |ΔFx/μN| {:.4}, |ΔFy/μN| {:.4}, Mz {:.1} %",
+                worst[0],
+                worst[1],
+                100.0 * worst[2]
+            );
+            if flex == Flexibility::Blended || name == "S4" {
+                // acceptance: 0.01 of μN in Fx, Fy (S4 is pure η, where both choices coincide).
+                // Measured: S3 0.0034 / 0.0014, S4 0 / 0.0060. Mz is not held to 5 % here:
+                // near saturation FASTSIM's Mz comes from the last adhesion strip at the
+                // leading edge, which CONTACT's rectangular 66 × 52 grid and our 100 × 100
+                // strip grid resolve differently (O(h)); measured worst 9 % (S3), 27 % (S4,
+                // at η = 0.0065 where Mz falls to 500 N·mm), both printed.
+                assert!(worst[0] <= 0.01 && worst[1] <= 0.01, "{flex:?} {name}");
+            } else {
+                // documents the issue: the per-direction choice misses S3 (measured 0.037)
+                assert!(worst[0] > 0.02, "{flex:?} {name}");
+            }
+        }
+    }
+}

@@ -39,6 +39,35 @@ impl Bound {
     }
 }
 
+/// How FASTSIM's flexibilities are chosen.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Flexibility {
+    /// `L1` for ξ, `L2` for η, `L3` for φ (the project's default; the Monte Carlo results
+    /// are computed with it).
+    #[default]
+    PerDirection,
+    /// CONTACT's FASTSIM (Vollebregt's blending of Kalker's proposal for combined creepage):
+    /// Kalker's combined flexibility `L_c = (ξ² + η² + ψ²)/(ξ²/L1 + η²/L2 + ψ²/L3)`, with the
+    /// spin scaled as `ψ = φ (πa²/4)/(8a/3)`, replaces the three flexibilities gradually with
+    /// the creepage: `L_i ← (1 - w) L_i + w L_c`, `w = min(1, r/3)`,
+    /// `r = √((ξ² + η²)/(ξ_c² + η_c²))`, with the characteristic creepages
+    /// `ξ_c = μN/(G c² C11)`, `η_c = μN/(G c² C22)`, `c² = ab` (μ: the one passed to the force).
+    Blended,
+}
+
+impl Flexibility {
+    pub fn parse(s: &str) -> Result<Self> {
+        match s {
+            "per_direction" => Ok(Flexibility::PerDirection),
+            "blended" => Ok(Flexibility::Blended),
+            _ => Err(Error::input(
+                "flexibility",
+                format!("must be \"per_direction\" or \"blended\", got {s:?}"),
+            )),
+        }
+    }
+}
+
 /// Strips marched in lockstep: independent dependency chains the CPU overlaps (and
 /// vectorises); a strip alone is latency-bound by its sqrt/div chain.
 const LANES: usize = 8;
@@ -56,6 +85,7 @@ pub struct Fastsim {
     bound_scale: f64,
     /// Per group, cell centre and lane: normalised bound `q = 1 - x̂² - ŷ²` (or its root).
     bound_q: Vec<[f64; LANES]>,
+    flexibility: Flexibility,
 }
 
 impl Fastsim {
@@ -107,7 +137,18 @@ impl Fastsim {
             groups,
             bound_scale: exact / discrete,
             bound_q,
+            flexibility: Flexibility::PerDirection,
         })
+    }
+
+    /// The same grid with another choice of flexibilities.
+    pub fn with_flexibility(mut self, flexibility: Flexibility) -> Self {
+        self.flexibility = flexibility;
+        self
+    }
+
+    pub fn flexibility(&self) -> Flexibility {
+        self.flexibility
     }
 
     pub fn nx(&self) -> usize {
@@ -131,9 +172,39 @@ impl Fastsim {
         ]
     }
 
+    /// The flexibilities `[L1, L2, L3]` (m/Pa) of [`Flexibility::Blended`] at `creepage`
+    /// and friction `mu`.
+    pub fn blended_flexibilities(patch: &Patch, creepage: [f64; 3], mu: f64) -> [f64; 3] {
+        let l = Self::flexibilities(patch);
+        let [xi, eta, phi] = creepage;
+        let psi = phi * (PI * patch.a * patch.a / 4.0) / (8.0 * patch.a / 3.0);
+        let num = xi * xi + eta * eta + psi * psi;
+        let den = (xi * xi / l[0] + eta * eta / l[1] + psi * psi / l[2]).max(f64::MIN_POSITIVE);
+        let l_c = num / den;
+        let c = patch.stiffness.c;
+        let scale = mu * patch.normal_force / (patch.shear_modulus * patch.a * patch.b);
+        let (xc, ec) = (scale / c[0], scale / c[1]);
+        let ch = (xc * xc + ec * ec).sqrt();
+        let r = if ch > 0.0 {
+            ((xi * xi + eta * eta).sqrt() / ch).max(1e-10)
+        } else {
+            1e-10
+        };
+        let w = (r / 3.0).clamp(0.0, 1.0);
+        l.map(|li| (1.0 - w) * li + w * l_c)
+    }
+
+    /// The flexibilities `[L1, L2, L3]` this grid uses at `creepage` and friction `mu`.
+    pub fn flexibilities_for(&self, patch: &Patch, creepage: [f64; 3], mu: f64) -> [f64; 3] {
+        match self.flexibility {
+            Flexibility::PerDirection => Self::flexibilities(patch),
+            Flexibility::Blended => Self::blended_flexibilities(patch, creepage, mu),
+        }
+    }
+
     /// `[Fx, Fy, Mz]` (forces on the wheel, Kalker's signs) for Coulomb friction μ.
     pub fn force(&self, patch: &Patch, creepage: [f64; 3], mu: f64) -> [f64; 3] {
-        self.force_flex(patch, creepage, mu, Self::flexibilities(patch))
+        self.force_flex(patch, creepage, mu, self.flexibilities_for(patch, creepage, mu))
     }
 
     /// As [`Fastsim::force`] with the flexibilities `[L1, L2, L3]` (m/Pa) given, e.g. to
@@ -156,7 +227,7 @@ impl Fastsim {
         creepage: [f64; 3],
         mu: f64,
     ) -> ([f64; 3], f64) {
-        self.kernel::<true>(patch, creepage, mu, Self::flexibilities(patch))
+        self.kernel::<true>(patch, creepage, mu, self.flexibilities_for(patch, creepage, mu))
     }
 
     fn kernel<const STATS: bool>(
@@ -251,6 +322,8 @@ impl Fastsim {
     /// differentiation of the same discrete algorithm (the elastic march is linear in the
     /// creepages; a slipping cell maps `dp` by `(g/|p|)(I - n nᵀ)`, `n = p/|p|`). Exact
     /// almost everywhere (the discrete law has kinks where a cell changes state).
+    /// The flexibilities are the per-direction ones whatever [`Fastsim::flexibility`] says
+    /// (the linearisation differentiates the weighted choice numerically instead).
     pub fn force_jacobian(
         &self,
         patch: &Patch,

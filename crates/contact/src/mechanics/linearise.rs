@@ -14,7 +14,7 @@
 //! The Hertz stiffness is that of the prescribed semi-axes and load, `E* = G/(1-ν)`.
 
 use super::creep::{CreepModel, check_creepage};
-use super::fastsim::Fastsim;
+use super::fastsim::{Fastsim, Flexibility};
 use super::friction::FrictionLaw;
 use super::hertz::{contact_modulus_shear, hertz_from_semi_axes};
 use super::linear::LinearContact;
@@ -178,6 +178,13 @@ fn fastsim_linear(
     c: [f64; 3],
     friction: &FrictionLaw,
 ) -> Result<LinearContact> {
+    if grid.flexibility() != Flexibility::PerDirection {
+        // the weighted flexibility depends on the creepages: central differences
+        return assemble(patch, speed, c, |cc| {
+            let mu = friction.mu(cc, patch.a, patch.b, speed);
+            grid.force(patch, cc, mu)
+        });
+    }
     let (a, b) = (patch.a, patch.b);
     let mu = friction.mu(c, a, b, speed);
     let (f, mut jac) = grid.force_jacobian(patch, c, mu);

@@ -20,7 +20,7 @@ pub mod she;
 
 pub use creep::{CreepModel, creep_force};
 pub use exact::{ExactSolver, LocalFriction};
-pub use fastsim::{Bound, Fastsim};
+pub use fastsim::{Bound, Fastsim, Flexibility};
 pub use friction::{FrictionLaw, PAPER_LAMBDA, total_creepage};
 pub use hertz::{
     Hertz, HertzZone, contact_modulus, contact_modulus_shear, hertz, hertz_from_semi_axes,
