@@ -74,26 +74,33 @@ impl Convolver {
         self.ny
     }
 
-    /// 2-D transform of `buf` in place (rows of length mx, then columns of length my).
-    fn transform(&mut self, forward: bool) {
+    /// Forward 2-D transform of the first `rows` rows of `buf` (the others are zero), the
+    /// spectrum left **transposed** in `tbuf` (index `ix·my + iy`).
+    fn forward(&mut self, rows: usize) {
         let (mx, my) = (self.mx, self.my);
-        let (fx, fy) = if forward {
-            (&self.fwd_x, &self.fwd_y)
-        } else {
-            (&self.inv_x, &self.inv_y)
-        };
-        fx.process_with_scratch(&mut self.buf, &mut self.scratch);
-        for iy in 0..my {
+        self.fwd_x
+            .process_with_scratch(&mut self.buf[..rows * mx], &mut self.scratch);
+        self.tbuf.fill(C::new(0.0, 0.0));
+        for iy in 0..rows {
             for ix in 0..mx {
                 self.tbuf[ix * my + iy] = self.buf[iy * mx + ix];
             }
         }
-        fy.process_with_scratch(&mut self.tbuf, &mut self.scratch);
-        for ix in 0..mx {
-            for iy in 0..my {
+        self.fwd_y.process_with_scratch(&mut self.tbuf, &mut self.scratch);
+    }
+
+    /// Inverse of [`Self::forward`] from the transposed spectrum in `tbuf`; only the first
+    /// `rows` rows of `buf` are formed.
+    fn inverse(&mut self, rows: usize) {
+        let (mx, my) = (self.mx, self.my);
+        self.inv_y.process_with_scratch(&mut self.tbuf, &mut self.scratch);
+        for iy in 0..rows {
+            for ix in 0..mx {
                 self.buf[iy * mx + ix] = self.tbuf[ix * my + iy];
             }
         }
+        self.inv_x
+            .process_with_scratch(&mut self.buf[..rows * mx], &mut self.scratch);
     }
 
     /// Spectrum of the kernel `k(dx_index, dy_index)` for offsets `-(nx-1)…nx-1`,
@@ -109,15 +116,15 @@ impl Convolver {
                 self.buf[iy * mx + ix] = C::new(k(ox, oy), 0.0);
             }
         }
-        self.transform(true);
+        self.forward(my);
         // the inverse transform is unnormalised: fold 1/(mx·my) into the kernel
         let s = 1.0 / (mx * my) as f64;
-        Spectrum(self.buf.iter().map(|c| c * s).collect())
+        Spectrum(self.tbuf.iter().map(|c| c * s).collect())
     }
 
     fn load(&mut self, a: &[f64], b: Option<&[f64]>) {
         let (nx, ny, mx) = (self.nx, self.ny, self.mx);
-        self.buf.fill(C::new(0.0, 0.0));
+        self.buf[..ny * mx].fill(C::new(0.0, 0.0));
         for iy in 0..ny {
             for ix in 0..nx {
                 let i = iy * nx + ix;
@@ -129,11 +136,11 @@ impl Convolver {
     /// `out = K * p` (one real kernel, one real field).
     pub fn apply(&mut self, k: &Spectrum, p: &[f64], out: &mut [f64]) {
         self.load(p, None);
-        self.transform(true);
-        for (z, kk) in self.buf.iter_mut().zip(&k.0) {
+        self.forward(self.ny);
+        for (z, kk) in self.tbuf.iter_mut().zip(&k.0) {
             *z *= kk;
         }
-        self.transform(false);
+        self.inverse(self.ny);
         let (nx, ny, mx) = (self.nx, self.ny, self.mx);
         for iy in 0..ny {
             for ix in 0..nx {
@@ -156,29 +163,38 @@ impl Convolver {
         oy: &mut [f64],
     ) {
         self.load(px, Some(py));
-        self.transform(true);
+        self.forward(self.ny);
         let (mx, my) = (self.mx, self.my);
-        // split Z = P + iQ: P_k = (Z_k + conj Z_-k)/2, Q_k = (Z_k - conj Z_-k)/(2i)
-        self.tbuf.copy_from_slice(&self.buf);
+        // split Z = P + iQ: P_k = (Z_k + conj Z_-k)/2, Q_k = (Z_k - conj Z_-k)/(2i); the
+        // spectra are transposed (index ix·my + iy). Each pair (k, -k) is formed once.
         let half = C::new(0.5, 0.0);
         let mhalf_i = C::new(0.0, -0.5);
-        for iy in 0..my {
-            let jy = (my - iy) % my;
-            for ix in 0..mx {
-                let jx = (mx - ix) % mx;
-                let z = self.tbuf[iy * mx + ix];
-                let zc = self.tbuf[jy * mx + jx].conj();
-                let p = (z + zc) * half;
-                let q = (z - zc) * mhalf_i;
-                let i = iy * mx + ix;
-                let sx = kxx.0[i] * p + kxy.0[i] * q;
-                let sy = kyx.0[i] * p + kyy.0[i] * q;
-                self.buf[i] = sx + C::new(0.0, 1.0) * sy;
+        let i1 = C::new(0.0, 1.0);
+        for ix in 0..mx {
+            let jx = (mx - ix) % mx;
+            for iy in 0..my {
+                let jy = (my - iy) % my;
+                let a = ix * my + iy;
+                let b = jx * my + jy;
+                if b < a {
+                    continue;
+                }
+                let (za, zb) = (self.tbuf[a], self.tbuf[b]);
+                let pa = (za + zb.conj()) * half;
+                let qa = (za - zb.conj()) * mhalf_i;
+                let sa = kxx.0[a] * pa + kxy.0[a] * qa + i1 * (kyx.0[a] * pa + kyy.0[a] * qa);
+                if b != a {
+                    let pb = pa.conj();
+                    let qb = qa.conj();
+                    let sb = kxx.0[b] * pb + kxy.0[b] * qb + i1 * (kyx.0[b] * pb + kyy.0[b] * qb);
+                    self.tbuf[b] = sb;
+                }
+                self.tbuf[a] = sa;
             }
         }
-        self.transform(false);
-        let (nx, ny) = (self.nx, self.ny);
-        for iy in 0..ny {
+        self.inverse(self.ny);
+        let nx = self.nx;
+        for iy in 0..self.ny {
             for ix in 0..nx {
                 let z = self.buf[iy * mx + ix];
                 ox[iy * nx + ix] = z.re;

@@ -56,8 +56,76 @@ pub fn coefficients(x: f64, y: f64, dx: f64, dy: f64, g: f64, nu: f64) -> [f64; 
     ]
 }
 
+/// `[A_n, A_xx, A_xy, A_yy]` at every element offset `kx = -(nx-1) … nx`,
+/// `ky = -(ny-1) … ny-1` of an `nx × ny` grid (one column beyond, for the steady-rolling
+/// shift). The antiderivatives are evaluated once per element corner and shared.
+#[derive(Debug, Clone)]
+pub struct InfluenceTable {
+    nx: i64,
+    ny: i64,
+    values: Vec<[f64; 4]>,
+}
+
+impl InfluenceTable {
+    pub fn new(nx: usize, ny: usize, dx: f64, dy: f64, g: f64, nu: f64) -> Self {
+        let (nx, ny) = (nx as i64, ny as i64);
+        // corner i ↔ x = (i - ½) dx, i = -(nx-1) … nx+1; corner j ↔ y = (j - ½) dy, j = -(ny-1) … ny
+        let (cx, cy) = ((2 * nx + 1) as usize, (2 * ny) as usize);
+        let mut corner = vec![[0.0; 3]; cx * cy];
+        for j in 0..cy {
+            let y = (j as f64 - (ny - 1) as f64 - 0.5) * dy;
+            for i in 0..cx {
+                let x = (i as f64 - (nx - 1) as f64 - 0.5) * dx;
+                corner[j * cx + i] = [xash(x, y), xash(y, x), x.hypot(y)];
+            }
+        }
+        let k = 1.0 / (PI * g);
+        let (wx, wy) = ((2 * nx) as usize, (2 * ny - 1) as usize);
+        let mut values = vec![[0.0; 4]; wx * wy];
+        for oy in 0..wy {
+            for ox in 0..wx {
+                // offset kx = ox - (nx-1): corners i = kx + (nx-1) and +1, same for y
+                let c = |di: usize, dj: usize| corner[(oy + dj) * cx + ox + di];
+                let (c22, c12, c21, c11) = (c(1, 1), c(0, 1), c(1, 0), c(0, 0));
+                let sum = |m: usize| c22[m] - c12[m] - c21[m] + c11[m];
+                let (fyy, fxx, r) = (sum(0), sum(1), sum(2));
+                let i1 = fxx + fyy;
+                values[oy * wx + ox] = [
+                    k * (1.0 - nu) * i1,
+                    k * ((1.0 - nu) * i1 + nu * fxx),
+                    -k * nu * r,
+                    k * ((1.0 - nu) * i1 + nu * fyy),
+                ];
+            }
+        }
+        Self { nx, ny, values }
+    }
+
+    /// `[A_n, A_xx, A_xy, A_yy]` at the offset `(kx, ky)` (in range, see the type).
+    #[inline]
+    pub fn get(&self, kx: i64, ky: i64) -> [f64; 4] {
+        let wx = 2 * self.nx;
+        self.values[((ky + self.ny - 1) * wx + kx + self.nx - 1) as usize]
+    }
+}
+
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn table_equals_direct_coefficients() {
+        let (nx, ny, dx, dy) = (5, 4, 1e-3, 0.7e-3);
+        let t = InfluenceTable::new(nx, ny, dx, dy, 8e10, 0.28);
+        for ky in -3..=3 {
+            for kx in -4..=5 {
+                let a = t.get(kx, ky);
+                let b = coefficients(kx as f64 * dx, ky as f64 * dy, dx, dy, 8e10, 0.28);
+                for c in 0..4 {
+                    assert!((a[c] - b[c]).abs() <= 1e-12 * b[0].abs(), "{kx} {ky} {c}");
+                }
+            }
+        }
+    }
+
     use super::*;
 
     #[test]

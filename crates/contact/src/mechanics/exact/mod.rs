@@ -19,7 +19,9 @@ pub mod normal;
 pub mod solver;
 pub mod tangential;
 
-pub use coefficients::exact_creep_coefficients;
+pub use coefficients::{
+    exact_creep_coefficients, exact_creep_coefficients_extrapolated, exact_saturation_creepage,
+};
 pub use grid::Grid;
 pub use normal::NormalSolution;
 pub use solver::{ExactSolution, ExactSolver};

@@ -31,7 +31,7 @@ impl NormalSolution {
 }
 
 /// Relative L1 change of the pressure at which the CG stops.
-pub const NORMAL_TOL: f64 = 1e-11;
+pub const NORMAL_TOL: f64 = 1e-10;
 /// Iteration cap of the CG.
 pub const NORMAL_MAX_ITER: usize = 2000;
 

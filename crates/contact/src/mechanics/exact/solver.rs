@@ -4,7 +4,7 @@
 
 use super::convolution::{Convolver, Spectrum};
 use super::grid::Grid;
-use super::influence::coefficients;
+use super::influence::{InfluenceTable, coefficients};
 use super::normal::{NormalSolution, solve_normal_with};
 use super::tangential::{
     LocalFriction, RollingKernel, TangentialOptions, TangentialSolution, solve_tangential,
@@ -45,7 +45,8 @@ impl Workspace {
         let key = [grid.dx, grid.dy, g, nu];
         if self.kernels.as_ref().is_none_or(|k| k.key != key) {
             let (dx, dy) = (grid.dx, grid.dy);
-            let a = |kx: i64, ky: i64| coefficients(kx as f64 * dx, ky as f64 * dy, dx, dy, g, nu);
+            let table = InfluenceTable::new(grid.nx, grid.ny, dx, dy, g, nu);
+            let a = |kx: i64, ky: i64| table.get(kx, ky);
             let an = self.conv.spectrum(|x, y| a(x, y)[0]);
             let rolling = RollingKernel::new(&mut self.conv, dx, a);
             self.kernels = Some(Kernels { key, an, rolling });
@@ -126,9 +127,11 @@ impl ExactSolver {
         })
     }
 
-    /// Change the tangential iteration controls (`tol`, `gmres_rtol` > 0, counts ≥ 1).
+    /// Change the tangential iteration controls (`tol`, `gmres_rtol` > 0, counts ≥ 1,
+    /// `spin_offset` finite).
     pub fn with_options(mut self, options: TangentialOptions) -> Result<Self> {
         positive("tol", options.tol)?;
+        crate::error::finite("spin_offset", options.spin_offset)?;
         positive("gmres_rtol", options.gmres_rtol)?;
         for (name, v) in [
             ("max_newton", options.max_newton),

@@ -189,6 +189,10 @@ pub struct TangentialOptions {
     pub gmres_rtol: f64,
     pub gmres_restart: usize,
     pub gmres_max: usize,
+    /// The spin's rigid slip is evaluated `spin_offset · dx` upstream of the element centre,
+    /// `w = (ξ - φ y, η + φ (x + spin_offset·dx))`: CONTACT's `FACPHI`, default 1/6 (with
+    /// `DQ = DX`). It shifts C23, C33 at first order in `dx` (0 would be the plain centre).
+    pub spin_offset: f64,
 }
 
 impl Default for TangentialOptions {
@@ -199,6 +203,7 @@ impl Default for TangentialOptions {
             gmres_rtol: 1e-3,
             gmres_restart: 40,
             gmres_max: 400,
+            spin_offset: 1.0 / 6.0,
         }
     }
 }
@@ -344,7 +349,7 @@ pub fn solve_tangential(
     for j in 0..ny {
         for i in 0..nx {
             wx[j * nx + i] = xi - phi * grid.y(j);
-            wy[j * nx + i] = eta + phi * grid.x(i);
+            wy[j * nx + i] = eta + phi * (grid.x(i) + opts.spin_offset * grid.dx);
         }
     }
     let d0 = kernel.w(0, 0);
@@ -383,6 +388,10 @@ pub fn solve_tangential(
             p[n + m] = 0.0;
         }
     }
+    // Residual scale: μ p_max, or twice the largest initial traction when that is smaller
+    // (the linear limit with a huge μ).
+    let pinit = (0..n).map(|m| p[m].hypot(p[n + m])).fold(0.0, f64::max);
+    let gmax = if pinit > 0.0 { gmax.min(2.0 * pinit) } else { gmax };
     let mut nw = Newton {
         nx,
         ny,
@@ -409,8 +418,17 @@ pub fn solve_tangential(
     let mut finf = inf(&f);
     let mut iters = 0;
     let debug = std::env::var_os("EXACT_DEBUG").is_some();
+    // Eisenstat–Walker forcing (choice 2): loose GMRES while the contact set is still wrong,
+    // tighter as Newton converges; never looser than 0.1 nor tighter than `gmres_rtol`.
+    let mut forcing = 0.1_f64.max(opts.gmres_rtol);
+    let mut fnorm_prev = fnorm;
     while finf > opts.tol * gmax && iters < opts.max_newton {
         iters += 1;
+        if iters > 1 {
+            let ratio = fnorm / fnorm_prev;
+            forcing = (0.9 * ratio * ratio).clamp(opts.gmres_rtol, 0.1_f64.max(opts.gmres_rtol));
+        }
+        fnorm_prev = fnorm;
         for (r, fi) in rhs.iter_mut().zip(&f) {
             *r = -fi;
         }
@@ -420,11 +438,13 @@ pub fn solve_tangential(
             &mut step,
             opts.gmres_restart,
             opts.gmres_max,
-            opts.gmres_rtol,
+            forcing,
         );
         // the preconditioned solution is z; gmres returns x in the original variables
         let mut alpha = 1.0;
         let mut accepted = false;
+        // sufficient decrease of ‖F‖₂ (Armijo, c = 1e-4). A nonmonotone acceptance (1.5 ‖F‖)
+        // halves the Newton steps on the S2 series but cycles on some partial-slip points.
         for _ in 0..12 {
             for k in 0..2 * n {
                 trial[k] = p[k] + alpha * step[k];
