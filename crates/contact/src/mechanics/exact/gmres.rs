@@ -13,6 +13,16 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
+/// Krylov vectors kept between solves (grown on demand, so a short solve touches little
+/// memory).
+#[derive(Debug, Default, Clone)]
+pub struct GmresWork {
+    v: Vec<Vec<f64>>,
+    z: Vec<Vec<f64>>,
+    w: Vec<f64>,
+    r: Vec<f64>,
+}
+
 /// Solve `J x = b` from `x = 0` until `‖b - J x‖ ≤ rtol ‖b‖` or `max_iter` products.
 /// Returns `(products, relative residual)`.
 pub fn gmres<O: Operator>(
@@ -22,6 +32,7 @@ pub fn gmres<O: Operator>(
     restart: usize,
     max_iter: usize,
     rtol: f64,
+    work: &mut GmresWork,
 ) -> (usize, f64) {
     let n = b.len();
     x.iter_mut().for_each(|v| *v = 0.0);
@@ -30,42 +41,53 @@ pub fn gmres<O: Operator>(
         return (0, 0.0);
     }
     let m = restart.max(1);
-    let mut v: Vec<Vec<f64>> = vec![vec![0.0; n]; m + 1];
-    let mut z: Vec<Vec<f64>> = vec![vec![0.0; n]; m];
+    if work.v.first().is_some_and(|v| v.len() != n) {
+        *work = GmresWork::default();
+    }
+    work.w.resize(n, 0.0);
+    work.r.clear();
+    work.r.extend_from_slice(b);
+    let GmresWork { v, z, w, r } = work;
     let mut h = vec![vec![0.0; m]; m + 1];
     let (mut cs, mut sn, mut g) = (vec![0.0; m], vec![0.0; m], vec![0.0; m + 1]);
-    let mut w = vec![0.0; n];
     let mut total = 0;
     let mut rel;
-    // r = b - J x
-    let mut r = b.to_vec();
     loop {
-        let beta = dot(&r, &r).sqrt();
+        let beta = dot(r, r).sqrt();
         rel = beta / bn;
         if rel <= rtol || total >= max_iter {
             return (total, rel);
         }
-        for (vi, ri) in v[0].iter_mut().zip(&r) {
+        if v.is_empty() {
+            v.push(vec![0.0; n]);
+        }
+        for (vi, ri) in v[0].iter_mut().zip(r.iter()) {
             *vi = ri / beta;
         }
         g.iter_mut().for_each(|x| *x = 0.0);
         g[0] = beta;
         let mut k_used = 0;
         for k in 0..m {
+            while v.len() <= k + 1 {
+                v.push(vec![0.0; n]);
+            }
+            while z.len() <= k {
+                z.push(vec![0.0; n]);
+            }
             op.precondition(&v[k], &mut z[k]);
-            op.apply(&z[k], &mut w);
+            op.apply(&z[k], w);
             total += 1;
             for i in 0..=k {
-                let hik = dot(&w, &v[i]);
+                let hik = dot(w, &v[i]);
                 h[i][k] = hik;
                 for (wj, vj) in w.iter_mut().zip(&v[i]) {
                     *wj -= hik * vj;
                 }
             }
-            let hn = dot(&w, &w).sqrt();
+            let hn = dot(w, w).sqrt();
             h[k + 1][k] = hn;
             if hn > 0.0 {
-                for (vj, wj) in v[k + 1].iter_mut().zip(&w) {
+                for (vj, wj) in v[k + 1].iter_mut().zip(w.iter()) {
                     *vj = wj / hn;
                 }
             }
@@ -109,7 +131,7 @@ pub fn gmres<O: Operator>(
         if rel <= rtol || total >= max_iter {
             return (total, rel);
         }
-        op.apply(x, &mut w);
+        op.apply(x, w);
         for i in 0..n {
             r[i] = b[i] - w[i];
         }
@@ -139,7 +161,7 @@ mod tests {
         let n = 40;
         let b: Vec<f64> = (0..n).map(|i| (i as f64).sin()).collect();
         let mut x = vec![0.0; n];
-        let (_, rel) = gmres(&mut Tri, &b, &mut x, 10, 400, 1e-12);
+        let (_, rel) = gmres(&mut Tri, &b, &mut x, 10, 400, 1e-12, &mut GmresWork::default());
         assert!(rel < 1e-12);
         let mut y = vec![0.0; n];
         Tri.apply(&x, &mut y);

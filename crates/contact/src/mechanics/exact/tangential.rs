@@ -23,7 +23,7 @@
 //! `tol · max g`; a final FFT product gives the slip that is reported.
 
 use super::convolution::{Convolver, Spectrum};
-use super::gmres::{Operator, gmres};
+use super::gmres::{GmresWork, Operator, gmres};
 use super::grid::Grid;
 use crate::error::{Error, Result};
 
@@ -75,12 +75,27 @@ impl LocalFriction {
 /// element's own slip response, `pn`: pressure. Returns `(p, |s|, slipping)`.
 #[inline]
 fn element(q: [f64; 2], d: [f64; 2], pn: f64, fr: &LocalFriction) -> ([f64; 2], f64, bool) {
+    let (p, t, slip, _) = element_jac(q, d, pn, fr, false);
+    (p, t, slip)
+}
+
+/// [`element`] and, if `jac`, its Jacobian `∂p/∂q` (row-major 2 × 2), analytic: with
+/// `z_k = d_k q_k/(t + g d_k)`, `p = g z` and `Φ(t, q) = Σ z_k² - 1 = 0` defining `t(q)`.
+#[inline]
+fn element_jac(
+    q: [f64; 2],
+    d: [f64; 2],
+    pn: f64,
+    fr: &LocalFriction,
+    jac: bool,
+) -> ([f64; 2], f64, bool, [f64; 4]) {
     let g0 = fr.mu(0.0).0 * pn;
     let qn = q[0].hypot(q[1]);
     if qn <= g0 {
-        return (q, 0.0, false);
+        return (q, 0.0, false, [1.0, 0.0, 0.0, 1.0]);
     }
-    // Σ (d_k q_k/(t + g(t) d_k))² = 1 for the slip t = |s| > 0; f(0) > 0, f(|Dq|) ≤ 0.
+    // Σ (d_k q_k/(t + g(t) d_k))² = 1 for the slip t = |s| > 0. With g(t) ≤ g0 (Coulomb or
+    // falling friction), t0 = |Dq| - g0 max d gives f(t0) ≥ 0, and f(|Dq|) ≤ 0: a bracket.
     let dq = [d[0] * q[0], d[1] * q[1]];
     let f = |t: f64| -> (f64, f64) {
         let (mu, dmu) = fr.mu(t);
@@ -95,8 +110,9 @@ fn element(q: [f64; 2], d: [f64; 2], pn: f64, fr: &LocalFriction) -> ([f64; 2], 
         }
         (v, dv)
     };
-    let (mut lo, mut hi) = (0.0, dq[0].hypot(dq[1]));
-    let mut t = 0.0;
+    let dqn = dq[0].hypot(dq[1]);
+    let (mut lo, mut hi) = ((dqn - g0 * d[0].max(d[1])).max(0.0), dqn);
+    let mut t = lo;
     for _ in 0..100 {
         let (v, dv) = f(t);
         if v > 0.0 {
@@ -105,21 +121,36 @@ fn element(q: [f64; 2], d: [f64; 2], pn: f64, fr: &LocalFriction) -> ([f64; 2], 
             hi = t;
         }
         let mut tn = if dv < 0.0 { t - v / dv } else { f64::NAN };
-        if !(tn > lo && tn < hi) {
+        if !(tn >= lo && tn <= hi) {
             tn = 0.5 * (lo + hi);
         }
-        let conv = (tn - t).abs() <= 1e-15 * tn.max(1e-300) || hi - lo <= 1e-15 * hi;
+        let done = (tn - t).abs() <= 1e-14 * tn || hi - lo <= 1e-14 * hi || v.abs() < 1e-15;
         t = tn;
-        if conv {
+        if done {
             break;
         }
     }
-    let g = fr.mu(t).0 * pn;
-    let p = [
-        g * dq[0] / (t + g * d[0]),
-        g * dq[1] / (t + g * d[1]),
-    ];
-    (p, t, true)
+    let (mu, dmu) = fr.mu(t);
+    let (g, dg) = (mu * pn, dmu * pn);
+    let den = [t + g * d[0], t + g * d[1]];
+    let z = [dq[0] / den[0], dq[1] / den[1]];
+    let p = [g * z[0], g * z[1]];
+    if !jac {
+        return (p, t, true, [0.0; 4]);
+    }
+    // ∂t/∂q_j = -Φ_qj/Φ_t; ∂z_k/∂q_j = δ_kj d_k/den_k - z_k (1 + g' d_k)/den_k ∂t/∂q_j
+    let phi_t: f64 = (0..2).map(|k| -2.0 * z[k] * z[k] * (1.0 + dg * d[k]) / den[k]).sum();
+    let mut m = [0.0; 4];
+    for j in 0..2 {
+        let phi_q = 2.0 * z[j] * d[j] / den[j];
+        let dt = if phi_t != 0.0 { -phi_q / phi_t } else { 0.0 };
+        for k in 0..2 {
+            let delta = if k == j { d[k] / den[k] } else { 0.0 };
+            let dz = delta - z[k] * (1.0 + dg * d[k]) / den[k] * dt;
+            m[2 * k + j] = dg * z[k] * dt + g * dz;
+        }
+    }
+    (p, t, true, m)
 }
 
 /// The steady-rolling operator on one grid: spectra of `B/dx` and its window.
@@ -249,27 +280,12 @@ impl Newton<'_> {
                 continue;
             }
             let q = [p[i] - sx[i] / d[0], p[n + i] - sy[i] / d[1]];
-            let (pe, _, slip) = element(q, d, self.pn[i], self.friction);
+            let (pe, _, slip, jac) = element_jac(q, d, self.pn[i], self.friction, true);
             f[i] = p[i] - pe[0];
             f[n + i] = p[n + i] - pe[1];
             f2 += f[i] * f[i] + f[n + i] * f[n + i];
             self.slipping[i] = slip;
-            self.jp[i] = if slip {
-                let h = 1e-7 * q[0].hypot(q[1]);
-                let mut j = [0.0; 4];
-                for c in 0..2 {
-                    let (mut qp, mut qm) = (q, q);
-                    qp[c] += h;
-                    qm[c] -= h;
-                    let (a, _, _) = element(qp, d, self.pn[i], self.friction);
-                    let (b, _, _) = element(qm, d, self.pn[i], self.friction);
-                    j[c] = (a[0] - b[0]) / (2.0 * h);
-                    j[2 + c] = (a[1] - b[1]) / (2.0 * h);
-                }
-                j
-            } else {
-                [1.0, 0.0, 0.0, 1.0]
-            };
+            self.jp[i] = jac;
         }
         f2.sqrt()
     }
@@ -421,6 +437,7 @@ pub fn solve_tangential(
     // Eisenstat–Walker forcing (choice 2): loose GMRES while the contact set is still wrong,
     // tighter as Newton converges; never looser than 0.1 nor tighter than `gmres_rtol`.
     let mut forcing = 0.1_f64.max(opts.gmres_rtol);
+    let mut gwork = GmresWork::default();
     let mut fnorm_prev = fnorm;
     while finf > opts.tol * gmax && iters < opts.max_newton {
         iters += 1;
@@ -439,6 +456,7 @@ pub fn solve_tangential(
             opts.gmres_restart,
             opts.gmres_max,
             forcing,
+            &mut gwork,
         );
         // the preconditioned solution is z; gmres returns x in the original variables
         let mut alpha = 1.0;
@@ -546,5 +564,22 @@ mod tests {
         };
         let (p, t, _) = element([2.0, 0.5], d, 1.0, &ff);
         assert!((p[0].hypot(p[1]) - ff.mu(t).0).abs() < 1e-12);
+        // analytic Jacobian against central differences (Coulomb and falling)
+        for fr in [fr, ff] {
+            let q = [1.3, -0.7];
+            let (_, _, _, j) = element_jac(q, d, 1.0, &fr, true);
+            for c in 0..2 {
+                let h = 1e-6;
+                let (mut qp, mut qm) = (q, q);
+                qp[c] += h;
+                qm[c] -= h;
+                let (a, _, _) = element(qp, d, 1.0, &fr);
+                let (b, _, _) = element(qm, d, 1.0, &fr);
+                for k in 0..2 {
+                    let fd = (a[k] - b[k]) / (2.0 * h);
+                    assert!((j[2 * k + c] - fd).abs() < 1e-7, "{k}{c}: {} vs {fd}", j[2 * k + c]);
+                }
+            }
+        }
     }
 }
