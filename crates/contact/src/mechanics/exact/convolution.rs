@@ -39,9 +39,26 @@ impl fmt::Debug for Convolver {
 #[derive(Clone, Debug)]
 pub struct Spectrum(Vec<C>);
 
+/// The smallest `2^a 3^b ≥ n`: rustfft's fastest (AVX radix-2/3) lengths; a prime factor such
+/// as 13 (104 = 8·13 for CONTACT's 52 rows) runs a scalar butterfly several times slower.
+fn smooth_size(n: usize) -> usize {
+    let mut best = usize::MAX;
+    let mut p3 = 1usize;
+    while p3 < 2 * n {
+        let mut v = p3;
+        while v < n {
+            v *= 2;
+        }
+        best = best.min(v);
+        p3 *= 3;
+    }
+    best
+}
+
 impl Convolver {
     pub fn new(nx: usize, ny: usize) -> Self {
-        let (mx, my) = (2 * nx, 2 * ny);
+        // ≥ 2n - 1 periodic cells hold every offset -(n-1) … n-1 without wrap-around
+        let (mx, my) = (smooth_size(2 * nx - 1), smooth_size(2 * ny - 1));
         let mut planner = FftPlanner::<f64>::new();
         let fwd_x = planner.plan_fft_forward(mx);
         let inv_x = planner.plan_fft_inverse(mx);
@@ -221,6 +238,14 @@ mod tests {
             }
         }
         u
+    }
+
+    #[test]
+    fn smooth_sizes() {
+        assert_eq!(smooth_size(131), 144);
+        assert_eq!(smooth_size(103), 108);
+        assert_eq!(smooth_size(13), 16);
+        assert_eq!(smooth_size(3), 3);
     }
 
     #[test]
