@@ -502,3 +502,18 @@ fn contact_example_cases_fastsim_inp_and_tractcurv() {
     }
     println!("tractcurv series 1: worst {worst:?}");
 }
+
+#[test]
+fn exact_saturation_creepage_brackets_contact() {
+    // Pure η on the Case 1 patch: CONTACT (S2) has 36 adhesion elements at η = 0.0060 and none
+    // from 0.0065, so κ lies in (0.0060, 0.0065]; bisection resolves 1e-3 of κ. FASTSIM's κ
+    // (continuum, parabolic bound) is 0.0080 per the reference README: the exact one is lower.
+    let (_, patch) = case1();
+    let solver = ExactSolver::new(66, 52, 1.05).unwrap();
+    let k = exact_saturation_creepage(&solver, &patch, MU, [0.0, 1.0, 0.0], false).unwrap();
+    let kf = saturation_creepage(Saturation::Fastsim, &patch, MU, [0.0, 1.0, 0.0], false).unwrap();
+    println!("κ exact {k:.5}, FASTSIM {kf:.5}");
+    assert!(k > 0.0060 && k <= 0.0065 * 1.001, "{k}");
+    assert!(kf > k);
+    assert!(exact_saturation_creepage(&solver, &patch, MU, [0.0, 0.0, 1.0], false).is_err());
+}
