@@ -28,13 +28,22 @@ fn bench(c: &mut Criterion) {
         g.bench_function(format!("{name}/normal+tangential"), |b| {
             b.iter(|| {
                 let s = solver.clone(); // a clone starts with an empty workspace
-                s.solve(&patch, black_box(cr), &mu).unwrap().tangential.force
+                s.solve(&patch, black_box(cr), &mu)
+                    .unwrap()
+                    .tangential
+                    .force
             })
         });
         // the tangential problem alone (cold start), kernels and normal problem cached
         solver.solve(&patch, cr, &mu).unwrap();
         g.bench_function(format!("{name}/tangential"), |b| {
-            b.iter(|| solver.solve(&patch, black_box(cr), &mu).unwrap().tangential.force)
+            b.iter(|| {
+                solver
+                    .solve(&patch, black_box(cr), &mu)
+                    .unwrap()
+                    .tangential
+                    .force
+            })
         });
     }
     for (name, flex) in [

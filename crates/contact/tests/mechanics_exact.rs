@@ -65,7 +65,6 @@ fn case1() -> (Hertz, Patch) {
     (hz, Patch::new(N, hz.a, hz.b, G, NU).unwrap())
 }
 
-
 /// CONTACT's falling law of squeal_c1_falling: μ(s) = 0.1225 + 0.2275·exp(−ln2·s/116.67 mm/s),
 /// i.e. μ0 = 0.35, A = μ∞/μ0 = 0.35, B = ln2/0.11667 s/m, at V = 16.667 m/s.
 fn falling() -> LocalFriction {
@@ -84,7 +83,9 @@ fn normal_problem_matches_hertz() {
     // pressure: the tolerance is 1 %; measured 0.1–0.6 % (printed).
     let (hz, patch) = case1();
     let s = ExactSolver::new(66, 52, 1.05).unwrap();
-    let sol = s.solve(&patch, [0.0; 3], &LocalFriction::Coulomb { mu: MU }).unwrap();
+    let sol = s
+        .solve(&patch, [0.0; 3], &LocalFriction::Coulomb { mu: MU })
+        .unwrap();
     let (g, p) = (sol.grid, &sol.normal.pressure);
     let (mut sxx, mut syy, mut sum) = (0.0, 0.0, 0.0);
     for j in 0..g.ny {
@@ -163,23 +164,54 @@ fn compare(
         let f = s.tangential.force;
         let dfx = (f[0] / mun - r.fx_mu_n).abs();
         let dfy = (f[1] / mun - r.fy_mu_n).abs();
-        assert!(dfx <= 0.01, "{} eta {}: Fx/μN {} vs {}", r.series, r.creep[1], f[0] / mun, r.fx_mu_n);
-        assert!(dfy <= 0.01, "{} eta {}: Fy/μN {} vs {}", r.series, r.creep[1], f[1] / mun, r.fy_mu_n);
+        assert!(
+            dfx <= 0.01,
+            "{} eta {}: Fx/μN {} vs {}",
+            r.series,
+            r.creep[1],
+            f[0] / mun,
+            r.fx_mu_n
+        );
+        assert!(
+            dfy <= 0.01,
+            "{} eta {}: Fy/μN {} vs {}",
+            r.series,
+            r.creep[1],
+            f[1] / mun,
+            r.fy_mu_n
+        );
         worst[0] = worst[0].max(dfx);
         worst[1] = worst[1].max(dfy);
         if r.force[2].abs() > 0.2 {
             let dm = (f[2] - r.force[2]).abs() / r.force[2].abs();
-            assert!(dm <= 0.05, "{} eta {}: Mz {} vs {}", r.series, r.creep[1], f[2], r.force[2]);
+            assert!(
+                dm <= 0.05,
+                "{} eta {}: Mz {} vs {}",
+                r.series,
+                r.creep[1],
+                f[2],
+                r.force[2]
+            );
             worst[2] = worst[2].max(dm);
         }
         let dn = (s.tangential.n_adhesion as i64 - r.n_adh as i64).abs();
-        assert!(dn <= 2, "{} eta {}: adhesion {} vs {}", r.series, r.creep[1], s.tangential.n_adhesion, r.n_adh);
+        assert!(
+            dn <= 2,
+            "{} eta {}: adhesion {} vs {}",
+            r.series,
+            r.creep[1],
+            s.tangential.n_adhesion,
+            r.n_adh
+        );
     }
     worst
 }
 
 fn series<'a>(rows: &'a [Row], name: &str, every: usize) -> Vec<&'a Row> {
-    rows.iter().filter(|r| r.series == name).step_by(every).collect()
+    rows.iter()
+        .filter(|r| r.series == name)
+        .step_by(every)
+        .collect()
 }
 
 #[test]
@@ -190,8 +222,18 @@ fn exact_coulomb_series_match_contact() {
     let rows = read_csv("squeal_c1.csv");
     let solver = ExactSolver::new(66, 52, 1.05).unwrap();
     for name in ["S1", "S2"] {
-        let w = compare(&solver, &patch, &series(&rows, name, 1), &LocalFriction::Coulomb { mu: MU });
-        println!("{name}: worst |ΔFx/μN| {:.1e}, |ΔFy/μN| {:.1e}, Mz {:.2} %", w[0], w[1], 100.0 * w[2]);
+        let w = compare(
+            &solver,
+            &patch,
+            &series(&rows, name, 1),
+            &LocalFriction::Coulomb { mu: MU },
+        );
+        println!(
+            "{name}: worst |ΔFx/μN| {:.1e}, |ΔFy/μN| {:.1e}, Mz {:.2} %",
+            w[0],
+            w[1],
+            100.0 * w[2]
+        );
     }
 }
 
@@ -201,8 +243,18 @@ fn exact_fine_grid_series_matches_contact() {
     let (_, patch) = case1();
     let rows = read_csv("squeal_c1.csv");
     let solver = ExactSolver::new(100, 80, 1.05).unwrap();
-    let w = compare(&solver, &patch, &series(&rows, "S5", 3), &LocalFriction::Coulomb { mu: MU });
-    println!("S5: worst |ΔFx/μN| {:.1e}, |ΔFy/μN| {:.1e}, Mz {:.2} %", w[0], w[1], 100.0 * w[2]);
+    let w = compare(
+        &solver,
+        &patch,
+        &series(&rows, "S5", 3),
+        &LocalFriction::Coulomb { mu: MU },
+    );
+    println!(
+        "S5: worst |ΔFx/μN| {:.1e}, |ΔFy/μN| {:.1e}, Mz {:.2} %",
+        w[0],
+        w[1],
+        100.0 * w[2]
+    );
 }
 
 #[test]
@@ -213,9 +265,17 @@ fn exact_falling_friction_series_match_contact() {
     let rows = read_csv("squeal_c1_falling.csv");
     let solver = ExactSolver::new(66, 52, 1.05).unwrap();
     for name in ["S1", "S2"] {
-        let sel: Vec<&Row> = series(&rows, name, 1).into_iter().filter(|r| r.model == "exact").collect();
+        let sel: Vec<&Row> = series(&rows, name, 1)
+            .into_iter()
+            .filter(|r| r.model == "exact")
+            .collect();
         let w = compare(&solver, &patch, &sel, &falling());
-        println!("falling {name}: worst |ΔFx/μN| {:.1e}, |ΔFy/μN| {:.1e}, Mz {:.2} %", w[0], w[1], 100.0 * w[2]);
+        println!(
+            "falling {name}: worst |ΔFx/μN| {:.1e}, |ΔFy/μN| {:.1e}, Mz {:.2} %",
+            w[0],
+            w[1],
+            100.0 * w[2]
+        );
     }
 }
 
@@ -224,7 +284,14 @@ fn creep_model_dispatch_and_errors() {
     let (_, patch) = case1();
     let model = CreepModel::Exact(ExactSolver::new(66, 52, 1.05).unwrap());
     let c = [0.0, 0.002, 0.0];
-    let f = creep_force(&model, &patch, c, &FrictionLaw::Constant { mu: MU }, f64::NAN).unwrap();
+    let f = creep_force(
+        &model,
+        &patch,
+        c,
+        &FrictionLaw::Constant { mu: MU },
+        f64::NAN,
+    )
+    .unwrap();
     // CONTACT S2, η = 0.002: Fy = −15310 N
     assert!((f[1] + 15310.0).abs() < 0.01 * MU * N);
     assert_eq!(f, model.force_mu(&patch, c, MU));
@@ -250,7 +317,10 @@ fn creep_model_dispatch_and_errors() {
     let fp = model.force_mu(&patch, [0.0, c[1] + h, 0.0], MU);
     let fm = model.force_mu(&patch, [0.0, c[1] - h, 0.0], MU);
     let slope = (fp[1] - fm[1]) / (2.0 * h * N);
-    println!("dFy/dη/N: linearise {:.3}, wide difference {slope:.3}", lin.jacobian[1][1]);
+    println!(
+        "dFy/dη/N: linearise {:.3}, wide difference {slope:.3}",
+        lin.jacobian[1][1]
+    );
     assert!((lin.jacobian[1][1] - slope).abs() < 0.02 * slope.abs());
 }
 
@@ -268,7 +338,9 @@ fn fastsim_weighted_flexibility_matches_contact_fastsim() {
     let rows = read_csv("squeal_c1.csv");
     let mun = MU * N;
     for flex in [Flexibility::Blended, Flexibility::PerDirection] {
-        let fs = Fastsim::new(100, 100, Bound::Parabolic).unwrap().with_flexibility(flex);
+        let fs = Fastsim::new(100, 100, Bound::Parabolic)
+            .unwrap()
+            .with_flexibility(flex);
         for name in ["S3", "S4"] {
             let mut worst = [0.0_f64; 3];
             for r in series(&rows, name, 1) {
@@ -279,7 +351,14 @@ fn fastsim_weighted_flexibility_matches_contact_fastsim() {
                     worst[2] = worst[2].max((f[2] - r.force[2]).abs() / r.force[2].abs());
                 }
                 if std::env::var_os("EXACT_DEBUG").is_some() {
-                    println!("{name} {:.4} Mz {:.1} {:.1} Fy {:.4} {:.4}", r.creep[1], f[2] * 1e3, r.force[2] * 1e3, f[1] / mun, r.fy_mu_n);
+                    println!(
+                        "{name} {:.4} Mz {:.1} {:.1} Fy {:.4} {:.4}",
+                        r.creep[1],
+                        f[2] * 1e3,
+                        r.force[2] * 1e3,
+                        f[1] / mun,
+                        r.fy_mu_n
+                    );
                 }
             }
             println!(
@@ -321,9 +400,19 @@ fn creep_coefficients_match_kalker_and_contact() {
             c1[0], c1[1], c1[2], c1[3], c2[3], ex[3]
         );
         for i in 0..3 {
-            assert!((c1[i] - k[i]).abs() < 0.02 * k[i], "b/a {ba} C{i}: {} vs {}", c1[i], k[i]);
+            assert!(
+                (c1[i] - k[i]).abs() < 0.02 * k[i],
+                "b/a {ba} C{i}: {} vs {}",
+                c1[i],
+                k[i]
+            );
         }
-        assert!((ex[3] - k[3]).abs() < 0.02 * k[3], "b/a {ba} C33: {} vs {}", ex[3], k[3]);
+        assert!(
+            (ex[3] - k[3]).abs() < 0.02 * k[3],
+            "b/a {ba} C33: {} vs {}",
+            ex[3],
+            k[3]
+        );
     }
     println!("{:?}", t0.elapsed());
 }
@@ -346,7 +435,10 @@ fn creep_coefficients_reproduce_contact_grid_study() {
                 .find(|r| r[0] == 0.28 && r[1] == ba && r[5] == mx && r[6] == 20.0)
                 .unwrap();
             let c = exact_creep_coefficients(1.0 / ba, 0.28, mx as usize, 20).unwrap();
-            println!("b/a {ba} MX {mx}: C23 {:.4} ({}), C33 {:.4} ({})", c[2], r[14], c[3], r[15]);
+            println!(
+                "b/a {ba} MX {mx}: C23 {:.4} ({}), C33 {:.4} ({})",
+                c[2], r[14], c[3], r[15]
+            );
             assert!((c[2] - r[14]).abs() < 0.01 * r[14]);
             assert!((c[3] - r[15]).abs() < 0.01 * r[15]);
         }
@@ -373,13 +465,20 @@ struct RefCase {
 }
 
 fn nums(line: &str) -> Vec<f64> {
-    line.split_whitespace().filter_map(|t| t.parse().ok()).collect()
+    line.split_whitespace()
+        .filter_map(|t| t.parse().ok())
+        .collect()
 }
 
 fn parse_ref_out(name: &str) -> Vec<RefCase> {
-    let dir = std::env::var_os("SQUEAL_REFERENCE").map(PathBuf::from).unwrap_or_else(|| {
-        PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/reference/contact-benchmarks"))
-    });
+    let dir = std::env::var_os("SQUEAL_REFERENCE")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| {
+            PathBuf::from(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/../../../shared/reference/contact-benchmarks"
+            ))
+        });
     let text = std::fs::read_to_string(dir.join(name)).unwrap();
     let lines: Vec<&str> = text.lines().collect();
     let mut out = Vec::new();
@@ -407,7 +506,13 @@ fn parse_ref_out(name: &str) -> Vec<RefCase> {
         if t.starts_with("LDCMZE.") {
             let digit = |key: &str| {
                 let i = l.find(key).unwrap() + key.len();
-                l[i..].split(',').next().unwrap().trim().parse::<u32>().unwrap()
+                l[i..]
+                    .split(',')
+                    .next()
+                    .unwrap()
+                    .trim()
+                    .parse::<u32>()
+                    .unwrap()
             };
             match digit("FRCLAW") {
                 0 => c.coulomb = true,
@@ -461,20 +566,38 @@ fn check_ref_case(c: &RefCase) -> [f64; 3] {
     let patch = Patch::new(c.forces[0], a, b, c.g * 1e6, c.nu).unwrap();
     let solver = ExactSolver::new(c.grid[0], c.grid[1], c.scale).unwrap();
     let creep = [c.creep[0], c.creep[1], c.creep[2] * 1e3];
-    let s = solver.solve(&patch, creep, &LocalFriction::Coulomb { mu: c.mu }).unwrap();
+    let s = solver
+        .solve(&patch, creep, &LocalFriction::Coulomb { mu: c.mu })
+        .unwrap();
     let f = s.tangential.force;
     let mun = c.mu * c.forces[0];
     let d = [
         (f[0] - c.forces[1]).abs() / mun,
         (f[1] - c.forces[2]).abs() / mun,
-        if c.forces[3].abs() > 200.0 { (f[2] * 1e3 - c.forces[3]).abs() / c.forces[3].abs() } else { 0.0 },
+        if c.forces[3].abs() > 200.0 {
+            (f[2] * 1e3 - c.forces[3]).abs() / c.forces[3].abs()
+        } else {
+            0.0
+        },
     ];
     println!(
         "case {}: Fx {:.1} ({}), Fy {:.1} ({}), Mz {:.1} ({}) N·mm, adhesion {} ({})",
-        c.number, f[0], c.forces[1], f[1], c.forces[2], f[2] * 1e3, c.forces[3], s.tangential.n_adhesion, c.n_adh
+        c.number,
+        f[0],
+        c.forces[1],
+        f[1],
+        c.forces[2],
+        f[2] * 1e3,
+        c.forces[3],
+        s.tangential.n_adhesion,
+        c.n_adh
     );
     // the tolerances: 0.01 μN, Mz 5 % where |Mz| > 200 N·mm
-    assert!(d[0] <= 0.01 && d[1] <= 0.01 && d[2] <= 0.05, "case {}: {d:?}", c.number);
+    assert!(
+        d[0] <= 0.01 && d[1] <= 0.01 && d[2] <= 0.05,
+        "case {}: {d:?}",
+        c.number
+    );
     d
 }
 

@@ -204,7 +204,12 @@ impl Fastsim {
 
     /// `[Fx, Fy, Mz]` (forces on the wheel, Kalker's signs) for Coulomb friction μ.
     pub fn force(&self, patch: &Patch, creepage: [f64; 3], mu: f64) -> [f64; 3] {
-        self.force_flex(patch, creepage, mu, self.flexibilities_for(patch, creepage, mu))
+        self.force_flex(
+            patch,
+            creepage,
+            mu,
+            self.flexibilities_for(patch, creepage, mu),
+        )
     }
 
     /// As [`Fastsim::force`] with the flexibilities `[L1, L2, L3]` (m/Pa) given, e.g. to
@@ -227,7 +232,12 @@ impl Fastsim {
         creepage: [f64; 3],
         mu: f64,
     ) -> ([f64; 3], f64) {
-        self.kernel::<true>(patch, creepage, mu, self.flexibilities_for(patch, creepage, mu))
+        self.kernel::<true>(
+            patch,
+            creepage,
+            mu,
+            self.flexibilities_for(patch, creepage, mu),
+        )
     }
 
     fn kernel<const STATS: bool>(

@@ -103,14 +103,16 @@ impl Convolver {
                 self.tbuf[ix * my + iy] = self.buf[iy * mx + ix];
             }
         }
-        self.fwd_y.process_with_scratch(&mut self.tbuf, &mut self.scratch);
+        self.fwd_y
+            .process_with_scratch(&mut self.tbuf, &mut self.scratch);
     }
 
     /// Inverse of [`Self::forward`] from the transposed spectrum in `tbuf`; only the first
     /// `rows` rows of `buf` are formed.
     fn inverse(&mut self, rows: usize) {
         let (mx, my) = (self.mx, self.my);
-        self.inv_y.process_with_scratch(&mut self.tbuf, &mut self.scratch);
+        self.inv_y
+            .process_with_scratch(&mut self.tbuf, &mut self.scratch);
         for iy in 0..rows {
             for ix in 0..mx {
                 self.buf[iy * mx + ix] = self.tbuf[ix * my + iy];
@@ -231,8 +233,8 @@ mod tests {
             for ix in 0..nx {
                 for jy in 0..ny {
                     for jx in 0..nx {
-                        u[iy * nx + ix] += k(ix as i64 - jx as i64, iy as i64 - jy as i64)
-                            * p[jy * nx + jx];
+                        u[iy * nx + ix] +=
+                            k(ix as i64 - jx as i64, iy as i64 - jy as i64) * p[jy * nx + jx];
                     }
                 }
             }
@@ -251,7 +253,8 @@ mod tests {
     #[test]
     fn fft_equals_direct_sum() {
         let (nx, ny) = (7, 5);
-        let ka = |x: i64, y: i64| 1.0 / (1.0 + (x * x) as f64 + 2.0 * (y * y) as f64) + 0.1 * x as f64;
+        let ka =
+            |x: i64, y: i64| 1.0 / (1.0 + (x * x) as f64 + 2.0 * (y * y) as f64) + 0.1 * x as f64;
         let kb = |x: i64, y: i64| (x * y) as f64 / (1.0 + (x * x + y * y) as f64);
         let kc = |x: i64, y: i64| 0.3 / (2.0 + (x - 1).abs() as f64 + y.abs() as f64);
         let px: Vec<f64> = (0..nx * ny).map(|i| ((i * 7) % 11) as f64 - 5.0).collect();

@@ -161,7 +161,15 @@ mod tests {
         let n = 40;
         let b: Vec<f64> = (0..n).map(|i| (i as f64).sin()).collect();
         let mut x = vec![0.0; n];
-        let (_, rel) = gmres(&mut Tri, &b, &mut x, 10, 400, 1e-12, &mut GmresWork::default());
+        let (_, rel) = gmres(
+            &mut Tri,
+            &b,
+            &mut x,
+            10,
+            400,
+            1e-12,
+            &mut GmresWork::default(),
+        );
         assert!(rel < 1e-12);
         let mut y = vec![0.0; n];
         Tri.apply(&x, &mut y);

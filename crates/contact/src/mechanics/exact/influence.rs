@@ -21,7 +21,11 @@ use std::f64::consts::PI;
 /// `x asinh(y/|x|)`, continuous (0) at `x = 0`.
 #[inline]
 fn xash(x: f64, y: f64) -> f64 {
-    if x == 0.0 { 0.0 } else { x * (y / x.abs()).asinh() }
+    if x == 0.0 {
+        0.0
+    } else {
+        x * (y / x.abs()).asinh()
+    }
 }
 
 /// Corner sums of the four rectangle integrals `[∬1/r, ∬x²/r³, ∬y²/r³, ∬xy/r³]` for the
@@ -136,9 +140,19 @@ mod tests {
         let r: f64 = 0.5;
         let i = rectangle_integrals(x, y, dx, dy);
         let da = dx * dy;
-        let want = [da / r, da * x * x / r.powi(3), da * y * y / r.powi(3), da * x * y / r.powi(3)];
+        let want = [
+            da / r,
+            da * x * x / r.powi(3),
+            da * y * y / r.powi(3),
+            da * x * y / r.powi(3),
+        ];
         for k in 0..4 {
-            assert!((i[k] - want[k]).abs() < 1e-5 * want[k].abs(), "{k}: {} {}", i[k], want[k]);
+            assert!(
+                (i[k] - want[k]).abs() < 1e-5 * want[k].abs(),
+                "{k}: {} {}",
+                i[k],
+                want[k]
+            );
         }
         // 1/r = x²/r³ + y²/r³ holds for the corner sums too.
         let c = rectangle_integrals(0.2e-3, -0.7e-3, dx, dy);

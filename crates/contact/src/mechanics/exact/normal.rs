@@ -58,7 +58,10 @@ pub fn solve_normal_with(
     // Start: uniform pressure on the elements nearest to touching (lower half of the gap range).
     let hmax = gap.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     let cut = hmin + 0.5 * (hmax - hmin);
-    let mut p: Vec<f64> = gap.iter().map(|&h| if h <= cut { 1.0 } else { 0.0 }).collect();
+    let mut p: Vec<f64> = gap
+        .iter()
+        .map(|&h| if h <= cut { 1.0 } else { 0.0 })
+        .collect();
     let s: f64 = p.iter().sum::<f64>() * da;
     p.iter_mut().for_each(|v| *v *= normal_force / s);
     let mut u = vec![0.0; n];
@@ -125,7 +128,7 @@ pub fn solve_normal_with(
         }
         delta_flag = !overlap;
         let total: f64 = p.iter().sum::<f64>() * da;
-        if !(total > 0.0) {
+        if total.is_nan() || total <= 0.0 {
             return Err(Error::Convergence {
                 what: "normal contact (CG)".into(),
                 iterations: it,
@@ -135,7 +138,13 @@ pub fn solve_normal_with(
         }
         let sc = normal_force / total;
         p.iter_mut().for_each(|v| *v *= sc);
-        err = p.iter().zip(&p_old).map(|(a, b)| (a - b).abs()).sum::<f64>() * da / normal_force;
+        err = p
+            .iter()
+            .zip(&p_old)
+            .map(|(a, b)| (a - b).abs())
+            .sum::<f64>()
+            * da
+            / normal_force;
         if err < NORMAL_TOL {
             conv.apply(an, &p, &mut u);
             let (mut s, mut c) = (0.0, 0usize);

@@ -116,7 +116,10 @@ impl ExactSolver {
     pub fn new(nx: usize, ny: usize, factor: f64) -> Result<Self> {
         Grid::new(nx, ny, 1.0, 1.0)?;
         if !(factor.is_finite() && (1.0..=4.0).contains(&factor)) {
-            return Err(Error::input("factor", format!("must be in [1, 4], got {factor}")));
+            return Err(Error::input(
+                "factor",
+                format!("must be in [1, 4], got {factor}"),
+            ));
         }
         Ok(Self {
             nx,
@@ -305,7 +308,11 @@ impl ExactSolver {
         friction: &FrictionLaw,
         speed: f64,
     ) -> Result<[f64; 3]> {
-        self.force(patch, creepage, &local_friction(friction, patch, creepage, speed)?)
+        self.force(
+            patch,
+            creepage,
+            &local_friction(friction, patch, creepage, speed)?,
+        )
     }
 
     /// The normal problem of an arbitrary gap `h` (m, at the element centres of `grid`,
@@ -371,7 +378,10 @@ fn normal_for(s: &ExactSolver, w: &mut Workspace, patch: &Patch) -> Result<Grid>
     let es = contact_modulus_shear(patch.shear_modulus, patch.poisson)?;
     let hz = hertz_from_semi_axes(patch.normal_force, patch.a, patch.b, es)?;
     let gap = grid.hertz_gap(hz.curvature[0], hz.curvature[1]);
-    let an = w.kernels(&grid, patch.shear_modulus, patch.poisson).an.clone();
+    let an = w
+        .kernels(&grid, patch.shear_modulus, patch.poisson)
+        .an
+        .clone();
     let sol = solve_normal_with(&grid, &gap, patch.normal_force, &mut w.conv, &an)?;
     w.normal = Some((key, sol));
     Ok(grid)

@@ -61,7 +61,10 @@ impl LocalFriction {
             } => {
                 let k = b_decay * speed;
                 let e = (-k * t).exp();
-                (mu0 * ((1.0 - a_ratio) * e + a_ratio), -mu0 * (1.0 - a_ratio) * k * e)
+                (
+                    mu0 * ((1.0 - a_ratio) * e + a_ratio),
+                    -mu0 * (1.0 - a_ratio) * k * e,
+                )
             }
         }
     }
@@ -139,7 +142,9 @@ fn element_jac(
         return (p, t, true, [0.0; 4]);
     }
     // ∂t/∂q_j = -Φ_qj/Φ_t; ∂z_k/∂q_j = δ_kj d_k/den_k - z_k (1 + g' d_k)/den_k ∂t/∂q_j
-    let phi_t: f64 = (0..2).map(|k| -2.0 * z[k] * z[k] * (1.0 + dg * d[k]) / den[k]).sum();
+    let phi_t: f64 = (0..2)
+        .map(|k| -2.0 * z[k] * z[k] * (1.0 + dg * d[k]) / den[k])
+        .sum();
     let mut m = [0.0; 4];
     for j in 0..2 {
         let phi_q = 2.0 * z[j] * d[j] / den[j];
@@ -407,7 +412,11 @@ pub fn solve_tangential(
     // Residual scale: μ p_max, or twice the largest initial traction when that is smaller
     // (the linear limit with a huge μ).
     let pinit = (0..n).map(|m| p[m].hypot(p[n + m])).fold(0.0, f64::max);
-    let gmax = if pinit > 0.0 { gmax.min(2.0 * pinit) } else { gmax };
+    let gmax = if pinit > 0.0 {
+        gmax.min(2.0 * pinit)
+    } else {
+        gmax
+    };
     let mut nw = Newton {
         nx,
         ny,
@@ -577,7 +586,11 @@ mod tests {
                 let (b, _, _) = element(qm, d, 1.0, &fr);
                 for k in 0..2 {
                     let fd = (a[k] - b[k]) / (2.0 * h);
-                    assert!((j[2 * k + c] - fd).abs() < 1e-7, "{k}{c}: {} vs {fd}", j[2 * k + c]);
+                    assert!(
+                        (j[2 * k + c] - fd).abs() < 1e-7,
+                        "{k}{c}: {} vs {fd}",
+                        j[2 * k + c]
+                    );
                 }
             }
         }
