@@ -640,3 +640,28 @@ fn exact_saturation_creepage_brackets_contact() {
     assert!(kf > k);
     assert!(exact_saturation_creepage(&solver, &patch, MU, [0.0, 0.0, 1.0], false).is_err());
 }
+
+#[test]
+fn arbitrary_gap_rolling_equals_the_hertzian_path() {
+    // The Hertzian gap handed in as an arbitrary gap gives the Patch path's forces (same
+    // grid, same discretisation: identical up to the solver tolerance, 1e-9 of μ p0).
+    let (hz, patch) = case1();
+    let solver = ExactSolver::new(66, 52, 1.05).unwrap();
+    let fr = LocalFriction::Coulomb { mu: MU };
+    let c = [0.0045, 0.003, -0.0355];
+    let a = solver.solve(&patch, c, &fr).unwrap();
+    let grid = solver.grid(patch.a, patch.b).unwrap();
+    let es = contact_modulus_shear(G, NU).unwrap();
+    let h = hertz_from_semi_axes(N, patch.a, patch.b, es).unwrap();
+    let gap = grid.hertz_gap(h.curvature[0], h.curvature[1]);
+    let b = solver.solve_gap(&grid, &gap, N, G, NU, c, &fr).unwrap();
+    for k in 0..3 {
+        let scale = if k == 2 { MU * N * hz.a } else { MU * N };
+        assert!((a.tangential.force[k] - b.tangential.force[k]).abs() < 1e-7 * scale);
+    }
+    assert!(
+        solver
+            .solve_gap(&grid, &gap[1..], N, G, NU, c, &fr)
+            .is_err()
+    );
+}

@@ -334,6 +334,54 @@ impl ExactSolver {
         });
         solve_normal_with(grid, gap, normal_force, &mut conv, &an)
     }
+
+    /// Normal and steady-rolling problem of an arbitrary gap `h` (m) on `grid` (any
+    /// non-Hertzian patch, e.g. a gap from `contact::geometry` sampled at the element
+    /// centres; `x` rolling, leading edge at `+x`, `Mz` about the grid centre), equal
+    /// materials `G`, ν, creepages `[ξ, η, φ]` (-, -, 1/m). This solver's iteration options
+    /// apply; its grid size and factor do not (the grid is given). Validated.
+    #[allow(clippy::too_many_arguments)]
+    pub fn solve_gap(
+        &self,
+        grid: &Grid,
+        gap: &[f64],
+        normal_force: f64,
+        shear_modulus: f64,
+        poisson: f64,
+        creepage: [f64; 3],
+        friction: &LocalFriction,
+    ) -> Result<ExactSolution> {
+        // validates the load and materials, and the friction law and creepages on a dummy patch
+        let dummy = Patch::new(
+            normal_force,
+            grid.x_half,
+            grid.y_half,
+            shear_modulus,
+            poisson,
+        )?;
+        self.check(&dummy, creepage, friction)?;
+        let mut ws = Workspace::new(grid.nx, grid.ny);
+        ws.kernels(grid, shear_modulus, poisson);
+        let Workspace { conv, kernels, .. } = &mut ws;
+        let k = kernels.as_ref().expect("built above");
+        let normal = solve_normal_with(grid, gap, normal_force, conv, &k.an)?;
+        let mut tang = TangentialSolution::default();
+        solve_tangential(
+            grid,
+            &normal.pressure,
+            &k.rolling,
+            conv,
+            creepage,
+            friction,
+            &self.options,
+            &mut tang,
+        )?;
+        Ok(ExactSolution {
+            grid: *grid,
+            normal,
+            tangential: tang,
+        })
+    }
 }
 
 /// The element-wise law that a [`FrictionLaw`] stands for in the exact model.
