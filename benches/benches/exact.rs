@@ -46,6 +46,29 @@ fn bench(c: &mut Criterion) {
             })
         });
     }
+    // CONTACT's 1.3 s per case is an average over the squeal_c1 series: all 82 points of S1
+    // and S2 (η = 0 … 0.02), each from scratch (normal + tangential, cold start)
+    let series: Vec<[f64; 3]> = (0..=40)
+        .flat_map(|i| {
+            let eta = 0.0005 * i as f64;
+            [[0.0045, eta, -0.0355], [0.0, eta, 0.0]]
+        })
+        .collect();
+    g.sample_size(10);
+    g.bench_function("series_s1_s2_82_cases_from_scratch", |b| {
+        b.iter(|| {
+            let mut s = 0.0;
+            for &cr in &series {
+                let fresh = solver.clone();
+                s += fresh
+                    .solve(&patch, black_box(cr), &mu)
+                    .unwrap()
+                    .tangential
+                    .force[1];
+            }
+            s
+        })
+    });
     for (name, flex) in [
         ("fastsim_100x100", Flexibility::PerDirection),
         ("fastsim_100x100_blended", Flexibility::Blended),

@@ -665,3 +665,35 @@ fn arbitrary_gap_rolling_equals_the_hertzian_path() {
             .is_err()
     );
 }
+
+#[test]
+#[ignore = "grid study for docs/mechanics.md (about a minute): cargo test --test mechanics_exact -- --ignored"]
+fn creep_coefficients_small_ba_grid_study() {
+    // ν = 0.28, MY = 20, MX = 80/160/320 as CONTACT's c33_gridstudy; Richardson p = 1 from
+    // the two finest. CONTACT's extrapolated C33: 0.460 (0.05), 0.485 (0.08), 0.501 (0.1).
+    for ba in [0.05, 0.08, 0.1, 0.2] {
+        let c: Vec<[f64; 4]> = [80, 160, 320]
+            .iter()
+            .map(|&mx| exact_creep_coefficients(1.0 / ba, 0.28, mx, 20).unwrap())
+            .collect();
+        let ex: Vec<f64> = (0..4).map(|k| 2.0 * c[2][k] - c[1][k]).collect();
+        let k = kalker_coefficients(1.0 / ba, 0.28).unwrap();
+        println!(
+            "b/a {ba}: C33 {:.4} {:.4} {:.4} -> {:.3}; C11 {:.3} C22 {:.3} C23 {:.3} (320, extrap. {:.3} {:.3} {:.3}); kalker.rs {:.3} {:.3} {:.3} {:.3}",
+            c[0][3],
+            c[1][3],
+            c[2][3],
+            ex[3],
+            c[2][0],
+            c[2][1],
+            c[2][2],
+            ex[0],
+            ex[1],
+            ex[2],
+            k[0],
+            k[1],
+            k[2],
+            k[3]
+        );
+    }
+}

@@ -2,7 +2,8 @@
 //!
 //! Unknown: the traction `p = (px, py)` on the wheel per element. The relative slip (per unit
 //! rolling distance, wheel minus rail) is `s = w - ∂u/∂x`, with the rigid slip
-//! `w = (ξ - φ y, η + φ x)` and `u = A p` the tangential displacement difference; material
+//! `w = (ξ - φ y, η + φ (x + dx/6))` (CONTACT's spin offset, [`TangentialOptions::spin_offset`])
+//! and `u = A p` the tangential displacement difference; material
 //! flows from the leading edge (`+x`) to the trailing edge. Discretised as CONTACT with the
 //! backward (upstream) difference over `DQ = DX`:
 //! `s_I = w_I + (u_I - u(x_I + dx))/dx = w_I + (1/dx) Σ_J B(I - J) p_J`,
@@ -10,24 +11,26 @@
 //! Friction per element: `|p_I| ≤ g_I = μ(V|s_I|) p_n,I`; `s_I = 0` where `|p_I| < g_I`
 //! (adhesion), `p_I = -g_I s_I/|s_I|` where it slips.
 //!
-//! **Solver: nonlinear block Gauss–Seidel** over the elements, swept from the leading edge
-//! to the trailing edge (FASTSIM's marching order). Why: `B` is dominated by its diagonal
-//! and the upstream neighbour, `B(-e_x) = A(-e_x) - A(0) ≈ -B(0)`, which is exactly the
-//! lower-triangular part in this order, so each sweep is a FASTSIM-like march with the
-//! elastic far field lagged; the element problem (a 2 × 2 diagonal system on Coulomb's
-//! circle, one scalar equation for `|s|`) is solved exactly, also for falling friction.
-//! Each sweep starts from the exact slip (one FFT product); the slips of the elements still
-//! to be visited are updated after every element change within a window of the kernel
-//! (`WX` cells downstream, `WY` rows each side); the rest of the coupling is lagged one
-//! sweep. The iteration stops when the largest traction change of a sweep is below
-//! `tol · max g`; a final FFT product gives the slip that is reported.
+//! **Solver: semi-smooth Newton–GMRES.** Residual `F(p) = p - Π(p - D⁻¹ s(p))` with `Π`
+//! the exact element problem (2 × 2 diagonal system on Coulomb's disc; one scalar equation
+//! for `|s|`, also with falling friction) and `D` the element's own slip response. Each
+//! Newton step solves `J_F δ = -F` by restarted GMRES (FFT products), right-preconditioned
+//! by FASTSIM's march (the element and its upstream neighbour, linearised: one explicit sweep
+//! from the leading edge), with Eisenstat–Walker forcing and Armijo backtracking on `‖F‖₂`.
+//! Why not Gauss–Seidel: element-wise GS in the marching order (FASTSIM's order, which makes
+//! the dominant diagonal/upstream pair exact) diverges on this operator even in the linear
+//! regime (tried: the traction change per sweep grows to 2 μ p, a limit cycle, and it also
+//! diverges swept the other way): the lower-triangular part of the near-derivative operator
+//! `B` is an unstable causal filter, so the lagged far field is integrated along the march.
+//! Newton–GMRES converged on every point of the reference series in 2 … 20 steps.
 
 use super::convolution::{Convolver, Spectrum};
 use super::gmres::{GmresWork, Operator, gmres};
 use super::grid::Grid;
 use crate::error::{Error, Result};
 
-/// Window of the in-sweep slip update: `WX` cells downstream, `WY` rows either side.
+/// Kernel window kept in real space (the element and its neighbours): `WX` cells along `x`,
+/// `WY` rows either side (the preconditioner uses the element and its upstream neighbour).
 pub const WX: usize = 1;
 pub const WY: usize = 1;
 
@@ -164,7 +167,7 @@ pub struct RollingKernel {
     pub bxx: Spectrum,
     pub bxy: Spectrum,
     pub byy: Spectrum,
-    /// `[Bxx, Bxy, Byy]/dx` at offsets `kx = -WX..=0`, `ky = -WY..=WY`.
+    /// `[Bxx, Bxy, Byy]/dx` at offsets `kx = -WX..=WX`, `ky = -WY..=WY`.
     pub window: Vec<[f64; 3]>,
 }
 
@@ -211,7 +214,9 @@ pub struct TangentialSolution {
     pub n_adhesion: usize,
     pub n_slip: usize,
     /// Newton steps used.
-    pub sweeps: usize,
+    pub newton_steps: usize,
+    /// GMRES operator products used (each one FFT convolution pair).
+    pub gmres_products: usize,
 }
 
 /// Iteration controls of the tangential solver.
@@ -442,7 +447,7 @@ pub fn solve_tangential(
     let inf = |f: &[f64]| f.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
     let mut finf = inf(&f);
     let mut iters = 0;
-    let debug = std::env::var_os("EXACT_DEBUG").is_some();
+    let mut products = 0;
     // Eisenstat–Walker forcing (choice 2): loose GMRES while the contact set is still wrong,
     // tighter as Newton converges; never looser than 0.1 nor tighter than `gmres_rtol`.
     let mut forcing = 0.1_f64.max(opts.gmres_rtol);
@@ -458,7 +463,7 @@ pub fn solve_tangential(
         for (r, fi) in rhs.iter_mut().zip(&f) {
             *r = -fi;
         }
-        let (prods, rel) = gmres(
+        let (prods, _) = gmres(
             &mut nw,
             &rhs,
             &mut step,
@@ -467,6 +472,7 @@ pub fn solve_tangential(
             forcing,
             &mut gwork,
         );
+        products += prods;
         // the preconditioned solution is z; gmres returns x in the original variables
         let mut alpha = 1.0;
         let mut accepted = false;
@@ -483,12 +489,6 @@ pub fn solve_tangential(
                 break;
             }
             alpha *= 0.5;
-        }
-        if debug {
-            eprintln!(
-                "newton {iters}: |F|inf {:.3e} gmres {prods} rel {rel:.1e} alpha {alpha} ok {accepted}",
-                finf / gmax
-            );
         }
         if !accepted {
             // keep the last (smallest) step: the residual was evaluated there
@@ -531,7 +531,8 @@ pub fn solve_tangential(
     out.force = [fx * da, fy * da, mz * da];
     out.n_adhesion = nadh;
     out.n_slip = nslip;
-    out.sweeps = iters;
+    out.newton_steps = iters;
+    out.gmres_products = products;
     if finf > opts.tol * gmax {
         out.px.clear(); // no warm start from a failed solve
         out.py.clear();
