@@ -667,11 +667,12 @@ fn arbitrary_gap_rolling_equals_the_hertzian_path() {
 }
 
 #[test]
-#[ignore = "grid study for docs/mechanics.md (about a minute): cargo test --test mechanics_exact -- --ignored"]
 fn creep_coefficients_small_ba_grid_study() {
     // ν = 0.28, MY = 20, MX = 80/160/320 as CONTACT's c33_gridstudy; Richardson p = 1 from
-    // the two finest. CONTACT's extrapolated C33: 0.460 (0.05), 0.485 (0.08), 0.501 (0.1).
-    for ba in [0.05, 0.08, 0.1, 0.2] {
+    // the two finest. CONTACT's extrapolated C33 (README): 0.460 (0.05), 0.485 (0.08),
+    // 0.501 (0.1), 0.58 ± 0.02 (0.2). Same discretisation, so tolerance 1 % (CONTACT's
+    // near-linear runs, ≲ 0.4 %, and its 3 printed digits). kalker.rs holds 0.476 below 0.1.
+    for (ba, contact) in [(0.05, 0.460), (0.08, 0.485), (0.1, 0.501), (0.2, 0.58)] {
         let c: Vec<[f64; 4]> = [80, 160, 320]
             .iter()
             .map(|&mx| exact_creep_coefficients(1.0 / ba, 0.28, mx, 20).unwrap())
@@ -679,7 +680,7 @@ fn creep_coefficients_small_ba_grid_study() {
         let ex: Vec<f64> = (0..4).map(|k| 2.0 * c[2][k] - c[1][k]).collect();
         let k = kalker_coefficients(1.0 / ba, 0.28).unwrap();
         println!(
-            "b/a {ba}: C33 {:.4} {:.4} {:.4} -> {:.3}; C11 {:.3} C22 {:.3} C23 {:.3} (320, extrap. {:.3} {:.3} {:.3}); kalker.rs {:.3} {:.3} {:.3} {:.3}",
+            "b/a {ba}: C33 {:.4} {:.4} {:.4} -> {:.3} (CONTACT {contact}); C11 {:.3} C22 {:.3} C23 {:.3} (320; extrap. {:.3} {:.3} {:.3}); kalker.rs {:.3} {:.3} {:.3} {:.3}",
             c[0][3],
             c[1][3],
             c[2][3],
@@ -694,6 +695,11 @@ fn creep_coefficients_small_ba_grid_study() {
             k[1],
             k[2],
             k[3]
+        );
+        assert!(
+            (ex[3] - contact).abs() < 0.01 * contact,
+            "b/a {ba}: {} vs {contact}",
+            ex[3]
         );
     }
 }
