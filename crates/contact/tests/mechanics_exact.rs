@@ -159,8 +159,11 @@ fn compare(
 ) -> [f64; 3] {
     let mut worst = [0.0_f64; 3];
     let mun = MU * N;
+    let (mut steps, mut prods) = (0, 0);
     for r in rows {
         let s = solver.solve(patch, r.creep, friction).unwrap();
+        steps = steps.max(s.tangential.newton_steps);
+        prods = prods.max(s.tangential.gmres_products);
         let f = s.tangential.force;
         let dfx = (f[0] / mun - r.fx_mu_n).abs();
         let dfy = (f[1] / mun - r.fy_mu_n).abs();
@@ -204,6 +207,7 @@ fn compare(
             r.n_adh
         );
     }
+    println!("  at most {steps} Newton steps, {prods} GMRES products per point");
     worst
 }
 

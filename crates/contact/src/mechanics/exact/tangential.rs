@@ -22,7 +22,8 @@
 //! regime (tried: the traction change per sweep grows to 2 μ p, a limit cycle, and it also
 //! diverges swept the other way): the lower-triangular part of the near-derivative operator
 //! `B` is an unstable causal filter, so the lagged far field is integrated along the march.
-//! Newton–GMRES converged on every point of the reference series in 2 … 20 steps.
+//! Newton–GMRES converged on every point of the reference series in at most 26 steps
+//! (falling friction, large adhesion zone; Coulomb: at most 16).
 
 use super::convolution::{Convolver, Spectrum};
 use super::gmres::{GmresWork, Operator, gmres};
