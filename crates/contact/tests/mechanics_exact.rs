@@ -707,3 +707,22 @@ fn creep_coefficients_small_ba_grid_study() {
         );
     }
 }
+
+#[test]
+fn exact_model_is_send_and_sync() {
+    // The Monte Carlo shares creep models across rayon threads.
+    fn check<T: Send + Sync>() {}
+    check::<CreepModel>();
+    check::<ExactSolver>();
+    // two threads on one solver: one gets the workspace, the other a temporary one
+    let (_, patch) = case1();
+    let solver = ExactSolver::new(40, 32, 1.05).unwrap();
+    let fr = LocalFriction::Coulomb { mu: MU };
+    let r: Vec<[f64; 3]> = std::thread::scope(|s| {
+        let h: Vec<_> = (0..2)
+            .map(|_| s.spawn(|| solver.force(&patch, [0.0, 0.002, 0.0], &fr).unwrap()))
+            .collect();
+        h.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    assert!((r[0][1] - r[1][1]).abs() < 1e-6 * MU * N);
+}
