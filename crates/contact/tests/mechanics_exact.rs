@@ -726,3 +726,31 @@ fn exact_model_is_send_and_sync() {
     });
     assert!((r[0][1] - r[1][1]).abs() < 1e-6 * MU * N);
 }
+
+#[test]
+fn exact_solver_converges_over_a_creepage_grid() {
+    // Robustness: patches a/b = 0.3, 1, 3 (grid elements kept near square), creepages over
+    // ±0.006 in ξ, η and spin ±3 1/m (cφ ≈ ±0.02), Coulomb and CONTACT's falling law
+    // (162 solves; a denser 360-point version converged everywhere too).
+    let mut count = 0;
+    for (ab, nx, ny) in [(0.3, 24, 60), (1.0, 40, 40), (3.0, 60, 24)] {
+        let b = 5e-3;
+        let patch = Patch::new(N, ab * b, b, G, NU).unwrap();
+        let solver = ExactSolver::new(nx, ny, 1.05).unwrap();
+        for xi in [-0.006, 0.0, 0.004] {
+            for eta in [-0.005, 0.0015, 0.006] {
+                for phi in [-3.0, 0.0, 1.0] {
+                    for fr in [LocalFriction::Coulomb { mu: MU }, falling()] {
+                        let r = solver.solve(&patch, [xi, eta, phi], &fr);
+                        let s =
+                            r.unwrap_or_else(|e| panic!("a/b {ab} {xi} {eta} {phi} {fr:?}: {e}"));
+                        let f = s.tangential.force;
+                        assert!(f[0].hypot(f[1]) <= MU * N * (1.0 + 1e-9));
+                        count += 1;
+                    }
+                }
+            }
+        }
+    }
+    println!("{count} solves converged");
+}
