@@ -12,6 +12,7 @@
 
 pub mod coefficients;
 pub mod convolution;
+pub mod element;
 pub mod gmres;
 pub mod grid;
 pub mod influence;
