@@ -14,7 +14,7 @@
 //! The Hertz stiffness is that of the prescribed semi-axes and load, `E* = G/(1-ν)`.
 
 use super::creep::{CreepModel, check_creepage};
-use super::fastsim::Fastsim;
+use super::fastsim::{Fastsim, Flexibility};
 use super::friction::FrictionLaw;
 use super::hertz::{contact_modulus_shear, hertz_from_semi_axes};
 use super::linear::LinearContact;
@@ -148,6 +148,24 @@ pub fn linearise(
         CreepModel::Polach { .. } => assemble(patch, speed, creepage, |c| {
             model.force_law(patch, c, friction, speed)
         }),
+        // Central differences as for Polach (the solver converges to 1e-9 of μ p0, so the
+        // difference error is ~1e-9 μN/(1e-7) ≈ 1e-2 N per unit creepage, i.e. ~1e-7 of the
+        // slope); failures are reported, not turned into NaN.
+        CreepModel::Exact(solver) => {
+            let mut err = None;
+            let lin = assemble(patch, speed, creepage, |c| {
+                solver
+                    .force_law(patch, c, friction, speed)
+                    .unwrap_or_else(|e| {
+                        err.get_or_insert(e);
+                        [f64::NAN; 3]
+                    })
+            });
+            match err {
+                Some(e) => Err(e),
+                None => lin,
+            }
+        }
     }
 }
 
@@ -160,6 +178,13 @@ fn fastsim_linear(
     c: [f64; 3],
     friction: &FrictionLaw,
 ) -> Result<LinearContact> {
+    if grid.flexibility() != Flexibility::PerDirection {
+        // the weighted flexibility depends on the creepages: central differences
+        return assemble(patch, speed, c, |cc| {
+            let mu = friction.mu(cc, patch.a, patch.b, speed);
+            grid.force(patch, cc, mu)
+        });
+    }
     let (a, b) = (patch.a, patch.b);
     let mu = friction.mu(c, a, b, speed);
     let (f, mut jac) = grid.force_jacobian(patch, c, mu);
