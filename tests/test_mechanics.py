@@ -199,4 +199,4 @@ def test_bad_input_other_entry_points():
         sc.linearise("fastsim", normal_force=1e4, speed=0.0, a=5e-3, b=5e-3, xi=0.0, eta=1e-3, phi=0.0,
                      friction=0.3)
     with pytest.raises(ValueError):  # InputError is a ValueError
-        sc.saturation_creepage("exact", normal_force=1e4, a=5e-3, b=5e-3, friction=0.3)
+        sc.saturation_creepage("magic", normal_force=1e4, a=5e-3, b=5e-3, friction=0.3)

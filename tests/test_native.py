@@ -152,7 +152,7 @@ def _mc_kwargs(paper_case1, **over):
     nom = _nominal(s, op, steady)._dict()
     kw = dict(nominal=nom, others=[], ranges=st.Ranges()._dict(), seed=0, rail=st.RigidRail()._native, f_min=50.0,
               f_max=1e4, base_points=400, directions=list(st.DIRECTIONS), rotation=False, threads=1,
-              table=_squeal._ModalTable.read(str(table)))
+              table=_squeal._ModalTable.read(str(table)), contact_model=_squeal._CreepModel("fastsim", nx=40, ny=40))
     kw.update(over)
     return kw
 
@@ -162,8 +162,7 @@ def _mc_kwargs(paper_case1, **over):
     ({"ranges": {**st.Ranges()._dict(), "speed": 1.5}}, "ranges.speed"),
     ({"ranges": {**st.Ranges()._dict(), "mu": -0.1}}, "ranges.mu"),
     ({"directions": ["sideways"]}, "directions"),
-    ({"contact_model": "magic"}, "model"),
-    ({"nx": 1}, "nx"),
+    ({"contact_model": None}, "contact_model"),
     ({"shear_modulus": 0.0}, "shear_modulus"),
     ({"poisson": 0.7}, "poisson"),
     ({"side": "middle"}, "side"),
@@ -174,6 +173,19 @@ def _mc_kwargs(paper_case1, **over):
 def test_monte_carlo_constructor_names_the_argument(paper_case1, over, name):
     with pytest.raises(squeal.InputError, match=f"`{name}"):
         _squeal._MonteCarlo(**_mc_kwargs(paper_case1, **over))
+
+
+@pytest.mark.parametrize("build, name", [
+    (lambda: _squeal._CreepModel("magic"), "model"),
+    (lambda: _squeal._CreepModel("fastsim", nx=1), "nx"),
+    (lambda: _squeal._CreepModel("fastsim", flexibility="loose"), "flexibility"),
+    (lambda: _squeal._CreepModel("exact", factor=0.5), "factor"),
+    (lambda: _squeal._CreepModel("polach", k_a=2.0), "k_a"),
+    (lambda: st.FallingFrictionContact("fastsim", grid=3), "grid"),
+])
+def test_creep_model_constructor_names_the_argument(build, name):
+    with pytest.raises(squeal.InputError, match=f"`{name}"):
+        build()
 
 
 def test_constants_come_from_the_engine():

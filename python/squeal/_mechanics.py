@@ -12,6 +12,8 @@ the wheel with Kalker's signs: in the linear regime ``Fx = -f11 ξ``, ``Fy = -f2
 
 from __future__ import annotations
 
+import functools
+
 import math
 from dataclasses import dataclass
 from typing import Any, Union
@@ -198,25 +200,38 @@ def kalker_coefficients(a_over_b: float, poisson: float) -> tuple[float, float, 
 _MODEL_OPTIONS = {
     "linear": set(),
     "she": set(),
-    "fastsim": {"nx", "ny", "bound"},
+    "fastsim": {"nx", "ny", "bound", "flexibility"},
     "polach": {"k_a", "k_s"},
+    "exact": {"nx", "ny", "factor"},
 }
 
 
-def _options(model: Any, options: dict) -> tuple:
+def _options(model: Any, options: dict) -> "_squeal._CreepModel":
+    """The native creep model for ``model`` and its options (built and checked once per
+    distinct set of options: the FASTSIM and exact grids are reused)."""
     if not isinstance(model, str) or model not in _MODEL_OPTIONS:
         raise InputError(f"invalid argument `model`: must be one of {sorted(_MODEL_OPTIONS)}, got {model!r}")
     unknown = set(options) - _MODEL_OPTIONS[model]
     if unknown:
         raise InputError(f"invalid argument `{sorted(unknown)[0]}`: not an option of model {model!r}")
-    nx, ny = options.get("nx", 50), options.get("ny", 50)
-    for name, v in (("nx", nx), ("ny", ny)):
-        if not isinstance(v, (int, np.integer)) or isinstance(v, bool) or not 2 <= v <= 2000:
-            raise InputError(f"invalid argument `{name}`: an integer in 2..2000, got {v!r}")
-    bound = options.get("bound", "parabolic")
-    if not isinstance(bound, str):
-        raise InputError(f"invalid argument `bound`: \"parabolic\" or \"elliptic\", got {bound!r}")
-    return (int(nx), int(ny), bound, _num("k_a", options.get("k_a", 1.0)), _num("k_s", options.get("k_s", 1.0)))
+    for name in ("nx", "ny"):
+        v = options.get(name)
+        if v is not None and (not isinstance(v, (int, np.integer)) or isinstance(v, bool)):
+            raise InputError(f"invalid argument `{name}`: an integer, got {v!r}")
+    for name in ("bound", "flexibility"):
+        if name in options and not isinstance(options[name], str):
+            raise InputError(f"invalid argument `{name}`: a name, got {options[name]!r}")
+    key = (model, *sorted((k, int(v) if k in ("nx", "ny") else v) for k, v in options.items()))
+    try:
+        return _creep_model(key)
+    except TypeError:  # an unhashable option value
+        raise InputError(f"invalid argument `{sorted(options)[0]}`: not a valid option value") from None
+
+
+@functools.lru_cache(maxsize=64)
+def _creep_model(key: tuple) -> "_squeal._CreepModel":
+    name, *opts = key
+    return _squeal._CreepModel(name, **dict(opts))
 
 
 def _num(name: str, v: Any) -> float:
@@ -248,9 +263,9 @@ def _creep_arrays(xi: Any, eta: Any, phi: Any) -> tuple[np.ndarray, np.ndarray, 
 def _forces(model: str, normal_force, a, b, xi, eta, phi, friction, shear_modulus, poisson, speed, options):
     opts = _options(model, options)
     x, e, p, shape, scalar = _creep_arrays(xi, eta, phi)
-    out = _squeal.mech_creep_forces(model, _num("normal_force", normal_force), _num("a", a), _num("b", b),
+    out = _squeal.mech_creep_forces(opts, _num("normal_force", normal_force), _num("a", a), _num("b", b),
                                     _num("shear_modulus", shear_modulus), _num("poisson", poisson),
-                                    x, e, p, _friction(friction), _speed(speed), *opts)
+                                    x, e, p, _friction(friction), _speed(speed))
     return np.asarray(out).reshape(-1, 4), shape, scalar
 
 
@@ -260,8 +275,13 @@ def creep_force(model: str, *, normal_force: float, a: float, b: float, xi: Any,
     """Creep force ``(fx, fy, mz)`` (N, N, N·m) on the wheel.
 
     ``model``: ``"linear"``, ``"she"``, ``"fastsim"`` (options ``nx``, ``ny`` = 50,
-    ``bound="parabolic"|"elliptic"``) or ``"polach"`` (options ``k_a``, ``k_s`` = 1: Polach
-    1999; smaller: the 2005 extension). ``xi``, ``eta``, ``phi`` (1/m) may be numpy arrays
+    ``bound="parabolic"|"elliptic"``, ``flexibility="per_direction"|"blended"``: Kalker's
+    flexibilities per direction, or blended with the combined flexibility as CONTACT's
+    FASTSIM does), ``"polach"`` (options ``k_a``, ``k_s`` = 1: Polach 1999; smaller: the 2005
+    extension) or ``"exact"`` (Kalker's exact theory of steady rolling on a half-space grid,
+    options ``nx``, ``ny`` = 66 × 52 elements over ``factor`` = 1.05 times the Hertz
+    ellipse; :class:`ExponentialFriction` acts per element on the local slip speed, as in
+    CONTACT's falling-friction series; see docs/mechanics.md). ``xi``, ``eta``, ``phi`` (1/m) may be numpy arrays
     (broadcast); the result is then three arrays of their shape. ``friction``: a number or a
     friction law; ``speed`` (m/s) only for :class:`ExponentialFriction`.
     """
@@ -299,11 +319,12 @@ def saturation_creepage(method: str = "she", *, normal_force: float, a: float, b
     """κ, the creepage "at saturation of the contact patch" (eq. 1), in the γ_tot measure.
 
     ``method="she"`` (default, the paper's: its multibody model uses SHE): β = 3;
-    ``"fastsim"``: the adhesion zone of FASTSIM (parabolic bound) vanishes. ``(xi, eta, phi)``
+    ``"fastsim"``: the adhesion zone of FASTSIM (parabolic bound) vanishes; ``"exact"``: the
+    adhesion zone of the exact theory (66 × 52 grid) vanishes. ``(xi, eta, phi)``
     gives the creepage direction; ``friction`` its static μ.
     """
     if not isinstance(method, str):
-        raise InputError(f"invalid argument `method`: \"she\" or \"fastsim\", got {method!r}")
+        raise InputError(f"invalid argument `method`: \"she\", \"fastsim\" or \"exact\", got {method!r}")
     return _squeal.mech_saturation_creepage(method, _num("normal_force", normal_force), _num("a", a), _num("b", b),
                                             _num("shear_modulus", shear_modulus), _num("poisson", poisson),
                                             _static_mu(friction), _num("xi", xi), _num("eta", eta),
@@ -317,10 +338,10 @@ def linearise(model: str = "fastsim", *, normal_force: float, speed: float, a: f
     ``(ξ, η, φ)`` including the friction law (central differences, see docs/mechanics.md),
     the steady normalised forces and the Hertz stiffness of the patch."""
     opts = _options(model, options)
-    k, jac, f0 = _squeal.mech_linearise(model, _num("normal_force", normal_force), _num("speed", speed),
+    k, jac, f0 = _squeal.mech_linearise(opts, _num("normal_force", normal_force), _num("speed", speed),
                                         _num("a", a), _num("b", b), _num("shear_modulus", shear_modulus),
                                         _num("poisson", poisson), _num("xi", xi), _num("eta", eta),
-                                        _num("phi", phi), _friction(friction), *opts)
+                                        _num("phi", phi), _friction(friction))
     return LinearContact(normal_load=float(normal_force), speed=float(speed), normal_stiffness=k,
                          jacobian=np.asarray(jac).reshape(3, 3), steady_force=np.asarray(f0))
 

@@ -145,27 +145,28 @@ class TableWheel:
                                      low_damping=self.low_damping)
 
 
-@dataclass(frozen=True)
 class FallingFrictionContact:
     """The native linearisation of each run (the default of :func:`monte_carlo`): the creep
-    ``model`` (``"fastsim"``, ``"she"``, ``"polach"``, ``"linear"``; options ``nx``, ``ny``,
-    ``bound``, ``k_a``, ``k_s`` as in :func:`squeal.contact.linearise`) with the paper's
-    falling friction μ0 (1 − λ e^{−κ/γ}) at the run's sampled state; μ0 and the semi-axes
-    come from each contact's nominal state, the semi-axes scaled as N^(1/3) with the sampled
-    load; steel ``shear_modulus`` (Pa) and ``poisson``."""
+    ``model`` (``"fastsim"``, ``"exact"``, ``"she"``, ``"polach"``, ``"linear"``, with its
+    ``options`` as in :func:`squeal.contact.creep_force`) with the paper's falling friction
+    μ0 (1 − λ e^{−κ/γ}) at the run's sampled state; μ0 and the semi-axes come from each
+    contact's nominal state, the semi-axes scaled as N^(1/3) with the sampled load; steel
+    ``shear_modulus`` (Pa) and ``poisson``. The model is built and checked here, once."""
 
-    model: str = "fastsim"
-    nx: int = 50
-    ny: int = 50
-    bound: str = "parabolic"
-    k_a: float = 1.0
-    k_s: float = 1.0
-    shear_modulus: float = _STEEL_G
-    poisson: float = _STEEL_NU
+    def __init__(self, model: str = "fastsim", *, shear_modulus: float = _STEEL_G, poisson: float = _STEEL_NU,
+                 **options):
+        from squeal._mechanics import _options
+
+        self.model, self.options = model, dict(options)
+        self.shear_modulus, self.poisson = _scalar("shear_modulus", shear_modulus), _scalar("poisson", poisson)
+        self._native = _options(model, self.options)
 
     def _kwargs(self) -> dict:
-        return {"contact_model": self.model, "nx": self.nx, "ny": self.ny, "bound": self.bound, "k_a": self.k_a,
-                "k_s": self.k_s, "shear_modulus": self.shear_modulus, "poisson": self.poisson}
+        return {"contact_model": self._native, "shear_modulus": self.shear_modulus, "poisson": self.poisson}
+
+    def __repr__(self) -> str:
+        opts = "".join(f", {k}={v!r}" for k, v in self.options.items())
+        return f"FallingFrictionContact({self.model!r}{opts})"
 
 
 class MonteCarloResult(NamedTuple):

@@ -79,6 +79,16 @@ class _FrictionLaw:
     @property
     def static_mu(self) -> float: ...
 
+CREEP_MODELS: list[str]
+
+class _CreepModel:
+    """A creep model with its options, checked once when built."""
+
+    def __init__(
+        self, name: str, *, nx: int | None = None, ny: int | None = None, bound: str = "parabolic",
+        flexibility: str = "per_direction", factor: float = 1.05, k_a: float = 1.0, k_s: float = 1.0,
+    ) -> None: ...
+
 _Hertz = tuple[float, float, float, float, float, float, float]  # a, b, approach, p0, k, A, B
 
 def mech_hertz(normal_force: float, curvature_long: float, curvature_lat: float, e_star: float) -> _Hertz: ...
@@ -89,18 +99,17 @@ def mech_hertz_zone(
 def mech_contact_modulus(e1: float, nu1: float, e2: float, nu2: float) -> float: ...
 def mech_kalker_coefficients(a_over_b: float, poisson: float) -> tuple[float, float, float, float]: ...
 def mech_creep_forces(
-    model: str, normal_force: float, a: float, b: float, shear_modulus: float, poisson: float,
+    model: _CreepModel, normal_force: float, a: float, b: float, shear_modulus: float, poisson: float,
     xi: NDArray[np.float64], eta: NDArray[np.float64], phi: NDArray[np.float64], friction: _FrictionLaw,
-    speed: float, nx: int, ny: int, bound: str, k_a: float, k_s: float,
+    speed: float,
 ) -> NDArray[np.float64]: ...  # flat [Fx, Fy, Mz, mu] per point
 def mech_saturation_creepage(
     method: str, normal_force: float, a: float, b: float, shear_modulus: float, poisson: float,
     mu: float, xi: float, eta: float, phi: float, include_spin: bool,
 ) -> float: ...
 def mech_linearise(
-    model: str, normal_force: float, speed: float, a: float, b: float, shear_modulus: float,
-    poisson: float, xi: float, eta: float, phi: float, friction: _FrictionLaw, nx: int, ny: int,
-    bound: str, k_a: float, k_s: float,
+    model: _CreepModel, normal_force: float, speed: float, a: float, b: float, shear_modulus: float,
+    poisson: float, xi: float, eta: float, phi: float, friction: _FrictionLaw,
 ) -> tuple[float, list[float], list[float]]: ...
 def mech_linearise_fastsim_falling(
     normal_force: NDArray[np.float64], speed: NDArray[np.float64], a: NDArray[np.float64],
@@ -223,9 +232,8 @@ class _MonteCarlo:
         self, *, nominal: dict[str, _Any], others: list[dict[str, _Any]], ranges: dict[str, _Any], seed: int,
         rail: _Rail, f_min: float, f_max: float, base_points: int, directions: list[str], rotation: bool,
         threads: int, table: _ModalTable | None = None, side: str = "left", damping_rule: str = "paper",
-        low_damping: float = 1e-3, modes: _WheelModes | None = None, contact_model: str = "fastsim", nx: int = 50, ny: int = 50,
-        bound: str = "parabolic", k_a: float = 1.0, k_s: float = 1.0, shear_modulus: float = ...,
-        poisson: float = 0.3,
+        low_damping: float = 1e-3, modes: _WheelModes | None = None, contact_model: _CreepModel | None = None,
+        shear_modulus: float = ..., poisson: float = 0.3,
         linearise: _Callable[[dict[str, _Any]], tuple[float, float, float, tuple[float, ...], tuple[float, ...]]]
         | None = None,
     ) -> None: ...

@@ -67,6 +67,9 @@ class Study:
     directions: tuple[str, ...] = DIRECTIONS
     rotation: bool = False
     contacts: str = "all"
+    contact_model: str = "fastsim"
+    """Creep model of the per-run linearisation (``squeal.contact_model``): ``"fastsim"`` on
+    ``fastsim_grid`` cells per semi-axis, or ``"exact"`` (Kalker's exact theory, 66 × 52)."""
 
 
 _SCHEMA: dict[str, dict[str, tuple[type, Any]]] = {
@@ -77,7 +80,7 @@ _SCHEMA: dict[str, dict[str, tuple[type, Any]]] = {
     "squeal": {"axle": (int, 3), "wheel": (str, "inner"), "lambda": (float, 0.65), "kappa_method": (str, "she"),
                "fastsim_grid": (int, 40), "f_min": (float, 50.0), "f_max": (float, 10000.0),
                "directions": (list, list(DIRECTIONS)), "rotation": (bool, False),
-               "contacts": (str, "all")},
+               "contacts": (str, "all"), "contact_model": (str, "fastsim")},
     "wheel": {"builtin": (str, "x60"), "modal_table": (str, "")},
     "rail": {"model": (str, "timoshenko")},
     "monte_carlo": {"runs": (int, 50), "seed": (int, 0), "normal_load": (float, 0.05), "speed": (float, 0.05),
@@ -173,7 +176,10 @@ def parse(text: str, source: str = "<string>") -> Study:
         (q["axle"] >= 1, "squeal.axle", "must be >= 1"),
         (q["wheel"] in ("inner", "outer"), "squeal.wheel", "must be \"inner\" or \"outer\""),
         (0.0 <= q["lambda"] <= 1.0, "squeal.lambda", "must be in [0, 1]"),
-        (q["kappa_method"] in ("she", "fastsim"), "squeal.kappa_method", "must be \"she\" or \"fastsim\""),
+        (q["kappa_method"] in ("she", "fastsim", "exact"), "squeal.kappa_method",
+         "must be \"she\", \"fastsim\" or \"exact\""),
+        (q["contact_model"] in _squeal.CREEP_MODELS, "squeal.contact_model",
+         f"must be one of {list(_squeal.CREEP_MODELS)}"),
         (q["fastsim_grid"] >= 4, "squeal.fastsim_grid", "must be >= 4"),
         (q["contacts"] in ("all", "largest"), "squeal.contacts", "must be \"all\" or \"largest\""),
         (0 < q["f_min"] < q["f_max"], "squeal.f_min", "must satisfy 0 < f_min < f_max"),
@@ -193,7 +199,7 @@ def parse(text: str, source: str = "<string>") -> Study:
     return Study(
         vehicle=s["vehicle"]["builtin"], radius=t["radius"], cant=t["cant"], direction=t["direction"],
         inclination=t["inclination"], axle=q["axle"], wheel_side=q["wheel"], lambda_=q["lambda"],
-        kappa_method=q["kappa_method"], fastsim_grid=q["fastsim_grid"], f_min=q["f_min"], f_max=q["f_max"],
+        kappa_method=q["kappa_method"], fastsim_grid=q["fastsim_grid"], contact_model=q["contact_model"], f_min=q["f_min"], f_max=q["f_max"],
         wheel=s["wheel"]["builtin"], modal_table=s["wheel"]["modal_table"] or None, rail=s["rail"]["model"],
         runs=mc["runs"], seed=mc["seed"], ranges=ranges, cases=cases, source=source,
         directions=tuple(q["directions"]), rotation=q["rotation"], contacts=q["contacts"],

@@ -142,10 +142,13 @@ def with_kappa(study: Study, op: OperatingPoint, s: Steady) -> Steady:
 
 
 def linearisation(study: Study) -> stability.FallingFrictionContact:
-    """Per-run linearisation, native in the Monte Carlo's worker threads: FASTSIM with the
+    """Per-run linearisation, native in the Monte Carlo's worker threads: the case's creep
+    model (``squeal.contact_model``: FASTSIM by default, or the exact theory) with the
     falling-friction law at the sampled state; μ0 and the semi-axes from each patch's steady
     state, the semi-axes following the sampled load as N^(1/3) (Hertz, fixed curvatures)."""
-    return stability.FallingFrictionContact("fastsim", nx=study.fastsim_grid, ny=study.fastsim_grid)
+    if study.contact_model == "fastsim":
+        return stability.FallingFrictionContact("fastsim", nx=study.fastsim_grid, ny=study.fastsim_grid)
+    return stability.FallingFrictionContact(study.contact_model)
 
 
 def squeal_case(study: Study, op: OperatingPoint, s: Steady, table: Path, *, threads: int = 0,

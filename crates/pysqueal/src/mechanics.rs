@@ -2,10 +2,10 @@
 //! Arguments are plain numbers and 1-D float arrays; tables and objects are built in
 //! `squeal._mechanics`.
 
-use crate::error::{BindError, BindResult, detached};
+use crate::error::{BindError, detached};
 use contact::mechanics::{
-    self as m, Bound as TractionBound, CreepModel, Fastsim, FrictionLaw, Hertz, LinearContact,
-    Patch, Saturation,
+    self as m, Bound as TractionBound, CreepModel, ExactSolver, Fastsim, Flexibility, FrictionLaw,
+    Hertz, LinearContact, Patch, Saturation,
 };
 use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
@@ -71,31 +71,63 @@ impl PyFrictionLaw {
     }
 }
 
-pub(crate) fn creep_model(
-    name: &str,
-    nx: usize,
-    ny: usize,
-    bound: &str,
-    k_a: f64,
-    k_s: f64,
-) -> BindResult<CreepModel> {
-    let model = match name {
-        "linear" => CreepModel::Linear,
-        "she" => CreepModel::ShenHedrickElkins,
-        "fastsim" => CreepModel::Fastsim(Fastsim::new(nx, ny, TractionBound::parse(bound)?)?),
-        "polach" => CreepModel::Polach { k_a, k_s },
-        _ => {
-            return Err(contact::Error::input(
-                "model",
-                format!(
-                    "must be one of \"linear\", \"she\", \"fastsim\", \"polach\", got {name:?}"
+/// A creep model with its options, checked once when built (FASTSIM and the exact theory
+/// carry their grids, which are their reusable scratch).
+#[pyclass(name = "_CreepModel", module = "squeal._squeal", frozen)]
+pub struct PyCreepModel {
+    pub inner: CreepModel,
+}
+
+/// The creep model names, in the order of the Python documentation.
+pub const CREEP_MODELS: [&str; 5] = ["linear", "she", "fastsim", "polach", "exact"];
+
+#[pymethods]
+impl PyCreepModel {
+    /// `name` with its options: `nx`, `ny` (grid; default 50 × 50 for FASTSIM, 66 × 52 for
+    /// the exact theory), `bound` and `flexibility` (FASTSIM), `factor` (exact: potential
+    /// contact area over the Hertz ellipse), `k_a`, `k_s` (Polach).
+    #[new]
+    #[pyo3(signature = (name, *, nx=None, ny=None, bound="parabolic", flexibility="per_direction",
+        factor=ExactSolver::DEFAULT_FACTOR, k_a=1.0, k_s=1.0))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        name: &str,
+        nx: Option<usize>,
+        ny: Option<usize>,
+        bound: &str,
+        flexibility: &str,
+        factor: f64,
+        k_a: f64,
+        k_s: f64,
+    ) -> PyResult<PyCreepModel> {
+        let build = || -> contact::Result<CreepModel> {
+            let model = match name {
+                "linear" => CreepModel::Linear,
+                "she" => CreepModel::ShenHedrickElkins,
+                "fastsim" => CreepModel::Fastsim(
+                    Fastsim::new(nx.unwrap_or(50), ny.unwrap_or(50), TractionBound::parse(bound)?)?
+                        .with_flexibility(Flexibility::parse(flexibility)?),
                 ),
-            )
-            .into());
-        }
-    };
-    model.validate()?;
-    Ok(model)
+                "polach" => CreepModel::Polach { k_a, k_s },
+                "exact" => CreepModel::Exact(ExactSolver::new(
+                    nx.unwrap_or(ExactSolver::DEFAULT_NX),
+                    ny.unwrap_or(ExactSolver::DEFAULT_NY),
+                    factor,
+                )?),
+                _ => {
+                    return Err(contact::Error::input(
+                        "model",
+                        format!("must be one of {CREEP_MODELS:?}, got {name:?}"),
+                    ));
+                }
+            };
+            model.validate()?;
+            Ok(model)
+        };
+        Ok(PyCreepModel {
+            inner: build().map_err(BindError::from)?,
+        })
+    }
 }
 
 fn hertz_tuple(h: Hertz) -> (f64, f64, f64, f64, f64, f64, f64) {
@@ -198,7 +230,7 @@ fn vec_of(a: &PyReadonlyArray1<'_, f64>) -> Vec<f64> {
 #[allow(clippy::too_many_arguments)]
 fn mech_creep_forces<'py>(
     py: Python<'py>,
-    model: &str,
+    model: PyRef<'_, PyCreepModel>,
     normal_force: f64,
     a: f64,
     b: f64,
@@ -209,18 +241,11 @@ fn mech_creep_forces<'py>(
     phi: PyReadonlyArray1<'py, f64>,
     friction: PyRef<'_, PyFrictionLaw>,
     speed: f64,
-    nx: usize,
-    ny: usize,
-    bound: &str,
-    k_a: f64,
-    k_s: f64,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let friction = friction.inner;
     let (xi, eta, phi) = (vec_of(&xi), vec_of(&eta), vec_of(&phi));
-    let model = model.to_string();
-    let bound = bound.to_string();
+    let model = model.inner.clone();
     let out = detached(py, move || {
-        let model = creep_model(&model, nx, ny, &bound, k_a, k_s)?;
         let law = friction;
         law.check_speed(speed)?;
         let patch = Patch::new(normal_force, a, b, shear_modulus, poisson)?;
@@ -256,6 +281,16 @@ fn mech_saturation_creepage(
     let method = method.to_string();
     detached(py, move || {
         let patch = Patch::new(normal_force, a, b, shear_modulus, poisson)?;
+        if method == "exact" {
+            let solver = ExactSolver::new(ExactSolver::DEFAULT_NX, ExactSolver::DEFAULT_NY, ExactSolver::DEFAULT_FACTOR)?;
+            return Ok(contact::mechanics::exact::exact_saturation_creepage(
+                &solver,
+                &patch,
+                mu,
+                [xi, eta, phi],
+                include_spin,
+            )?);
+        }
         Ok(m::saturation_creepage(
             Saturation::parse(&method)?,
             &patch,
@@ -279,7 +314,7 @@ fn lc_tuple(lc: LinearContact) -> (f64, Vec<f64>, Vec<f64>) {
 #[allow(clippy::too_many_arguments)]
 fn mech_linearise(
     py: Python<'_>,
-    model: &str,
+    model: PyRef<'_, PyCreepModel>,
     normal_force: f64,
     speed: f64,
     a: f64,
@@ -290,16 +325,10 @@ fn mech_linearise(
     eta: f64,
     phi: f64,
     friction: PyRef<'_, PyFrictionLaw>,
-    nx: usize,
-    ny: usize,
-    bound: &str,
-    k_a: f64,
-    k_s: f64,
 ) -> PyResult<(f64, Vec<f64>, Vec<f64>)> {
     let friction = friction.inner;
-    let (model, bound) = (model.to_string(), bound.to_string());
+    let model = model.inner.clone();
     detached(py, move || {
-        let model = creep_model(&model, nx, ny, &bound, k_a, k_s)?;
         let law = friction;
         let patch = Patch::new(normal_force, a, b, shear_modulus, poisson)?;
         Ok(lc_tuple(m::linearise(
@@ -392,6 +421,8 @@ fn mech_linearise_fastsim_falling<'py>(
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyFrictionLaw>()?;
+    m.add_class::<PyCreepModel>()?;
+    m.add("CREEP_MODELS", CREEP_MODELS.to_vec())?;
     m.add_function(wrap_pyfunction!(mech_hertz, m)?)?;
     m.add_function(wrap_pyfunction!(mech_hertz_from_semi_axes, m)?)?;
     m.add_function(wrap_pyfunction!(mech_hertz_zone, m)?)?;

@@ -6,6 +6,7 @@
 
 use crate::error::{BindError, BindResult, detached};
 use crate::rail::PyRail;
+use crate::mechanics::PyCreepModel;
 use crate::modes::PyWheelModes;
 use crate::stability::{options, set_instabilities};
 use crate::table::{self, PyModalTable};
@@ -110,8 +111,8 @@ impl PyMonteCarlo {
     #[new]
     #[pyo3(signature = (*, nominal, others, ranges, seed, rail, f_min, f_max, base_points,
         directions, rotation, threads, table=None, side="left", damping_rule="paper",
-        low_damping=1e-3, modes=None, contact_model="fastsim", nx=50, ny=50, bound="parabolic",
-        k_a=1.0, k_s=1.0, shear_modulus=8.076923076923077e10, poisson=0.3, linearise=None))]
+        low_damping=1e-3, modes=None, contact_model=None, shear_modulus=8.076923076923077e10,
+        poisson=0.3, linearise=None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -131,12 +132,7 @@ impl PyMonteCarlo {
         damping_rule: &str,
         low_damping: f64,
         modes: Option<PyRef<'_, PyWheelModes>>,
-        contact_model: &str,
-        nx: usize,
-        ny: usize,
-        bound: &str,
-        k_a: f64,
-        k_s: f64,
+        contact_model: Option<PyRef<'_, PyCreepModel>>,
         shear_modulus: f64,
         poisson: f64,
         linearise: Option<Py<PyAny>>,
@@ -189,14 +185,18 @@ impl PyMonteCarlo {
                 );
             }
             Some(_) => None,
-            None => Some(
-                FallingContact::new(
-                    crate::mechanics::creep_model(contact_model, nx, ny, bound, k_a, k_s)?,
-                    shear_modulus,
-                    poisson,
+            None => {
+                let model = contact_model.ok_or_else(|| {
+                    BindError::from(Error::input(
+                        "contact_model",
+                        "needed by the native linearisation (or give `linearise`)",
+                    ))
+                })?;
+                Some(
+                    FallingContact::new(model.inner.clone(), shear_modulus, poisson)
+                        .map_err(BindError::from)?,
                 )
-                .map_err(BindError::from)?,
-            ),
+            }
         };
         if native.is_some() {
             // The native linearisation needs each patch's μ0 and semi-axes.
