@@ -244,6 +244,15 @@ impl WheelModes {
     }
 }
 
+/// `h = iω / (a + ib) = ω (b + ia) / (a² + b²)` with `a = ω_r² − ω²`, `b = 2ζω_rω`.
+#[inline]
+fn transfer(wr: f64, zeta: f64, w: f64) -> [f64; 2] {
+    let a = wr * wr - w * w;
+    let b = 2.0 * zeta * wr * w;
+    let k = w / (a * a + b * b);
+    [k * b, k * a]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -300,13 +309,4 @@ mod tests {
         assert!((y[5] - C64::new(0.04 * peak, 0.0)).norm() < 1e-12 * peak);
         assert!((y[6] - y[9]).norm() == 0.0 && (y[6].re - 0.02 * peak).abs() < 1e-12 * peak);
     }
-}
-
-/// `h = iω / (a + ib) = ω (b + ia) / (a² + b²)` with `a = ω_r² − ω²`, `b = 2ζω_rω`.
-#[inline]
-fn transfer(wr: f64, zeta: f64, w: f64) -> [f64; 2] {
-    let a = wr * wr - w * w;
-    let b = 2.0 * zeta * wr * w;
-    let k = w / (a * a + b * b);
-    [k * b, k * a]
 }
