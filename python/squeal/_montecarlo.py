@@ -286,7 +286,7 @@ class MonteCarloStudy:
                 raise _bad(name, f"must be a non-negative integer, got {v!r}")
         # Each chunk is one native call (GIL released, threads joined): large enough to keep
         # the workers busy, small enough for the progress bar and Ctrl-C.
-        chunk = chunk or max(16, 4 * (self.threads or os.cpu_count() or 2))
+        chunk = chunk or max(32, 16 * (self.threads or os.cpu_count() or 2))
         parts = []
         bar = None
         if progress:
