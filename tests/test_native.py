@@ -210,3 +210,34 @@ def test_reproduce_gives_the_readme_counts(tmp_path, monkeypatch, paper_inputs, 
     assert one["summary"]["squealing_runs"].to_list() == counts
     assert one["runs"].height == 150 and one["instabilities"].height > 0
     assert one["runs"].equals(two["runs"]) and one["instabilities"].equals(two["instabilities"])
+
+
+def test_exact_contact_through_the_python_api():
+    """``creep_force("exact")`` on the paper's Case 1 patch against CONTACT's exact series S1
+    (squeal_c1.csv; forces on the wheel, CONTACT's units mm, N): within 0.01 of μN, the issue's
+    criterion (the Rust tests hold every point to 6e-5)."""
+    import csv
+    import os
+    from pathlib import Path
+
+    root = Path(os.environ.get("SQUEAL_REFERENCE", Path(__file__).resolve().parents[2] / "shared" / "reference"
+                               / "contact-benchmarks")).parent / "contact-squeal"
+    rows = [r for r in csv.DictReader(open(root / "squeal_c1.csv")) if r["series"] == "S1"][::10]
+    assert len(rows) >= 4
+    for r in rows:
+        fx, fy, _ = contact.creep_force("exact", normal_force=69.7e3, a=6.196e-3, b=4.875e-3, xi=float(r["xi"]),
+                                        eta=float(r["eta"]), phi=float(r["phi_per_mm"]) * 1e3, friction=0.35,
+                                        shear_modulus=81e9, poisson=0.28)
+        assert abs(fx / (0.35 * 69.7e3) - float(r["Fx_over_muN"])) < 0.01, r
+        assert abs(fy / (0.35 * 69.7e3) - float(r["Fy_over_muN"])) < 0.01, r
+    k = contact.saturation_creepage("exact", normal_force=69.7e3, a=6.196e-3, b=4.875e-3, friction=0.35,
+                                    shear_modulus=81e9, poisson=0.28)
+    assert 0.0060 < k <= 0.0065  # CONTACT: full slip from η = 0.0065, not yet at 0.0060 (S2)
+
+
+def test_study_runs_on_the_exact_contact(paper_case1):
+    s, op, steady, table = paper_case1
+    exact = dataclasses.replace(s, contact_model="exact")
+    assert study.linearisation(exact)._native is not None
+    runs, inst = study.squeal_case(exact, op, steady, table, runs=2, progress=False)
+    assert runs["error"].null_count() == 2 and runs.height == 2
