@@ -19,7 +19,10 @@ pub trait Named: Sized + Copy + 'static {
             .copied()
             .find(|v| v.as_str() == value)
             .ok_or_else(|| {
-                let names: Vec<_> = Self::ALL.iter().map(|v| format!("{:?}", v.as_str())).collect();
+                let names: Vec<_> = Self::ALL
+                    .iter()
+                    .map(|v| format!("{:?}", v.as_str()))
+                    .collect();
                 Error::input(
                     arg,
                     format!("must be one of {}, got {value:?}", names.join(", ")),
@@ -101,7 +104,8 @@ named!(Direction, "directions",
 
 /// The directions the paper's squeal model couples (lateral, normal, spin: docs/stability.md,
 /// "Coupled directions"); the default for user cases is all four.
-pub const PAPER_DIRECTIONS: [Direction; 3] = [Direction::Lateral, Direction::Normal, Direction::Spin];
+pub const PAPER_DIRECTIONS: [Direction; 3] =
+    [Direction::Lateral, Direction::Normal, Direction::Spin];
 
 /// The rule for the modal damping of a wheel built from a modal table (`stability::tread`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -126,8 +130,13 @@ mod tests {
             assert_eq!(d.as_str().parse::<Direction>().unwrap(), *d);
         }
         assert_eq!("right".parse::<Side>().unwrap(), Side::Right);
-        let e = Side::parse("squeal.wheel_side", "middle").unwrap_err().to_string();
-        assert!(e.contains("squeal.wheel_side") && e.contains("\"left\""), "{e}");
+        let e = Side::parse("squeal.wheel_side", "middle")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("squeal.wheel_side") && e.contains("\"left\""),
+            "{e}"
+        );
         assert_eq!(DampingRule::names(), ["table", "paper", "per_mode"]);
     }
 }

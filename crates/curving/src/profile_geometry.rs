@@ -16,7 +16,9 @@
 
 use crate::track::Track;
 use crate::vehicle::WheelsetData;
-use crate::wheelrail::{ContactGeometry, Curvatures, GeometryPoint, GeometryProvider, WheelsetPose};
+use crate::wheelrail::{
+    ContactGeometry, Curvatures, GeometryPoint, GeometryProvider, WheelsetPose,
+};
 use contact::geometry::{self as geom, GapMinimum, GapScratch, MAX_MINIMA, Pose, Side};
 use contact::profiles::Profile;
 use contact::{Error, Result};

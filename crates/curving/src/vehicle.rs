@@ -1,9 +1,9 @@
 //! The validated vehicle model built from a [`VehicleSpec`].
 
-use serde::Deserialize as _;
 use crate::spec::{SuspensionSpec, VehicleSpec};
 use contact::error::{finite, non_negative, positive};
 use contact::{Error, Result};
+use serde::Deserialize as _;
 use std::path::PathBuf;
 
 /// One unknown of a body.

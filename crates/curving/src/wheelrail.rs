@@ -285,5 +285,9 @@ impl WheelRailContact for ProfileContact {
 
 /// Builds the rigid contact geometry of a wheelset from its profile names.
 pub trait GeometryProvider: Send + Sync {
-    fn geometry(&self, wheelset: &crate::vehicle::WheelsetData, track: &crate::track::Track) -> Result<std::sync::Arc<dyn ContactGeometry>>;
+    fn geometry(
+        &self,
+        wheelset: &crate::vehicle::WheelsetData,
+        track: &crate::track::Track,
+    ) -> Result<std::sync::Arc<dyn ContactGeometry>>;
 }

@@ -51,7 +51,11 @@ fn to_toml(v: &Bound<'_, PyAny>, at: &str) -> BindResult<toml::Value> {
         let mut t = toml::map::Map::new();
         for (k, x) in d.iter() {
             let k: String = k.extract().map_err(|_| bad("keys must be strings"))?;
-            let path = if at.is_empty() { k.clone() } else { format!("{at}.{k}") };
+            let path = if at.is_empty() {
+                k.clone()
+            } else {
+                format!("{at}.{k}")
+            };
             t.insert(k, to_toml(&x, &path)?);
         }
         toml::Value::Table(t)
@@ -65,7 +69,11 @@ fn to_toml(v: &Bound<'_, PyAny>, at: &str) -> BindResult<toml::Value> {
     } else if let Ok(x) = v.extract::<f64>() {
         toml::Value::Float(x) // numpy scalars and other numbers
     } else {
-        let ty = v.get_type().name().map(|n| n.to_string()).unwrap_or_default();
+        let ty = v
+            .get_type()
+            .name()
+            .map(|n| n.to_string())
+            .unwrap_or_default();
         return Err(bad(&format!("unsupported value of type {ty}")));
     })
 }
@@ -122,12 +130,18 @@ impl PyVehicle {
     #[getter]
     fn bodies(&self) -> Vec<String> {
         let v = &self.inner;
-        v.bodies[..v.first_wheelset].iter().map(|b| b.name.clone()).collect()
+        v.bodies[..v.first_wheelset]
+            .iter()
+            .map(|b| b.name.clone())
+            .collect()
     }
     #[getter]
     fn wheelsets(&self) -> Vec<String> {
         let v = &self.inner;
-        v.bodies[v.first_wheelset..].iter().map(|b| b.name.clone()).collect()
+        v.bodies[v.first_wheelset..]
+            .iter()
+            .map(|b| b.name.clone())
+            .collect()
     }
     /// Total mass (kg).
     #[getter]

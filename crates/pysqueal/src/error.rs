@@ -48,9 +48,7 @@ impl From<BindError> for PyErr {
                 ),
                 BindError::Core(
                     err @ (squeal_core::Error::Parse { .. } | squeal_core::Error::Io { .. }),
-                ) => {
-                    (&INPUT_ERROR, "InputError", err.to_string(), None)
-                }
+                ) => (&INPUT_ERROR, "InputError", err.to_string(), None),
                 BindError::Core(
                     err @ squeal_core::Error::Convergence {
                         iterations,

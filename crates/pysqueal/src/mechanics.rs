@@ -52,7 +52,12 @@ impl PyFrictionLaw {
 
     /// Polach (2005): `μ0 ((1 − A) e^{−B w} + A)`, slip velocity `w` (m/s).
     #[staticmethod]
-    fn exponential(mu0: f64, a_ratio: f64, b_decay: f64, include_spin: bool) -> PyResult<PyFrictionLaw> {
+    fn exponential(
+        mu0: f64,
+        a_ratio: f64,
+        b_decay: f64,
+        include_spin: bool,
+    ) -> PyResult<PyFrictionLaw> {
         law(FrictionLaw::Exponential {
             mu0,
             a_ratio,
@@ -105,8 +110,12 @@ impl PyCreepModel {
                 "linear" => CreepModel::Linear,
                 "she" => CreepModel::ShenHedrickElkins,
                 "fastsim" => CreepModel::Fastsim(
-                    Fastsim::new(nx.unwrap_or(50), ny.unwrap_or(50), TractionBound::parse(bound)?)?
-                        .with_flexibility(Flexibility::parse(flexibility)?),
+                    Fastsim::new(
+                        nx.unwrap_or(50),
+                        ny.unwrap_or(50),
+                        TractionBound::parse(bound)?,
+                    )?
+                    .with_flexibility(Flexibility::parse(flexibility)?),
                 ),
                 "polach" => CreepModel::Polach { k_a, k_s },
                 "exact" => CreepModel::Exact(ExactSolver::new(
@@ -282,7 +291,11 @@ fn mech_saturation_creepage(
     detached(py, move || {
         let patch = Patch::new(normal_force, a, b, shear_modulus, poisson)?;
         if method == "exact" {
-            let solver = ExactSolver::new(ExactSolver::DEFAULT_NX, ExactSolver::DEFAULT_NY, ExactSolver::DEFAULT_FACTOR)?;
+            let solver = ExactSolver::new(
+                ExactSolver::DEFAULT_NX,
+                ExactSolver::DEFAULT_NY,
+                ExactSolver::DEFAULT_FACTOR,
+            )?;
             return Ok(contact::mechanics::exact::exact_saturation_creepage(
                 &solver,
                 &patch,

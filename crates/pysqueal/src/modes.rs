@@ -21,7 +21,11 @@ impl PyWheelModes {
     /// The modes turning at `rotation` rad/s (0: at rest, no copy).
     pub fn turning(&self, rotation: f64) -> BindResult<WheelModes> {
         let w = (*self.inner).clone();
-        Ok(if rotation == 0.0 { w } else { w.with_rotation(rotation)? })
+        Ok(if rotation == 0.0 {
+            w
+        } else {
+            w.with_rotation(rotation)?
+        })
     }
 }
 
@@ -56,7 +60,12 @@ impl PyWheelModes {
                 n_contacts,
                 flat,
             )?
-            .with_pairs(pairs.iter().map(|&(cos, sin, n)| Pair { cos, sin, n }).collect())?;
+            .with_pairs(
+                pairs
+                    .iter()
+                    .map(|&(cos, sin, n)| Pair { cos, sin, n })
+                    .collect(),
+            )?;
             if let Some(r) = rolling_radius {
                 w = w.with_rolling_radius(r)?;
             }

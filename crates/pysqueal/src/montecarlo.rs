@@ -5,9 +5,9 @@
 //! for a user's own contact law, and the only Python code ever called back.
 
 use crate::error::{BindError, BindResult, detached};
-use crate::rail::PyRail;
 use crate::mechanics::PyCreepModel;
 use crate::modes::PyWheelModes;
+use crate::rail::PyRail;
 use crate::stability::{options, set_instabilities};
 use crate::table::{self, PyModalTable};
 use contact::Error;
@@ -20,8 +20,7 @@ use squeal_core::names::Side;
 use stability::coupling::Directions;
 use stability::linearisation::FallingContact;
 use stability::montecarlo::{
-    ContactNominal, MonteCarlo, Nominal, Ranges, RunResult, SampledInputs, WheelSource,
-    thread_pool,
+    ContactNominal, MonteCarlo, Nominal, Ranges, RunResult, SampledInputs, WheelSource, thread_pool,
 };
 use stability::nyquist::{GridCache, Instability};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -180,9 +179,7 @@ impl PyMonteCarlo {
         };
         let native = match &linearise {
             Some(f) if !f.bind(py).is_callable() => {
-                return Err(
-                    BindError::from(Error::input("linearise", "must be callable")).into(),
-                );
+                return Err(BindError::from(Error::input("linearise", "must be callable")).into());
             }
             Some(_) => None,
             None => {
@@ -200,7 +197,8 @@ impl PyMonteCarlo {
         };
         if native.is_some() {
             // The native linearisation needs each patch's μ0 and semi-axes.
-            let patches = std::iter::once(("nominal", n0)).chain(others.iter().map(|o| ("others", *o)));
+            let patches =
+                std::iter::once(("nominal", n0)).chain(others.iter().map(|o| ("others", *o)));
             for (what, c) in patches {
                 for (key, v) in [("mu", c.mu), ("a", c.semi_axes[0]), ("b", c.semi_axes[1])] {
                     if v.is_nan() {
@@ -254,7 +252,12 @@ impl PyMonteCarlo {
         let res: Vec<RunResult> = detached(py, || {
             let cache = self.cache.as_ref();
             Ok(match (&self.native, &self.callback) {
-                (Some(n), _) => self.mc.run_in(&|i: &SampledInputs| n.linearise(i), start..stop, &self.pool, cache),
+                (Some(n), _) => self.mc.run_in(
+                    &|i: &SampledInputs| n.linearise(i),
+                    start..stop,
+                    &self.pool,
+                    cache,
+                ),
                 (None, Some(f)) => self.mc.run_in(
                     &|i: &SampledInputs| {
                         self.calls.fetch_add(1, Ordering::Relaxed);
@@ -278,9 +281,18 @@ fn results_dict<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     let inp: Vec<&SampledInputs> = res.iter().map(|r| &r.inputs).collect();
-    d.set_item("run", PyArray1::from_iter(py, inp.iter().map(|i| i.run as i64)))?;
-    d.set_item("speed", PyArray1::from_iter(py, inp.iter().map(|i| i.speed)))?;
-    d.set_item("lambda", PyArray1::from_iter(py, inp.iter().map(|i| i.lambda)))?;
+    d.set_item(
+        "run",
+        PyArray1::from_iter(py, inp.iter().map(|i| i.run as i64)),
+    )?;
+    d.set_item(
+        "speed",
+        PyArray1::from_iter(py, inp.iter().map(|i| i.speed)),
+    )?;
+    d.set_item(
+        "lambda",
+        PyArray1::from_iter(py, inp.iter().map(|i| i.lambda)),
+    )?;
     set_contact_inputs(py, &d, &inp, "")?;
     for k in 0..n_others {
         let inp: Vec<&SampledInputs> = res.iter().map(|r| &r.others[k]).collect();
@@ -296,8 +308,11 @@ fn results_dict<'py>(
         "n_unstable",
         PyArray1::from_iter(
             py,
-            res.iter()
-                .map(|r| r.outcome.as_ref().map_or(-1, |o| o.instabilities.len() as i64)),
+            res.iter().map(|r| {
+                r.outcome
+                    .as_ref()
+                    .map_or(-1, |o| o.instabilities.len() as i64)
+            }),
         ),
     )?;
     let (run, found): (Vec<i64>, Vec<&Instability>) = res
@@ -326,7 +341,10 @@ fn set_contact_inputs(
     d.set_item(format!("xi{suffix}"), col(|i| i.creepage[0]))?;
     d.set_item(format!("eta{suffix}"), col(|i| i.creepage[1]))?;
     d.set_item(format!("phi{suffix}"), col(|i| i.creepage[2]))?;
-    d.set_item(format!("lateral_position{suffix}"), col(|i| i.lateral_position))?;
+    d.set_item(
+        format!("lateral_position{suffix}"),
+        col(|i| i.lateral_position),
+    )?;
     d.set_item(format!("mu{suffix}"), col(|i| i.mu))?;
     Ok(())
 }

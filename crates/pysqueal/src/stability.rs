@@ -71,7 +71,11 @@ fn model(
 }
 
 /// The columns of an instability table (shared by the sweep and the Monte Carlo).
-pub(crate) fn set_instabilities(py: Python<'_>, d: &Bound<'_, PyDict>, inst: &[&Instability]) -> PyResult<()> {
+pub(crate) fn set_instabilities(
+    py: Python<'_>,
+    d: &Bound<'_, PyDict>,
+    inst: &[&Instability],
+) -> PyResult<()> {
     let col = |f: fn(&Instability) -> f64| PyArray1::from_iter(py, inst.iter().map(|i| f(i)));
     let idx =
         |f: fn(&Instability) -> usize| PyArray1::from_iter(py, inst.iter().map(|i| f(i) as i64));

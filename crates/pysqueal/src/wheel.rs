@@ -123,17 +123,11 @@ fn table_to_dict<'py>(py: Python<'py>, t: &ModalTable) -> PyResult<Bound<'py, Py
     )?;
     d.set_item(
         "family",
-        modes
-            .iter()
-            .map(|m| m.family.as_str())
-            .collect::<Vec<_>>(),
+        modes.iter().map(|m| m.family.as_str()).collect::<Vec<_>>(),
     )?;
     d.set_item(
         "type",
-        modes
-            .iter()
-            .map(|m| m.kind.as_str())
-            .collect::<Vec<_>>(),
+        modes.iter().map(|m| m.kind.as_str()).collect::<Vec<_>>(),
     )?;
     d.set_item(
         "nodal_circles",

@@ -22,7 +22,7 @@ pub mod tread;
 pub mod wheel;
 
 pub use contact::mechanics::LinearContact;
-/// The modal table and its CSV format live in the leaf crate (the wheel FE writes them too).
-pub use squeal_core::{modal, modal_csv};
 pub use contact::{Error, Result};
 pub use num_complex::Complex64 as C64;
+/// The modal table and its CSV format live in the leaf crate (the wheel FE writes them too).
+pub use squeal_core::{modal, modal_csv};

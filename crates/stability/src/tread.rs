@@ -6,11 +6,11 @@
 //! interpolated linearly in `y`, then rotated into the contact frame by the contact angle.
 
 use crate::modal::{ModalTable, Mode, Shape};
-pub use squeal_core::modal::validate_table;
-pub use squeal_core::names::Side;
 use crate::wheel::{DOF, WheelModes};
 use contact::error::finite;
 use contact::{Error, Result};
+pub use squeal_core::modal::validate_table;
+pub use squeal_core::names::Side;
 
 /// Where a contact sits on the wheel: lateral profile coordinate `y` (m, same convention as
 /// [`crate::modal::TreadPoint::y`]) and contact angle `angle` (rad, rotation about `x` from

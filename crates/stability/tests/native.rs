@@ -57,7 +57,10 @@ fn coupled_block_holds_every_nonzero_eigenvalue() {
         .collect();
     let mut part = vec![C64::new(0.0, 0.0); 3];
     ComplexEig::new(3).eigenvalues(&block, &mut part).unwrap();
-    assert!(g[..4].iter().all(|x| *x == C64::new(0.0, 0.0)), "row x of G is zero");
+    assert!(
+        g[..4].iter().all(|x| *x == C64::new(0.0, 0.0)),
+        "row x of G is zero"
+    );
     let scale = full.iter().map(|l| l.norm()).fold(0.0, f64::max);
     // each block eigenvalue is one of the full ones; the remaining full one is zero
     let mut rest = full.clone();
@@ -117,7 +120,8 @@ fn mu_is_drawn_last_and_semi_axes_follow_the_load() {
 
 #[test]
 fn native_linearisation_is_the_falling_friction_linearise() {
-    let grid = CreepModel::Fastsim(Fastsim::new(40, 40, contact::mechanics::Bound::Parabolic).unwrap());
+    let grid =
+        CreepModel::Fastsim(Fastsim::new(40, 40, contact::mechanics::Bound::Parabolic).unwrap());
     let native = FallingContact::new(grid.clone(), 8.1e10, 0.28).unwrap();
     let x = study(Ranges::default()).sample(3);
     let law = FrictionLaw::Falling {
