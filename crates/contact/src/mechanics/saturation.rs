@@ -43,6 +43,39 @@ impl Saturation {
     }
 }
 
+/// The creepage direction scaled to unit γ_tot (after checking μ and the direction).
+pub(crate) fn unit_direction(
+    patch: &Patch,
+    mu: f64,
+    direction: [f64; 3],
+    include_spin: bool,
+) -> Result<[f64; 3]> {
+    non_negative("friction", mu)?;
+    super::creep::check_creepage(direction)?;
+    let g = total_creepage(direction, patch.a, patch.b, include_spin);
+    if g <= 0.0 {
+        return Err(Error::input(
+            "direction",
+            "γ_tot of the direction is zero (with include_spin = false, give ξ or η)",
+        ));
+    }
+    Ok(direction.map(|v| v / g))
+}
+
+/// SHE's saturation along the unit direction `c`: β = |F_lin|/(μN) reaches 3.
+pub(crate) fn she_saturation(patch: &Patch, mu: f64, c: [f64; 3]) -> Result<f64> {
+    let f = patch.stiffness.linear(c[0], c[1], c[2]);
+    let fr = f[0].hypot(f[1]);
+    if fr <= 0.0 {
+        return Err(Error::input(
+            "direction",
+            "no tangential force along this direction",
+        ));
+    }
+    let mun = mu * patch.normal_force;
+    Ok(3.0 * mun / fr)
+}
+
 /// κ for the patch, static friction `mu`, creepage direction `direction`; `include_spin`
 /// selects the γ_tot measure. Returns `f64::INFINITY` when the patch never saturates
 /// (FASTSIM with a spin pole inside the front half).
@@ -53,29 +86,9 @@ pub fn saturation_creepage(
     direction: [f64; 3],
     include_spin: bool,
 ) -> Result<f64> {
-    non_negative("friction", mu)?;
-    super::creep::check_creepage(direction)?;
-    let g = total_creepage(direction, patch.a, patch.b, include_spin);
-    if g <= 0.0 {
-        return Err(Error::input(
-            "direction",
-            "γ_tot of the direction is zero (with include_spin = false, give ξ or η)",
-        ));
-    }
-    let c = direction.map(|v| v / g);
-    let mun = mu * patch.normal_force;
+    let c = unit_direction(patch, mu, direction, include_spin)?;
     match method {
-        Saturation::She => {
-            let f = patch.stiffness.linear(c[0], c[1], c[2]);
-            let fr = f[0].hypot(f[1]);
-            if fr <= 0.0 {
-                return Err(Error::input(
-                    "direction",
-                    "no tangential force along this direction",
-                ));
-            }
-            Ok(3.0 * mun / fr)
-        }
+        Saturation::She => she_saturation(patch, mu, c),
         Saturation::Fastsim => {
             let [l1, l2, l3] = Fastsim::flexibilities(patch);
             let (a, b) = (patch.a, patch.b);

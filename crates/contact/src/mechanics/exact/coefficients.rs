@@ -13,9 +13,8 @@
 
 use super::solver::ExactSolver;
 use super::tangential::LocalFriction;
-use crate::error::{Error, Result, non_negative, positive};
-use crate::mechanics::creep::check_creepage;
-use crate::mechanics::friction::total_creepage;
+use crate::error::{Error, Result, positive};
+use crate::mechanics::saturation::{she_saturation, unit_direction};
 use crate::mechanics::hertz::poisson_check;
 use crate::mechanics::patch::Patch;
 use std::f64::consts::PI;
@@ -83,31 +82,14 @@ pub fn exact_saturation_creepage(
     direction: [f64; 3],
     include_spin: bool,
 ) -> Result<f64> {
-    non_negative("friction", mu)?;
-    check_creepage(direction)?;
-    let g = total_creepage(direction, patch.a, patch.b, include_spin);
-    if g <= 0.0 {
-        return Err(Error::input(
-            "direction",
-            "γ_tot of the direction is zero (with include_spin = false, give ξ or η)",
-        ));
-    }
-    let c = direction.map(|v| v / g);
+    let c = unit_direction(patch, mu, direction, include_spin)?;
     let fr = LocalFriction::Coulomb { mu };
     let adheres = |k: f64| -> Result<bool> {
         let s = solver.solve(patch, c.map(|v| v * k), &fr)?;
         Ok(s.tangential.n_adhesion > 0)
     };
     // start from SHE's estimate 3μN/|F_lin(ĉ)|
-    let f = patch.stiffness.linear(c[0], c[1], c[2]);
-    let fr_lin = f[0].hypot(f[1]);
-    if fr_lin <= 0.0 {
-        return Err(Error::input(
-            "direction",
-            "no tangential force along this direction",
-        ));
-    }
-    let start = 3.0 * mu * patch.normal_force / fr_lin;
+    let start = she_saturation(patch, mu, c)?;
     let (mut lo, mut hi) = (0.0, start);
     while adheres(hi)? {
         lo = hi;
