@@ -104,9 +104,10 @@ def analyse(
     ``method="nyquist"``: one row per predicted instability — ``frequency`` (Hz, crossing of
     the real axis beyond +1), ``margin`` (real part of the eigenvalue there, > 1), ``mode``
     (index of the dominant wheel mode), ``mode_frequency``, ``nodal_diameters``,
-    ``mode_type``, ``effective_damping`` (ζ − ψᵀA_vψ/2ω of that mode, or of the most
-    negatively damped combination of its degenerate cos/sin pair) and ``mechanism``
-    (``falling_friction`` if that is negative, else ``mode_coupling``).
+    ``mode_type``, ``effective_damping`` (ζ − Re ψᵀKψ/2ω_r of that mode alone on the rail,
+    K = (I − A·Y_rail)⁻¹A the contact law closed through the rail; for a degenerate cos/sin
+    pair, its most negatively damped combination) and ``mechanism`` (``falling_friction`` if
+    that is negative, else ``mode_coupling``).
     ``directions``: the contact directions coupled (:data:`DIRECTIONS`, default all four;
     :data:`PAPER_DIRECTIONS` is the paper's model without longitudinal coupling).
     ``rotation``: angular speed of the wheel (rad/s, V/r; > 0 rolling forward; default 0, at

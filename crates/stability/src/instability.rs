@@ -50,8 +50,9 @@ pub struct Instability {
     pub mode: usize,
     /// Its natural frequency (Hz).
     pub mode_frequency: f64,
-    /// Its damping ratio including the contact's velocity feedback, `ζ − ψᵀA_vψ/(2ω)`; for a
-    /// degenerate pair, of its most negatively damped combination.
+    /// Its damping ratio with the whole contact law closed through the rail,
+    /// `ζ − Re ψᵀKψ/(2ω_r)`, `K = (I − A Y_r)⁻¹ A` (`crate::mechanism`); for a degenerate
+    /// pair, of its most negatively damped combination.
     pub effective_damping: f64,
     pub mechanism: Mechanism,
 }
