@@ -138,7 +138,10 @@ fn bad_input_names_file_and_line() {
 fn missing_file_is_an_io_error_naming_it() {
     // An unreadable file is `Io` (malformed content is `Parse`, with its line).
     let e = Profile::read(Path::new("/nonexistent/x.prw"), None, 0.0, 0.0).unwrap_err();
-    assert!(matches!(&e, Error::Io { file, .. } if file.ends_with("x.prw")), "{e}");
+    assert!(
+        matches!(&e, Error::Io { file, .. } if file.ends_with("x.prw")),
+        "{e}"
+    );
     let e = Profile::read(Path::new("x.unknown"), None, 0.0, 0.0).unwrap_err();
     assert!(e.to_string().contains("x.unknown"));
 }

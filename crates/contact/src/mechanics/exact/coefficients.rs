@@ -14,9 +14,9 @@
 use super::solver::ExactSolver;
 use super::tangential::LocalFriction;
 use crate::error::{Error, Result, positive};
-use crate::mechanics::saturation::{she_saturation, unit_direction};
 use crate::mechanics::hertz::poisson_check;
 use crate::mechanics::patch::Patch;
+use crate::mechanics::saturation::{she_saturation, unit_direction};
 use std::f64::consts::PI;
 
 /// `[C11, C22, C23, C33]` of the ellipse `a/b` on an `nx × ny` grid (factor 1.05), linear
