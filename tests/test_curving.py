@@ -174,3 +174,21 @@ def test_real_profiles(model):
     inner = lead.filter(pl.col("inner"))["contact_angle"].abs().max()
     assert outer > 1.0 and inner < 0.1
     assert r.lateral_contact_force == pytest.approx(-r.lateral_inertial_force, rel=5e-3)
+
+
+def test_table3_beside_the_paper_as_documented():
+    """docs/curving.md and the README: our steady state of the third axle's inner wheel beside the
+    paper's Table 3 — N of Cases 1–2 within 1.3 %, angle of attack and η 9–17 % low, ξ 3–15 %
+    low (each bound the printed figure's rounding: 1.3 % is < 1.35 %, 9–17 % is 8.5–17.5 %)."""
+    from squeal import case, study
+
+    sd = case.paper_study()
+    rel = {}
+    for op in sd.cases:
+        s, p = study.steady_state(sd, op, paper_inputs=False), op.paper
+        rel[op.name] = {q: getattr(s, q) / getattr(p, q) - 1 for q in ("normal_force", "angle_of_attack", "eta", "xi")}
+    for name in ("Case 1", "Case 2"):
+        assert abs(rel[name]["normal_force"]) < 0.0135, rel[name]
+    for r in rel.values():
+        assert -0.175 <= r["angle_of_attack"] <= -0.085 and -0.175 <= r["eta"] <= -0.085, r
+        assert -0.155 <= r["xi"] <= -0.025, r

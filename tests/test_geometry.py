@@ -76,7 +76,10 @@ def test_manchester_flange_onset(refdir):
 def test_equivalent_conicity(pair):
     w, r = pair
     g = contact.equivalent_conicity(w, r, 0.003)
-    assert 0.034 < g < 0.5
+    # docs/geometry.md: S1002 on 60E1 1:40 at 1435 mm, γe = 0.356 / 0.177 / 0.294 at ŷ = 1 / 3 / 6 mm
+    # (tolerance: the rounding of the printed digits)
+    for amplitude, published in ((0.001, 0.356), (0.003, 0.177), (0.006, 0.294)):
+        assert contact.equivalent_conicity(w, r, amplitude) == pytest.approx(published, abs=5e-4)
     assert contact.equivalent_conicity(w, r, 0.003, gauge=1.437) != pytest.approx(g, rel=1e-6)
 
 

@@ -5,6 +5,7 @@ import dataclasses
 import math
 
 import numpy as np
+import polars as pl
 import pytest
 
 import squeal
@@ -197,8 +198,9 @@ def test_constants_come_from_the_engine():
     assert math.isclose(st.FallingFrictionContact().shear_modulus, 2.1e11 / 2.6)
 
 
-@pytest.mark.parametrize("paper_inputs, counts", [(True, [34, 0, 0]), (False, [16, 0, 0])])
-def test_reproduce_gives_the_readme_counts(tmp_path, monkeypatch, paper_inputs, counts):
+@pytest.mark.parametrize("paper_inputs, counts, kappas", [(True, [34, 0, 0], [0.0113, 0.0193, 0.0090]),
+                                                           (False, [16, 0, 0], [0.0073, 0.0124, 0.0065])])
+def test_reproduce_gives_the_readme_counts(tmp_path, monkeypatch, paper_inputs, counts, kappas):
     """The README's results table (50 runs, seed 0): squealing runs per case on both routes,
     and the same runs and instabilities on 1 and 2 threads. A regression pin of our own
     numbers (not of the paper's): a change that moves them must say why in the README."""
@@ -208,6 +210,8 @@ def test_reproduce_gives_the_readme_counts(tmp_path, monkeypatch, paper_inputs, 
     one = study.run(s, tmp_path / "one", threads=1, **kw)
     two = study.run(s, tmp_path / "two", threads=2, **kw)
     assert one["summary"]["squealing_runs"].to_list() == counts
+    kappa = one["table3"].filter(pl.col("quantity") == "kappa")["ours"].to_list()
+    assert kappa == pytest.approx(kappas, abs=5e-5)  # the README's four printed digits
     assert one["runs"].height == 150 and one["instabilities"].height > 0
     assert one["runs"].equals(two["runs"]) and one["instabilities"].equals(two["instabilities"])
 
