@@ -214,8 +214,9 @@ fn clamped_free_annular_plate_matches_kirchhoff() {
             lam * lam,
             100.0 * (f / f_ref - 1.0)
         );
-        // Measured ≤ 0.43 % (n = 4; the 3-D FE is stiffer in shear than Kirchhoff's plate
-        // and the discretisation error grows with n); the README states ≤ 0.5 %.
+        // Measured ≤ 0.43 % below Kirchhoff (n = 4): the axisymmetric solid has the shear
+        // deformation and rotary inertia that the thin plate neglects, which lower the
+        // frequencies more as n grows; the README states ≤ 0.5 %.
         assert!(
             (f / f_ref - 1.0).abs() < 0.005,
             "n = {}: {f} vs {f_ref}",
