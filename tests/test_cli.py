@@ -119,3 +119,57 @@ def test_outer_wheel_runs_with_both_contacts():
     assert ((abs(n1 / o.normal_force - 1) <= 0.05) & (n1 != runs["normal_load"].to_numpy())).all()
     one = dataclasses.replace(s, contacts="largest")
     assert st.steady_state(one, op, paper_inputs=False).others == ()
+
+
+def _main(monkeypatch, capsys, *argv):
+    """``squeal.cli.main`` with ``argv``: (exit code, stdout, stderr)."""
+    from squeal import cli as cli_mod
+
+    monkeypatch.setattr("sys.argv", ["squeal", *argv])
+    with pytest.raises(SystemExit) as e:
+        cli_mod.main()
+    out = capsys.readouterr()
+    return e.value.code, out.out, out.err
+
+
+def test_cli_exit_codes(monkeypatch, capsys):
+    """A ConvergenceError is one line and exit 2; a bad option is click's usage error (2); Ctrl-C
+    exits 130 with one line; never a traceback."""
+    from squeal import cli as cli_mod
+    from squeal.errors import ConvergenceError
+
+    def stuck(*_a, **_k):
+        raise ConvergenceError("curving did not converge after 60 iterations (residual 1.0e-03): test")
+
+    monkeypatch.setattr(cli_mod, "_study", stuck)
+    code, _, err = _main(monkeypatch, capsys, "reproduce", "--no-progress")
+    assert code == 2 and err.count("\n") == 1 and "did not converge" in err and "Traceback" not in err
+    code, _, err = _main(monkeypatch, capsys, "reproduce", "--runs", "0")
+    assert code == 2 and "--runs" in err and "Traceback" not in err
+
+    def interrupted(*_a, **_k):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(cli_mod, "_study", interrupted)
+    code, _, err = _main(monkeypatch, capsys, "reproduce")
+    assert code == 130 and err.strip() in ("interrupted", "aborted")  # click reports Ctrl-C as an abort
+
+
+def test_cli_geometry_command(monkeypatch, capsys):
+    """`squeal geometry` prints the rigid S1002/60E1 table over the requested shifts (both wheels,
+    centred wheelset in the middle row); a bad step is one line and exit 2."""
+    r = CliRunner().invoke(cli, ["geometry", "--min-shift", "-0.002", "--max-shift", "0.002", "--step", "0.002"])
+    assert r.exit_code == 0, r.output
+    assert "lateral_shift" in r.output and "contact_angle" in r.output
+    assert r.output.count("left") >= 3 and r.output.count("right") >= 3
+    code, _, err = _main(monkeypatch, capsys, "geometry", "--step", "0")
+    assert code == 2 and "--step" in err and err.count("\n") == 1
+
+
+def test_cli_reproduce_prints_table3_and_the_summary(tmp_path, monkeypatch):
+    monkeypatch.setenv("SQUEAL_CACHE", str(tmp_path / "cache"))
+    r = CliRunner().invoke(cli, ["reproduce", "--paper-inputs", "--runs", "2", "--no-progress", "--no-figures",
+                                 "--out", str(tmp_path / "o")])
+    assert r.exit_code == 0, r.output
+    assert "Table 3" in r.output and "squealing_runs" in r.output and "Case 3" in r.output
+    assert (tmp_path / "o" / "summary.parquet").is_file() and not list((tmp_path / "o").glob("*.png"))
