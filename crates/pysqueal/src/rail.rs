@@ -52,11 +52,10 @@ fn support_dict<'py>(py: Python<'py>, b: &BeamSupport) -> PyResult<Bound<'py, Py
 }
 
 fn wrap(r: Rail) -> BindResult<PyRail> {
-    r.validate(f64::MIN_POSITIVE, f64::MIN_POSITIVE)
-        .or_else(|e| match &r {
-            Rail::Table(_) => Ok(()), // coverage is checked against each sweep's band
-            _ => Err(e),
-        })?;
+    // A table's coverage is checked against each sweep's band; every other rail needs no band.
+    if !matches!(r, Rail::Table(_)) {
+        r.validate(f64::MIN_POSITIVE, f64::MAX)?;
+    }
     Ok(PyRail { inner: Arc::new(r) })
 }
 

@@ -7,6 +7,7 @@
 use crate::montecarlo::SampledInputs;
 use contact::Result;
 use contact::error::positive;
+use contact::mechanics::hertz::poisson_check;
 use contact::mechanics::{CreepModel, FrictionLaw, LinearContact, Patch, linearise};
 
 /// Per run and contact: the creep model with `μ = μ0 (1 − λ e^{−κ/γ})`, μ0, κ, λ and the
@@ -24,12 +25,7 @@ impl FallingContact {
     pub fn new(model: CreepModel, shear_modulus: f64, poisson: f64) -> Result<Self> {
         model.validate()?;
         positive("shear_modulus", shear_modulus)?;
-        if !(poisson.is_finite() && (0.0..0.5).contains(&poisson)) {
-            return Err(contact::Error::input(
-                "poisson",
-                format!("must be in [0, 0.5), got {poisson}"),
-            ));
-        }
+        poisson_check("poisson", poisson)?;
         Ok(Self {
             model,
             shear_modulus,

@@ -133,5 +133,5 @@ fn native_linearisation_is_the_falling_friction_linearise() {
     let patch = Patch::new(x.normal_load, x.semi_axes[0], x.semi_axes[1], 8.1e10, 0.28).unwrap();
     let direct = linearise(&grid, &patch, x.speed, x.creepage, &law).unwrap();
     assert_eq!(native.linearise(&x).unwrap(), direct);
-    assert!(FallingContact::new(grid, 8.1e10, 0.5).is_err());
+    assert!(FallingContact::new(grid, 8.1e10, 0.7).is_err());
 }

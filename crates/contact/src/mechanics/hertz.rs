@@ -32,7 +32,8 @@ pub fn contact_modulus_shear(shear_modulus: f64, poisson: f64) -> Result<f64> {
     Ok(shear_modulus / (1.0 - poisson))
 }
 
-pub(crate) fn poisson_check(name: &str, nu: f64) -> Result<f64> {
+/// Poisson's ratio in `[0, 0.5]`; the error names the argument.
+pub fn poisson_check(name: &str, nu: f64) -> Result<f64> {
     if nu.is_finite() && (0.0..=0.5).contains(&nu) {
         Ok(nu)
     } else {
