@@ -17,13 +17,14 @@ pub mod pose;
 pub mod profile_geometry;
 pub mod solve;
 pub mod spec;
+pub mod strips;
 pub mod track;
 pub mod vehicle;
 pub mod wheelrail;
 
 pub use contact::{Error, Result};
 pub use solve::{
-    CreepModel, GeometryModel, GeometryProvider, Solution, SolveOptions, WarmStart, solve,
+    ContactModel, CreepModel, GeometryModel, GeometryProvider, Solution, SolveOptions, WarmStart, solve,
     solve_from,
 };
 pub use track::{Direction, Track};

@@ -275,8 +275,9 @@ pub struct ProfileProvider {
 /// Wheel profile, rail profile, gauge, inclination, back-to-back, nominal radius.
 type Key = (String, String, f64, f64, f64, f64);
 
-impl GeometryProvider for ProfileProvider {
-    fn geometry(&self, ws: &WheelsetData, track: &Track) -> Result<Arc<dyn ContactGeometry>> {
+impl ProfileProvider {
+    /// The geometry of a wheelset on the track (shared between equal wheelsets).
+    pub fn profile_geometry(&self, ws: &WheelsetData, track: &Track) -> Result<Arc<ProfileGeometry>> {
         let key = (
             ws.profile.clone(),
             track.rail.clone(),
@@ -298,6 +299,12 @@ impl GeometryProvider for ProfileProvider {
         )?);
         cache.push((key, g.clone()));
         Ok(g)
+    }
+}
+
+impl GeometryProvider for ProfileProvider {
+    fn geometry(&self, ws: &WheelsetData, track: &Track) -> Result<Arc<dyn ContactGeometry>> {
+        Ok(self.profile_geometry(ws, track)?)
     }
 }
 

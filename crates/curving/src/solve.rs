@@ -6,6 +6,8 @@ use crate::model::{Model, Scratch};
 use crate::newton::{NewtonOptions, Stats, continuation, newton, stopped};
 use crate::pose::{Curve, State};
 use crate::profile_geometry::ProfileProvider;
+use crate::strips::StripContact;
+use contact::mechanics::strips::StripLaw;
 use crate::track::Track;
 use crate::vehicle::{Vehicle, WheelsetData};
 use crate::wheelrail::{
@@ -89,6 +91,38 @@ pub enum GeometryModel {
     Provider(Arc<dyn GeometryProvider>),
 }
 
+/// Normal contact on the real profiles ([`GeometryModel::Profiles`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ContactModel {
+    /// Strip-wise, Hertz-calibrated ([`crate::strips`]): continuous in the pose; the default.
+    #[default]
+    Strips,
+    /// One Hertz zone per gap minimum ([`MultiHertz`] on the merge-tree depths of
+    /// [`crate::profile_geometry`]), as before issue 17.
+    MultiHertz,
+}
+
+impl ContactModel {
+    /// `"strips"` or `"multi-hertz"`.
+    pub fn parse(name: &str) -> Result<ContactModel> {
+        match name {
+            "strips" => Ok(ContactModel::Strips),
+            "multi-hertz" => Ok(ContactModel::MultiHertz),
+            other => Err(Error::input(
+                "contact",
+                format!("unknown contact model {other:?} (known: \"strips\", \"multi-hertz\")"),
+            )),
+        }
+    }
+}
+
+/// Whether `options` select the strip-wise contact: real profiles, no custom normal law.
+fn strips(options: &SolveOptions) -> bool {
+    matches!(options.geometry, GeometryModel::Profiles)
+        && options.normal.is_none()
+        && options.contact == ContactModel::Strips
+}
+
 /// Options of [`solve`].
 #[derive(Clone)]
 pub struct SolveOptions {
@@ -96,7 +130,10 @@ pub struct SolveOptions {
     pub geometry: GeometryModel,
     /// Elastic constants of wheel and rail.
     pub material: Material,
-    /// Replace the normal law (default: [`MultiHertz`] with `material`).
+    /// Normal contact on the real profiles (default: strips).
+    pub contact: ContactModel,
+    /// Replace the normal law of the point-contact path (default: [`MultiHertz`] with
+    /// `material`); setting it selects that path whatever `contact` says.
     pub normal: Option<Arc<dyn NormalLaw>>,
     pub newton: NewtonOptions,
     /// Level the bodies at the tangent-track equilibrium (springs preloaded so that every
@@ -110,6 +147,7 @@ impl Default for SolveOptions {
             creep: CreepModel::SHE,
             geometry: GeometryModel::Profiles,
             material: Material::default(),
+            contact: ContactModel::default(),
             normal: None,
             newton: NewtonOptions::default(),
             level: true,
@@ -230,6 +268,7 @@ type StartKey = (String, usize, u64, String, u64, u64, &'static str, bool);
 
 fn start_key(vehicle: &Vehicle, n: usize, track: &Track, options: &SolveOptions) -> StartKey {
     let geometry = match options.geometry {
+        GeometryModel::Profiles if strips(options) => "profiles, strips",
         GeometryModel::Profiles => "profiles",
         GeometryModel::TwoCone(_) => "two-cone",
         GeometryModel::Provider(_) => "provider",
@@ -301,8 +340,17 @@ fn run(
     let creep = options.creep.law(&options.material)?;
     let mut contacts: Vec<Arc<dyn WheelRailContact>> = Vec::new();
     let mut geometries = Vec::new();
+    let profiles = ProfileProvider::default();
+    let law = StripLaw::new(options.material.contact_modulus()?)?;
     for body in &vehicle.bodies[vehicle.first_wheelset..] {
         let ws = body.wheelset.as_ref().expect("wheelset");
+        if strips(options) {
+            let geometry = profiles.profile_geometry(ws, track)?;
+            geometries.push(geometry.clone() as Arc<dyn ContactGeometry>);
+            let creep = creep.clone();
+            contacts.push(Arc::new(StripContact { geometry, law, creep }));
+            continue;
+        }
         let geometry = provider.geometry(ws, track)?;
         geometries.push(geometry.clone());
         contacts.push(Arc::new(ProfileContact {

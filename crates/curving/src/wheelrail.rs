@@ -175,7 +175,7 @@ pub struct ProfileContact {
     pub creep: Arc<dyn CreepLaw>,
 }
 
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+pub(crate) fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [
         a[1] * b[2] - a[2] * b[1],
         a[2] * b[0] - a[0] * b[2],
@@ -183,7 +183,7 @@ fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     ]
 }
 
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+pub(crate) fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
@@ -212,18 +212,7 @@ impl WheelRailContact for ProfileContact {
         out.moment = [0.0; 3];
         out.axle_moment = 0.0;
         self.geometry.points(pose, &mut out.scratch)?;
-        let r0 = self.geometry.nominal_radius();
-        let centre = [0.0, pose.y, r0 + pose.z];
-        let axle = axle_direction(pose.roll, pose.yaw);
-        let v = kin.speed;
-        let (sa, ca) = kin.cant_angle.sin_cos();
-        // Yaw rate of the curve-following frame about the vertical, in local axes.
-        let omega_frame = [0.0, kin.curvature * v * sa, kin.curvature * v * ca];
-        let omega = [
-            omega_frame[0] + kin.spin * axle[0],
-            omega_frame[1] + kin.spin * axle[1],
-            omega_frame[2] + kin.spin * axle[2],
-        ];
+        let slip = Slip::new(pose, kin, self.geometry.nominal_radius());
         for k in 0..out.scratch.len() {
             let p = out.scratch[k];
             if p.gap >= 0.0 {
@@ -234,29 +223,7 @@ impl WheelRailContact for ProfileContact {
                 continue;
             }
             let pos = p.position;
-            // Velocity of the point fixed in the curve-following frame: rotation about the
-            // curve's vertical axis, V(1 - κY, κX, 0) in the level frame (Y, X level coords).
-            let gy = ca * pos[1] - sa * pos[2];
-            let vg = [
-                v * (1.0 - kin.curvature * gy),
-                kin.curvature * v * pos[0],
-                0.0,
-            ];
-            let vframe = [vg[0], ca * vg[1] + sa * vg[2], -sa * vg[1] + ca * vg[2]];
-            let rel = [pos[0] - centre[0], pos[1] - centre[1], pos[2] - centre[2]];
-            let vspin = cross(axle, rel);
-            let slip = [
-                vframe[0] + kin.spin * vspin[0],
-                vframe[1] + kin.spin * vspin[1],
-                vframe[2] + kin.spin * vspin[2],
-            ];
-            let (sd, cd) = p.contact_angle.sin_cos();
-            let ex = [1.0, 0.0, 0.0];
-            let ey = [0.0, cd, sd];
-            let en = [0.0, -sd, cd];
-            let xi = dot(slip, ex) / v;
-            let eta = dot(slip, ey) / v;
-            let phi = dot(omega, en) / v;
+            let (rel, [xi, eta, phi], [ex, ey, en]) = slip.at(pos, p.contact_angle);
             let mu = track.friction_at(p.side, p.contact_angle);
             let [fx, fy, mz] = self.creep.forces(&CreepInput {
                 normal_force: np.force,
@@ -277,7 +244,7 @@ impl WheelRailContact for ProfileContact {
                 out.force[i] += f[i];
                 out.moment[i] += m[i] + mz * en[i];
             }
-            out.axle_moment += dot(m, axle) + mz * dot(en, axle);
+            out.axle_moment += dot(m, slip.axle) + mz * dot(en, slip.axle);
             out.patches.push(Patch {
                 point: p,
                 normal_force: np.force,
@@ -293,6 +260,66 @@ impl WheelRailContact for ProfileContact {
             });
         }
         Ok(())
+    }
+}
+
+/// Rigid-body slip of the wheel material relative to the rail (`contact::frames`): the
+/// velocity `Ω × (P − O) + ω â × (P − C)` of a wheel point and the angular slip `Ω + ω â`,
+/// with `Ω` the yaw rate of the curve-following frame.
+pub(crate) struct Slip {
+    /// Wheelset centre in the local track frame (m).
+    pub centre: [f64; 3],
+    /// Axle direction.
+    pub axle: [f64; 3],
+    omega: [f64; 3],
+    kin: Kinematics,
+}
+
+impl Slip {
+    pub fn new(pose: &WheelsetPose, kin: &Kinematics, nominal_radius: f64) -> Slip {
+        let axle = axle_direction(pose.roll, pose.yaw);
+        let v = kin.speed;
+        let (sa, ca) = kin.cant_angle.sin_cos();
+        // Yaw rate of the curve-following frame about the vertical, in local axes.
+        let omega_frame = [0.0, kin.curvature * v * sa, kin.curvature * v * ca];
+        Slip {
+            centre: [0.0, pose.y, nominal_radius + pose.z],
+            axle,
+            omega: std::array::from_fn(|i| omega_frame[i] + kin.spin * axle[i]),
+            kin: *kin,
+        }
+    }
+
+    /// At contact point `pos` with contact angle `delta` (rotation about `x`): the lever
+    /// `pos − centre`, the creepages `[ξ, η, φ]` and the contact frame `[ex, ey, en]`.
+    #[inline]
+    pub fn at(&self, pos: [f64; 3], delta: f64) -> ([f64; 3], [f64; 3], [[f64; 3]; 3]) {
+        let kin = &self.kin;
+        let v = kin.speed;
+        let (sa, ca) = kin.cant_angle.sin_cos();
+        // Velocity of the point fixed in the curve-following frame: rotation about the
+        // curve's vertical axis, V(1 - κY, κX, 0) in the level frame (Y, X level coords).
+        let gy = ca * pos[1] - sa * pos[2];
+        let vg = [
+            v * (1.0 - kin.curvature * gy),
+            kin.curvature * v * pos[0],
+            0.0,
+        ];
+        let vframe = [vg[0], ca * vg[1] + sa * vg[2], -sa * vg[1] + ca * vg[2]];
+        let c = self.centre;
+        let rel = [pos[0] - c[0], pos[1] - c[1], pos[2] - c[2]];
+        let vspin = cross(self.axle, rel);
+        let slip: [f64; 3] = std::array::from_fn(|i| vframe[i] + kin.spin * vspin[i]);
+        let (sd, cd) = delta.sin_cos();
+        let ex = [1.0, 0.0, 0.0];
+        let ey = [0.0, cd, sd];
+        let en = [0.0, -sd, cd];
+        let creep = [
+            dot(slip, ex) / v,
+            dot(slip, ey) / v,
+            dot(self.omega, en) / v,
+        ];
+        (rel, creep, [ex, ey, en])
     }
 }
 

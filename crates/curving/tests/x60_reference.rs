@@ -13,10 +13,18 @@ struct Case {
 }
 
 fn case(speed_kmh: f64, mu: f64) -> Case {
+    case_with(speed_kmh, mu, ContactModel::Strips)
+}
+
+fn case_with(speed_kmh: f64, mu: f64, contact: ContactModel) -> Case {
     let v = builtin::vehicle("x60").unwrap();
     let mut t = Track::new(300.0, Direction::Left, 0.14).unwrap();
     t.friction = [mu, mu];
-    let s = solve(&v, &t, speed_kmh / 3.6, &SolveOptions::default()).unwrap();
+    let o = SolveOptions {
+        contact,
+        ..SolveOptions::default()
+    };
+    let s = solve(&v, &t, speed_kmh / 3.6, &o).unwrap();
     let inner: Vec<_> = s
         .patches
         .iter()
@@ -66,10 +74,16 @@ fn case(speed_kmh: f64, mu: f64) -> Case {
 
 /// The paper's qualitative facts on the third axle (the leading axle of the first Jacobs
 /// bogie): the inner (left) wheel has a single tread contact (|δ| < 0.1 rad); the outer
-/// wheel touches at the flange root and on the flange (two patches, the outer one above
-/// 1 rad, the S1002 flange being at 70°); higher μ (Case 2) or higher speed (Case 3)
-/// lower the angle of attack and the lateral creepage η of the inner wheel; Case 3
+/// wheel touches at the flange root and on the flange; higher μ (Case 2) or higher speed
+/// (Case 3) lower the angle of attack and the lateral creepage η of the inner wheel; Case 3
 /// transfers load from the inner to the outer wheel.
+///
+/// The outer wheel, strip-wise (the default): one conformal patch from the flange root
+/// onto the flank (strips loaded from 14° to 78° in Case 1), its load-weighted normal
+/// between 0.5 and 1 rad, as CONTACT's elastic solution of S1002 on 60E1 is beyond 6.5 mm
+/// of shift (one patch, 66° to 46°, `tests/strips_contact.rs`). The paper's two patches
+/// (root + flange, the flange one at 70° > 1 rad) are those of the multi-Hertzian model,
+/// checked too.
 #[test]
 fn x60_paper_cases() {
     let (c1, c2, c3) = (case(60.0, 0.35), case(60.0, 0.6), case(86.0, 0.35));
@@ -80,6 +94,12 @@ fn x60_paper_cases() {
         );
         assert!(c.inner.patch.point.contact_angle.abs() < 0.1, "tread");
         assert!(c.inner.angle_of_attack > 0.0 && c.inner.patch.eta > 0.0);
+        assert_eq!(c.outer.len(), 1, "one conformal patch on the outer wheel");
+        let delta = c.outer[0].patch.point.contact_angle.abs();
+        assert!(delta > 0.5 && delta < 1.0, "root to flank: {delta}");
+    }
+    for (v, mu) in [(60.0, 0.35), (60.0, 0.6), (86.0, 0.35)] {
+        let c = case_with(v, mu, ContactModel::MultiHertz);
         assert_eq!(c.outer.len(), 2, "flange root + flange on the outer wheel");
         let flange = c
             .outer

@@ -103,7 +103,7 @@ pub const MAX_MINIMA: usize = 8;
 /// Reusable scratch of the scan: the sampled gap.
 #[derive(Debug, Clone, Default)]
 pub struct GapScratch {
-    gap: Vec<f64>,
+    pub(crate) gap: Vec<f64>,
 }
 
 impl GapScratch {
@@ -186,7 +186,7 @@ impl Frame {
 
     /// Wheel trace point of slice `y_w` (height `h`, slope `dh`) on side `s`.
     #[inline]
-    fn point(&self, g: &ContactGeometry, s: f64, y_w: f64, h: f64, dh: f64) -> [f64; 3] {
+    pub(crate) fn point(&self, g: &ContactGeometry, s: f64, y_w: f64, h: f64, dh: f64) -> [f64; 3] {
         let eta = s * (g.datum + y_w);
         let r = g.wheelset.wheel_radius + h;
         let (st, ct) = self.trace(s, dh);
@@ -198,7 +198,7 @@ impl Frame {
 
 /// Rail-local coordinates `(y_r, z_r)` of a track point on side `s`.
 #[inline]
-fn to_rail(g: &ContactGeometry, side: usize, s: f64, p: &[f64; 3]) -> (f64, f64) {
+pub(crate) fn to_rail(g: &ContactGeometry, side: usize, s: f64, p: &[f64; 3]) -> (f64, f64) {
     let (off, z0) = g.rail_origin[side];
     let u = s * p[1] - off;
     let w = p[2] - z0;
@@ -208,7 +208,7 @@ fn to_rail(g: &ContactGeometry, side: usize, s: f64, p: &[f64; 3]) -> (f64, f64)
 impl ContactGeometry {
     /// Gap at wheel coordinate `y_w` with the exact profile (`None` off either profile).
     #[inline]
-    fn gap_exact(&self, f: &Frame, side: Side, y_w: f64) -> Option<f64> {
+    pub(crate) fn gap_exact(&self, f: &Frame, side: Side, y_w: f64) -> Option<f64> {
         let k = side.index();
         let e = self.wheels[k].eval(y_w)?;
         let p = f.point(self, side.sign(), y_w, e.z, e.dz);
@@ -265,6 +265,28 @@ impl ContactGeometry {
         out: &mut Vec<GapMinimum>,
     ) {
         out.clear();
+        let n = self.grid[side.index()].y.len();
+        self.scan(f, side, scratch);
+        let grid = &self.grid[side.index()];
+        let gap = &scratch.gap;
+        for i in 1..n.saturating_sub(1) {
+            if gap[i].is_finite()
+                && gap[i] <= max_gap
+                && gap[i] <= gap[i - 1]
+                && gap[i] < gap[i + 1]
+                && gap[i + 1].is_finite()
+                && gap[i - 1].is_finite()
+            {
+                if let Some(m) = self.refine(f, side, grid.y[i - 1], grid.y[i + 1]) {
+                    push_sorted(out, m);
+                }
+            }
+        }
+    }
+
+    /// The gap on the wheel's scan grid ([`SCAN_STEP`]) into `scratch.gap` (infinite off
+    /// the rail head).
+    pub(crate) fn scan(&self, f: &Frame, side: Side, scratch: &mut GapScratch) {
         let k = side.index();
         let s = side.sign();
         let grid = &self.grid[k];
@@ -291,20 +313,6 @@ impl ContactGeometry {
             let (yr, zr) = to_rail(self, k, s, &p);
             if let Some(h) = rail.height_at(yr) {
                 scratch.gap[i] = zr - h;
-            }
-        }
-        let gap = &scratch.gap;
-        for i in 1..n.saturating_sub(1) {
-            if gap[i].is_finite()
-                && gap[i] <= max_gap
-                && gap[i] <= gap[i - 1]
-                && gap[i] < gap[i + 1]
-                && gap[i + 1].is_finite()
-                && gap[i - 1].is_finite()
-            {
-                if let Some(m) = self.refine(f, side, grid.y[i - 1], grid.y[i + 1]) {
-                    push_sorted(out, m);
-                }
             }
         }
     }

@@ -18,6 +18,7 @@ pub mod gap;
 pub mod regime;
 pub mod rigid;
 pub mod setup;
+pub mod strips;
 mod solve1d;
 
 pub use gap::{GapMinimum, GapScratch, MAX_MINIMA, Pose};

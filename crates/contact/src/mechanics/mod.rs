@@ -17,6 +17,7 @@ pub mod patch;
 pub mod polach;
 pub mod saturation;
 pub mod she;
+pub mod strips;
 
 pub use creep::{CreepModel, creep_force};
 pub use exact::{ExactSolver, LocalFriction};

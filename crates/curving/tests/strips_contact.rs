@@ -1,0 +1,199 @@
+//! The strip-wise normal contact (`curving::strips`) against CONTACT's elastic
+//! (non-Hertzian) solution of the Manchester benchmark, case A-2.2: S1002 on UIC60 (60E1)
+//! at 1:40, shifts 0–10 mm with 2.4 mrad of yaw per mm, 10 kN per wheel (CONTACT's
+//! reference output in `../shared/reference/contact-benchmarks`, Apache-2.0).
+//!
+//! For each shift the wheelset takes its rigid pose (our `RigidSolver`, CONTACT's roll)
+//! and is lowered until the strips carry CONTACT's normal force on the wheel; then the
+//! load-weighted contact angle and wheel position and the deepest penetration are compared
+//! with CONTACT's contact reference location and approach.
+
+use contact::geometry::{RigidSolver, Side};
+use contact::profiles::Profile;
+use curving::laws::{Material, MechanicsCreep};
+use curving::profile_geometry::ProfileGeometry;
+use curving::strips::StripContact;
+use curving::wheelrail::{Kinematics, WheelRailContact, WheelsetContact, WheelsetPose};
+use curving::{Direction, Track};
+use std::path::PathBuf;
+use std::sync::Arc;
+
+const REF: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../../../shared/reference/contact-benchmarks"
+);
+
+fn reference(name: &str) -> String {
+    let dir =
+        std::env::var_os("SQUEAL_REFERENCE").map_or_else(|| PathBuf::from(REF), PathBuf::from);
+    let p = dir.join(name);
+    std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+}
+
+fn floats(line: &str) -> Vec<f64> {
+    line.split_whitespace()
+        .filter_map(|t| t.parse().ok())
+        .collect()
+}
+
+/// CONTACT's case: shift, yaw (its sign), normal force (N), approach (m), contact angle
+/// (rad, its sign), wheel-profile position (m, its sign).
+struct Case {
+    shift: f64,
+    yaw: f64,
+    normal: f64,
+    approach: f64,
+    delta: f64,
+    wheel_y: f64,
+}
+
+fn cases(side: &str) -> Vec<Case> {
+    let inp = reference(&format!("mbench_a22_{side}.inp"));
+    let poses: Vec<Vec<f64>> = inp
+        .lines()
+        .filter(|l| l.contains("S, Y, FZ, ROLL, YAW, PITCH"))
+        .map(floats)
+        .collect();
+    let out = reference(&format!("mbench_a22_{side}.ref_out"));
+    let lines: Vec<&str> = out.lines().collect();
+    let mut rows = Vec::new();
+    for (i, l) in lines.iter().enumerate() {
+        if l.contains("CONTACT REFERENCE LOCATION") {
+            let tr = floats(lines[i + 2]);
+            let w = floats(lines[i + 5]);
+            let k = (i..lines.len())
+                .find(|&k| lines[k].contains("FN          FX"))
+                .unwrap();
+            assert!(lines[k + 2].contains("APPROACH"), "layout at line {}", k + 3);
+            rows.push((tr[3], w[1], floats(lines[k + 1])[0], floats(lines[k + 3])[3]));
+        }
+    }
+    assert_eq!((poses.len(), rows.len()), (21, 21));
+    poses
+        .iter()
+        .zip(rows)
+        .map(|(p, (delta, wy, n, approach))| Case {
+            shift: p[1] * 1e-3,
+            yaw: p[4],
+            normal: n,
+            approach: approach * 1e-3,
+            delta,
+            wheel_y: wy * 1e-3,
+        })
+        .collect()
+}
+
+/// Our result for one wheel at CONTACT's normal force: (deepest penetration, contact
+/// angle of the load-weighted normal, load-weighted wheel position, patches).
+fn ours(c: &StripContact, side: Side, case: &Case) -> (f64, f64, f64, usize) {
+    let g = c.geometry.inner();
+    let rigid = RigidSolver::new(g).solve(case.shift, -case.yaw).unwrap().pose;
+    let kin = Kinematics {
+        speed: 2.0,
+        curvature: 0.0,
+        cant_angle: 0.0,
+        spin: 2.0 / 0.46,
+    };
+    let track = Track::new(1e9, Direction::Left, 0.0).unwrap();
+    let mut out = WheelsetContact::default();
+    let mut load = |dz: f64| {
+        let pose = WheelsetPose {
+            y: rigid.lateral,
+            z: rigid.vertical - dz,
+            roll: rigid.roll,
+            yaw: rigid.yaw,
+        };
+        c.evaluate(&pose, &kin, &track, &mut out).unwrap();
+        let mine = out.patches.iter().filter(|p| p.point.side == side.index());
+        mine.map(|p| p.normal_force).sum::<f64>()
+    };
+    // Bisection on the lowering (the load grows monotonically with it).
+    let (mut lo, mut hi) = (0.0, 2e-4);
+    for _ in 0..50 {
+        let mid = 0.5 * (lo + hi);
+        if load(mid) < case.normal { lo = mid } else { hi = mid }
+    }
+    load(hi);
+    let mine: Vec<_> = out.patches.iter().filter(|p| p.point.side == side.index()).collect();
+    let n: f64 = mine.iter().map(|p| p.normal_force).sum();
+    let (sy, sz) = mine.iter().fold((0.0, 0.0), |(y, z), p| {
+        let (s, c) = p.point.contact_angle.sin_cos();
+        (y + p.normal_force * s, z + p.normal_force * c)
+    });
+    let depth = mine.iter().map(|p| -p.point.gap).fold(0.0, f64::max);
+    let wy = mine.iter().map(|p| p.normal_force * p.point.wheel_y).sum::<f64>() / n;
+    (depth, side.sign() * sy.atan2(sz), wy, mine.len())
+}
+
+#[test]
+fn manchester_a22_normal_contact() {
+    let t = Track::new(1e9, Direction::Left, 0.0).unwrap();
+    let m = Material::default();
+    let c = StripContact {
+        geometry: Arc::new(
+            ProfileGeometry::new(&Profile::s1002(), &Profile::rail_60e1(), &t, 1.360, 0.46)
+                .unwrap(),
+        ),
+        law: contact::mechanics::strips::StripLaw::new(m.contact_modulus().unwrap()).unwrap(),
+        creep: Arc::new(MechanicsCreep {
+            model: contact::mechanics::CreepModel::ShenHedrickElkins,
+            shear_modulus: m.shear_modulus(),
+            poisson: m.poisson,
+        }),
+    };
+    let (mut angle, mut approach) = (0.0_f64, 0.0_f64);
+    let mut position = [0.0_f64; 2]; // tread, flange
+    for (side, name) in [(Side::Left, "left"), (Side::Right, "right")] {
+        let s = side.sign();
+        for case in cases(name) {
+            let (depth, delta, wy, n) = ours(&c, side, &case);
+            // CONTACT: y to the right, the left wheel's profile coordinate mirrored.
+            let (their_delta, ours_y) = (s * case.delta, s * -wy);
+            eprintln!(
+                "{name} {:4.1} mm: approach {:.4} / CONTACT {:.4} mm; δ {:6.2} / {:6.2}°; \
+                 wheel y {:6.2} / {:6.2} mm; {n} patch(es)",
+                case.shift * 1e3,
+                depth * 1e3,
+                case.approach * 1e3,
+                delta.to_degrees(),
+                their_delta.to_degrees(),
+                ours_y * 1e3,
+                case.wheel_y * 1e3,
+            );
+            let tag = format!("{name} wheel, {:.1} mm", case.shift * 1e3);
+            if side == Side::Right && (case.shift - 5e-3).abs() < 1e-9 {
+                // Where the contact jumps from the tread to the flange root, CONTACT
+                // reports one patch (its reference point between the two, 16.6°); the
+                // strips find both, the root one still separate (9.7° load-weighted).
+                assert_eq!(n, 2, "{tag}");
+                assert!(delta > 0.0 && delta < their_delta, "{tag}");
+                continue;
+            }
+            assert_eq!(n, 1, "{tag}");
+            angle = angle.max((delta - their_delta).abs());
+            let k = usize::from(their_delta.abs() > 0.3);
+            position[k] = position[k].max((ours_y - case.wheel_y).abs());
+            approach = approach.max((depth / case.approach - 1.0).abs());
+        }
+    }
+    // Tolerances: the largest deviation measured over the 41 compared cases, plus about a
+    // third, so a regression shows. Strips are a Winkler bed calibrated on Hertz: no
+    // elastic coupling between strips, so the approach of a non-Hertzian patch differs
+    // from CONTACT's (measured up to 17 % at the flange onset, 6.5 mm, and 12 % centred,
+    // where the tread gap is flat and wide); the load-weighted normal and the load centre
+    // follow CONTACT's within 0.32° everywhere, and on the flange root and the flange
+    // (19° to 66°, the conformal patch from 66° to 46°) within 0.08 mm. On the tread, where the gap is flat over 10–13 mm, the
+    // load centre differs by up to 1.1 mm (0.5 mm shift on the right wheel, where the
+    // contact runs 8 mm across the tread in 0.5 mm of shift).
+    eprintln!(
+        "max |Δδ| {:.3}°, |Δy| tread {:.3} flange {:.3} mm, approach {:.1} %",
+        angle.to_degrees(),
+        position[0] * 1e3,
+        position[1] * 1e3,
+        approach * 100.0
+    );
+    assert!(angle < 0.42_f64.to_radians(), "contact angle off by {}°", angle.to_degrees());
+    assert!(position[0] < 1.5e-3, "tread load centre off by {} mm", position[0] * 1e3);
+    assert!(position[1] < 0.1e-3, "flange load centre off by {} mm", position[1] * 1e3);
+    assert!(approach < 0.22, "approach off by {} %", approach * 100.0);
+}
