@@ -340,6 +340,7 @@ def curving_solve(
     max_iterations: int,
     level: bool,
     previous: _CurvingState | None = None,
+    contact: str = "strips",
 ) -> dict[str, object]: ...
 
 # --- transient ------------------------------------------------------------------------

@@ -230,7 +230,8 @@ _CREEP_MODELS = ("she", "linear", "fastsim", "polach")
 
 def solve(vehicle: Vehicle, track: Track, speed: float, *, creep_model: str = "she",
           geometry: TwoCone | None = None, tolerance: float = 1e-7, max_iterations: int = 60,
-          level: bool = True, start: CurvingResult | None = None) -> CurvingResult:
+          level: bool = True, start: CurvingResult | None = None,
+          contact: str = "strips") -> CurvingResult:
     """Steady curving of ``vehicle`` on ``track`` at ``speed`` (m/s).
 
     ``creep_model`` (laws of :mod:`squeal.contact`): ``"she"`` (Shen–Hedrick–Elkins),
@@ -246,7 +247,9 @@ def solve(vehicle: Vehicle, track: Track, speed: float, *, creep_model: str = "s
     time). Raises :class:`squeal.ConvergenceError` with the residual, iteration count,
     worst equation, the continuation ``fraction`` reached, the ``limit`` that stopped it
     (wheel lift, flange climbing, Nadal's limit, a service-envelope limit) and the last
-    converged ``state``."""
+    converged ``state``. ``contact`` (real profiles only): ``"strips"`` (strip-wise,
+    Hertz-calibrated, continuous in the pose; one patch per connected contact region) or
+    ``"multi-hertz"`` (one Hertz zone per gap minimum, the model before issue 17)."""
     if not isinstance(vehicle, Vehicle):
         raise _bad("vehicle", f"must be a squeal.curving.Vehicle, got {type(vehicle).__name__}")
     if not isinstance(track, Track):
@@ -263,13 +266,15 @@ def solve(vehicle: Vehicle, track: Track, speed: float, *, creep_model: str = "s
         raise _bad("max_iterations", f"must be a positive integer, got {max_iterations!r}")
     if start is not None and not (isinstance(start, CurvingResult) and start.state is not None):
         raise _bad("start", f"must be a CurvingResult of squeal.curving.solve or None, got {type(start).__name__}")
+    if not isinstance(contact, str):
+        raise _bad("contact", f"must be 'strips' or 'multi-hertz', got {contact!r}")
     flange = g.flange_clearance
     if not (isinstance(flange, (int, float)) and (math.isinf(flange) or flange > 0)):
         raise _bad("flange_clearance", f"must be > 0 or inf, got {flange!r}")
     r = _squeal.curving_solve(
         vehicle._native, track._native, speed, creep_model, two_cone, _real("conicity", g.conicity, non_negative=True),
         _real("flange_angle", g.flange_angle, positive=True), float(flange), tolerance, max_iterations,
-        bool(level), None if start is None else start.state)
+        bool(level), None if start is None else start.state, contact)
     side = pl.col("side").replace_strict({0: "left", 1: "right"}, return_dtype=pl.String)
     contacts = pl.DataFrame(r["contacts"]).with_columns(side)
     wheels = pl.DataFrame(r["wheels"]).with_columns(side)

@@ -119,17 +119,17 @@ fn warm_start_matches_cold() {
 /// converges, or fails with the continuation's diagnosis (`Error::Continuation`, never a
 /// panic or a bare "singular Jacobian").
 ///
-/// Not yet all converge: 4 of 96 stall (measured; the full 504-point sweep: 15), at
-/// μ = 0.6 near a limit speed or at the top speed, with residuals of 4e-4 to 2e-3 of the
-/// wheel load (one x60 point at 2.4) and a wheelset's lateral or vertical force as the
-/// worst equation: next to the zone-model discontinuities instrumented in
-/// docs/curving.md (a gap minimum born late on the tread, the conformal valley of the
-/// S1002 throat). The bound below holds that state, so that a regression shows; the
-/// continuous contact description that would remove them is left out (docs/curving.md).
+/// With the strip-wise contact (the default) 95 of 96 converge; the one that does not is
+/// diagnosed: the Manchester vehicle on R 80 m at 0.16 m cant, μ 0.6, 10 km/h (cant excess
+/// 0.95 m/s²) climbs its leading outer flange near R 97 m (Y/Q 0.80 against Nadal's 0.81;
+/// with the diagnosis switched off the solve stalls there, as a steady state should when
+/// the flange climbs). With the multi-Hertzian zones 4 of 96 stalled (discontinuities
+/// instrumented in docs/curving.md). No failure may be a stall: every one must name wheel
+/// lift or flange climbing.
 #[test]
 fn coarse_service_envelope_sweep() {
     let mut failures = Vec::new();
-    let mut total = 0;
+    let (mut total, mut stalls) = (0, 0);
     let o = SolveOptions::default();
     for (name, radii) in [
         ("manchester-v1", [80.0, 300.0, 1200.0, 5000.0]),
@@ -157,7 +157,14 @@ fn coarse_service_envelope_sweep() {
                         match res {
                             Ok(sol) => prev = Some(sol),
                             Err(e) => {
-                                assert!(matches!(e, Error::Continuation { .. }), "{e}");
+                                let Error::Continuation { limit, .. } = &e else {
+                                    panic!("{e}");
+                                };
+                                if !(limit.contains("flange climbing")
+                                    || limit.contains("wheel lift"))
+                                {
+                                    stalls += 1;
+                                }
                                 failures.push(format!(
                                     "{name} R {r} h {cant} mu {mu} {:.1} km/h: {e}",
                                     s * 3.6
@@ -177,8 +184,8 @@ fn coarse_service_envelope_sweep() {
         failures.join("\n")
     );
     assert!(
-        failures.len() <= 4,
-        "{} of {total} fail:\n{}",
+        stalls == 0 && failures.len() <= 1,
+        "{} of {total} fail, {stalls} stall:\n{}",
         failures.len(),
         failures.join("\n")
     );

@@ -4,7 +4,9 @@
 
 use crate::error::{BindError, BindResult, detached, guarded};
 use curving::cone::TwoConeParams;
-use curving::{CreepModel, Direction, GeometryModel, SolveOptions, Track, Vehicle, builtin};
+use curving::{
+    ContactModel, CreepModel, Direction, GeometryModel, SolveOptions, Track, Vehicle, builtin,
+};
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
@@ -236,7 +238,7 @@ fn iarr<'py>(py: Python<'py>, v: Vec<i64>) -> Bound<'py, PyArray1<i64>> {
 /// Solve; every argument is SI and already type-checked by `squeal.curving`.
 #[pyfunction]
 #[pyo3(signature = (vehicle, track, speed, creep_model, two_cone, conicity, flange_angle, flange_clearance,
-    tolerance, max_iterations, level, previous=None))]
+    tolerance, max_iterations, level, previous=None, contact="strips"))]
 #[allow(clippy::too_many_arguments)]
 fn curving_solve<'py>(
     py: Python<'py>,
@@ -252,13 +254,16 @@ fn curving_solve<'py>(
     max_iterations: usize,
     level: bool,
     previous: Option<PyRef<'_, PyCurvingState>>,
+    contact: &str,
 ) -> PyResult<Bound<'py, PyDict>> {
     let creep_model = creep_model.to_string();
+    let contact = contact.to_string();
     let previous = previous.map(|p| p.inner.clone());
     let (vehicle, track) = (vehicle.inner.clone(), track.inner.clone());
     let (vehicle, s) = detached(py, move || {
         let mut o = SolveOptions {
             creep: CreepModel::parse(&creep_model)?,
+            contact: ContactModel::parse(&contact)?,
             geometry: if two_cone {
                 GeometryModel::TwoCone(TwoConeParams {
                     conicity,
