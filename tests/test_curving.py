@@ -12,7 +12,7 @@ import pytest
 import squeal
 from squeal import curving
 
-CONTACT_COLUMNS = ["axle", "side", "inner", "contact", "normal_force", "angle_of_attack", "contact_angle",
+CONTACT_COLUMNS = ["axle", "side", "inner", "contact", "normal_force", "angle_of_attack", "contact_angle", "flank_angle",
                    "wheel_y", "rail_y", "a", "b", "xi", "eta", "phi", "fx", "fy", "mz", "t_gamma"]
 
 
@@ -43,9 +43,12 @@ def test_result_tables(x60_case1):
     assert r.residual < 1e-7 and r.iterations > 0  # the default tolerance
     third = r.contacts.filter(pl.col("axle") == 3)
     inner = third.filter(pl.col("inner"))
-    # Left curve: inner = left wheel, one tread contact; outer wheel tread + flange.
+    # Left curve: inner = left wheel, one tread contact; outer wheel one conformal patch
+    # from the flange root onto the flank (strips, the default; docs/curving.md), its
+    # load-weighted normal between 0.5 and 1 rad.
     assert inner.height == 1 and inner["side"][0] == "left"
-    assert third.filter(~pl.col("inner")).height == 2
+    outer = third.filter(~pl.col("inner"))
+    assert outer.height == 1 and 0.5 < abs(outer["contact_angle"][0]) < 1.0
     assert inner["eta"][0] > 0 and inner["angle_of_attack"][0] > 0
     # On the tread the lateral creepage is close to the angle of attack (paper, section 4):
     # η = ψ(r/r0)cos δ up to second order, so within 2 %.
@@ -166,20 +169,22 @@ def test_real_profiles(model):
     # (Kalker's unsaturated linear law is left out: with flange contact it has no
     # equilibrium within the continuation's reach.)
     # Default geometry (S1002 on 60E1 1:40): the bogie on R = 300 m without cant at 15 m/s;
-    # the leading outer (right) wheel touches its flange (|δ| > 1 rad, S1002 flange 70°),
-    # the leading inner wheel rolls on its tread; lateral forces balance (0.5 %).
+    # the leading outer (right) wheel touches its flange (its steepest loaded strip at
+    # |δ| > 1 rad, S1002 flange 70°), the leading inner wheel rolls on its tread; lateral
+    # forces balance (0.5 %).
     r = curving.solve(curving.Vehicle.builtin("bogie"), curving.Track(300.0, 0.0), 15.0, creep_model=model)
     lead = r.contacts.filter((pl.col("axle") == 1) & (pl.col("normal_force") > 1e3))
-    outer = lead.filter(~pl.col("inner"))["contact_angle"].abs().max()
-    inner = lead.filter(pl.col("inner"))["contact_angle"].abs().max()
+    outer = lead.filter(~pl.col("inner"))["flank_angle"].abs().max()
+    inner = lead.filter(pl.col("inner"))["flank_angle"].abs().max()
     assert outer > 1.0 and inner < 0.1
     assert r.lateral_contact_force == pytest.approx(-r.lateral_inertial_force, rel=5e-3)
 
 
 def test_table3_beside_the_paper_as_documented():
     """docs/curving.md and the README: our steady state of the third axle's inner wheel beside the
-    paper's Table 3 — N of Cases 1–2 within 1.3 %, angle of attack and η 9–17 % low, ξ 3–15 %
-    low (each bound the printed figure's rounding: 1.3 % is < 1.35 %, 9–17 % is 8.5–17.5 %)."""
+    paper's Table 3 (strip-wise contact) — N of Cases 1–2 within 0.9 %, angle of attack and η
+    10–20 % low, ξ 1–6 % high (each bound the printed figure's rounding: 0.9 % is < 0.95 %,
+    10–20 % is 9.5–20.5 %, 1–6 % is 0.5–6.5 %)."""
     from squeal import case, study
 
     sd = case.paper_study()
@@ -188,10 +193,10 @@ def test_table3_beside_the_paper_as_documented():
         s, p = study.steady_state(sd, op, paper_inputs=False), op.paper
         rel[op.name] = {q: getattr(s, q) / getattr(p, q) - 1 for q in ("normal_force", "angle_of_attack", "eta", "xi")}
     for name in ("Case 1", "Case 2"):
-        assert abs(rel[name]["normal_force"]) < 0.0135, rel[name]
+        assert abs(rel[name]["normal_force"]) < 0.0095, rel[name]
     for r in rel.values():
-        assert -0.175 <= r["angle_of_attack"] <= -0.085 and -0.175 <= r["eta"] <= -0.085, r
-        assert -0.155 <= r["xi"] <= -0.025, r
+        assert -0.205 <= r["angle_of_attack"] <= -0.095 and -0.205 <= r["eta"] <= -0.095, r
+        assert 0.005 <= r["xi"] <= 0.065, r
 
 
 def test_wheel_lift_is_diagnosed_with_fraction_limit_and_state():

@@ -99,7 +99,7 @@ pub fn wheel_nadal<'a>(
         return f64::NAN;
     };
     patches
-        .filter(|p| p.point.side == side && p.point.contact_angle.abs() > FLANGE_ANGLE)
+        .filter(|p| p.point.side == side && p.flank_angle.abs() > FLANGE_ANGLE)
         .map(|p| nadal_limit(f.angle, p.friction))
         .fold(f64::NAN, f64::min)
 }
@@ -137,7 +137,7 @@ pub fn negotiation(model: &Model, curve: &Curve, q: &[f64], s: &mut Scratch) -> 
             let Some(f) = flank else { continue };
             let climbing = c.patches.iter().find(|p| {
                 p.point.side == side
-                    && p.point.contact_angle.abs() > FLANGE_ANGLE
+                    && p.flank_angle.abs() > FLANGE_ANGLE
                     && (p.point.wheel_y - f.steepest_y) * (f.tip_y - f.steepest_y) > 0.0
             });
             if let Some(p) = climbing {

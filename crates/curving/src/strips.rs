@@ -82,6 +82,8 @@ struct Region {
     creep: [f64; 3],
     friction: f64,
     radius: f64,
+    /// Signed angle of the steepest loaded node.
+    flank: f64,
     wheel_y: f64,
     rail_y: f64,
     curv: [f64; 2],
@@ -90,6 +92,9 @@ struct Region {
 impl Region {
     fn add(&mut self, n: &Node, w: f64) {
         self.load += w;
+        if w > 0.0 && n.point.contact_angle.abs() > self.flank.abs() {
+            self.flank = n.point.contact_angle;
+        }
         self.long += w * n.long;
         self.friction += w * n.friction;
         self.radius += w * n.point.rolling_radius;
@@ -181,6 +186,7 @@ impl StripContact {
             fx,
             fy,
             mz,
+            flank_angle: r.flank,
         });
         Ok(())
     }

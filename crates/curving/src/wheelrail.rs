@@ -135,6 +135,11 @@ pub struct Patch {
     pub fx: f64,
     pub fy: f64,
     pub mz: f64,
+    /// Contact angle (rad, signed as `point.contact_angle`) of the patch's steepest loaded
+    /// part: a strip patch running from the flange root onto the flank reports its mean
+    /// normal in `point` and the flank here (flange contact, Nadal's limit); a point
+    /// patch reports its own angle.
+    pub flank_angle: f64,
 }
 
 /// The contact state of one wheelset.
@@ -257,6 +262,7 @@ impl WheelRailContact for ProfileContact {
                 fx,
                 fy,
                 mz,
+                flank_angle: p.contact_angle,
             });
         }
         Ok(())

@@ -314,6 +314,7 @@ fn curving_solve<'py>(
     c.set_item("normal_force", col(&|x| x.patch.normal_force))?;
     c.set_item("angle_of_attack", col(&|x| x.angle_of_attack))?;
     c.set_item("contact_angle", col(&|x| x.patch.point.contact_angle))?;
+    c.set_item("flank_angle", col(&|x| x.patch.flank_angle))?;
     c.set_item("rolling_radius", col(&|x| x.patch.point.rolling_radius))?;
     c.set_item("wheel_y", col(&|x| x.patch.point.wheel_y))?;
     c.set_item("rail_y", col(&|x| x.patch.point.rail_y))?;
