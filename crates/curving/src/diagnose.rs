@@ -159,8 +159,15 @@ pub fn negotiation(model: &Model, curve: &Curve, q: &[f64], s: &mut Scratch) -> 
     None
 }
 
+/// `Y/Q` over Nadal's limit above which a steady state that cannot be continued is flange
+/// climbing: at the limit the flange holds no more lateral force, so no steady state lies
+/// beyond (the Manchester vehicle on R 80 m at μ 0.6 stalls at 0.99 of it).
+/// Nadal's formula assumes full upward sliding, the solve's own creep is below it: 5 %.
+pub const CLIMBING_RATIO: f64 = 0.95;
+
 /// The wheel nearest Nadal's limit in the state `q` (`Y/Q` over the limit), as text:
-/// "Nadal limit exceeded at axle k (Y/Q = …, limit …)" above it, "" without flange contact.
+/// "Nadal limit exceeded at axle k (Y/Q = …, limit …)" above it, "flange climbing at axle k
+/// (… at Nadal's limit …)" above [`CLIMBING_RATIO`] of it, "" without flange contact.
 pub fn nadal(model: &Model, curve: &Curve, q: &[f64], s: &mut Scratch) -> String {
     model.fill_states(q, curve, s);
     let v = model.vehicle;
@@ -184,6 +191,11 @@ pub fn nadal(model: &Model, curve: &Curve, q: &[f64], s: &mut Scratch) -> String
     match worst {
         Some((r, axle, side, yq, limit)) if r > 1.0 => format!(
             "Nadal limit exceeded at axle {axle} ({} wheel, Y/Q = {yq:.2}, limit {limit:.2})",
+            inner_outer(model, side)
+        ),
+        Some((r, axle, side, yq, limit)) if r > CLIMBING_RATIO => format!(
+            "flange climbing at axle {axle} ({} wheel at Nadal's limit: Y/Q = {yq:.2}, \
+             limit {limit:.2})",
             inner_outer(model, side)
         ),
         Some((_, axle, side, yq, limit)) => format!(

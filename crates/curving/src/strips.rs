@@ -64,9 +64,9 @@ struct Node {
 }
 
 thread_local! {
-    /// Per thread: scratch of the strip scan, the nodes of one wheel, the (node, load)
-    /// shares of one region.
-    static SCRATCH: RefCell<(GapScratch, Vec<StripNode>, Vec<Node>, Vec<(usize, f64)>)> =
+    /// Per thread: scratch of the strip scan, the nodes of one wheel, the loaded cells of
+    /// one region.
+    static SCRATCH: RefCell<(GapScratch, Vec<StripNode>, Vec<Node>, Vec<Cell>)> =
         RefCell::new(Default::default());
 }
 
@@ -110,56 +110,155 @@ impl Region {
     }
 }
 
+/// One loaded cell of a region: its first node and the load shares of its two nodes.
+#[derive(Debug, Clone, Copy)]
+struct Cell {
+    node: usize,
+    load: [f64; 2],
+    /// `∫ d⁺` over the cell (m²).
+    area: f64,
+}
+
+/// Load-weighted sums of the nodes of `cells`.
+fn sums(cells: &[Cell], nodes: &[Node]) -> Region {
+    let mut r = Region::default();
+    for c in cells {
+        let (a, b) = (&nodes[c.node], &nodes[c.node + 1]);
+        r.add(a, c.load[0]);
+        r.add(b, c.load[1]);
+        r.area += c.area;
+        r.depth = r.depth.max(a.depth).max(b.depth);
+    }
+    r
+}
+
+/// The shallowest interior local minimum of the penetration of `cells`' nodes: the
+/// boundary `k` (cells `..k` and `k..`) and the blend weight of the merged region,
+/// `d_saddle / min(deepest left, deepest right)` (clamped to `[0, 1]`).
+fn saddle(cells: &[Cell], nodes: &[Node]) -> Option<(usize, f64)> {
+    let d = |k: usize| nodes[cells[0].node + k].depth;
+    let m = cells.len();
+    let k = (1..m)
+        .filter(|&k| d(k) < d(k - 1) && d(k) <= d(k + 1))
+        .min_by(|&a, &b| d(a).total_cmp(&d(b)))?;
+    let peak = |r: std::ops::Range<usize>| r.map(d).fold(f64::NEG_INFINITY, f64::max);
+    let lowest = peak(0..k).min(peak(k + 1..m + 1));
+    Some((k, (d(k).max(0.0) / lowest).clamp(0.0, 1.0)))
+}
+
 impl StripContact {
-    /// The region ending at the current node: its patch, forces on the wheelset.
-    fn close(
-        &self,
-        side: Side,
-        r: &Region,
-        shares: &[(usize, f64)],
-        nodes: &[Node],
-        slip: &Slip,
-        out: &mut WheelsetContact,
-    ) -> Result<()> {
+    /// Creep forces `[Fx, Fy, Mz]` of the region summed in `r`, on its equivalent ellipse.
+    fn creep_of(&self, r: &Region) -> Result<([f64; 3], f64, f64)> {
         let n = r.load;
-        if !(n > 0.0) {
-            return Ok(());
-        }
-        let avg = |x: f64| x / n;
-        let long = avg(r.long);
-        let lat = equivalent_lateral_curvature(r.depth, r.area).clamp(MIN_CURVATURE_SUM, MAX_CURVATURE_SUM);
-        let ellipse = hertz(n, long.max(MIN_CURVATURE_SUM), lat, self.law.e_star)?;
-        let creep = r.creep.map(avg);
-        let friction = avg(r.friction);
-        let [fx, fy, mz] = self.creep.forces(&CreepInput {
+        let long = r.long / n;
+        let lat = equivalent_lateral_curvature(r.depth, r.area)
+            .clamp(MIN_CURVATURE_SUM, MAX_CURVATURE_SUM);
+        let e = hertz(n, long.max(MIN_CURVATURE_SUM), lat, self.law.e_star)?;
+        let creep = r.creep.map(|x| x / n);
+        let f = self.creep.forces(&CreepInput {
             normal_force: n,
-            a: ellipse.a,
-            b: ellipse.b,
-            friction,
+            a: e.a,
+            b: e.b,
+            friction: r.friction / n,
             xi: creep[0],
             eta: creep[1],
             phi: creep[2],
         })?;
-        let norm = r.normal.iter().map(|x| x * x).sum::<f64>().sqrt();
-        let en = r.normal.map(|x| x / norm);
-        for &(j, w) in shares {
-            let nd = &nodes[j];
-            let [ex, ey, enj] = nd.frame;
-            let s = w / n;
-            let f: [f64; 3] = std::array::from_fn(|i| w * enj[i] + s * (fx * ex[i] + fy * ey[i]));
-            let m = cross(nd.rel, f);
-            for i in 0..3 {
-                out.force[i] += f[i];
-                out.moment[i] += m[i];
+        Ok((f, e.a, e.b))
+    }
+
+    /// Tangential forces of `cells` with `weight`, added to `out` and `total`. A region
+    /// with two lobes (a local minimum of the penetration between two peaks) is the blend
+    /// `w · (one patch) + (1 − w) · (each lobe its own patch)`, `w` the saddle's depth over
+    /// the shallower peak: the lobes split off continuously as the saddle opens (`w → 0`)
+    /// and a lobe born inside a region (`w = 1` at birth) changes nothing; recursively
+    /// for more lobes.
+    #[allow(clippy::too_many_arguments)]
+    fn tangential(
+        &self,
+        cells: &[Cell],
+        nodes: &[Node],
+        slip: &Slip,
+        weight: f64,
+        total: &mut [f64; 3],
+        out: &mut WheelsetContact,
+    ) -> Result<()> {
+        let r = sums(cells, nodes);
+        if !(r.load > 0.0) {
+            return Ok(());
+        }
+        let split = saddle(cells, nodes);
+        let w = split.map_or(1.0, |(_, w)| w);
+        if w > 0.0 {
+            let ([fx, fy, mz], _, _) = self.creep_of(&r)?;
+            let s = weight * w / r.load;
+            for c in cells {
+                for (k, load) in c.load.iter().enumerate() {
+                    let nd = &nodes[c.node + k];
+                    let [ex, ey, _] = nd.frame;
+                    let f: [f64; 3] = std::array::from_fn(|i| s * load * (fx * ex[i] + fy * ey[i]));
+                    let m = cross(nd.rel, f);
+                    for i in 0..3 {
+                        out.force[i] += f[i];
+                        out.moment[i] += m[i];
+                    }
+                    out.axle_moment += dot(m, slip.axle);
+                }
             }
-            out.axle_moment += dot(m, slip.axle);
+            let norm = r.normal.iter().map(|x| x * x).sum::<f64>().sqrt();
+            let en = r.normal.map(|x| x / norm);
+            for i in 0..3 {
+                out.moment[i] += weight * w * mz * en[i];
+            }
+            out.axle_moment += weight * w * mz * dot(en, slip.axle);
+            for (t, f) in total.iter_mut().zip([fx, fy, mz]) {
+                *t += weight * w * f;
+            }
         }
-        for i in 0..3 {
-            out.moment[i] += mz * en[i];
+        if let Some((k, w)) = split.filter(|&(_, w)| w < 1.0) {
+            let rest = weight * (1.0 - w);
+            self.tangential(&cells[..k], nodes, slip, rest, total, out)?;
+            self.tangential(&cells[k..], nodes, slip, rest, total, out)?;
         }
-        out.axle_moment += mz * dot(en, slip.axle);
+        Ok(())
+    }
+
+    /// The region of `cells`: its patch, its forces on the wheelset.
+    fn close(
+        &self,
+        side: Side,
+        cells: &[Cell],
+        nodes: &[Node],
+        slip: &Slip,
+        out: &mut WheelsetContact,
+    ) -> Result<()> {
+        let r = sums(cells, nodes);
+        let n = r.load;
+        if !(n > 0.0) {
+            return Ok(());
+        }
+        // Normal loads, each strip along its own normal.
+        for c in cells {
+            for (k, load) in c.load.iter().enumerate() {
+                let nd = &nodes[c.node + k];
+                let f = nd.frame[2].map(|x| load * x);
+                let m = cross(nd.rel, f);
+                for i in 0..3 {
+                    out.force[i] += f[i];
+                    out.moment[i] += m[i];
+                }
+                out.axle_moment += dot(m, slip.axle);
+            }
+        }
+        let mut total = [0.0; 3];
+        self.tangential(cells, nodes, slip, 1.0, &mut total, out)?;
+        let [fx, fy, mz] = total;
+        let (_, a, b) = self.creep_of(&r)?;
+        let avg = |x: f64| x / n;
+        let norm = r.normal.iter().map(|x| x * x).sum::<f64>().sqrt();
         // The contact angle of the mean normal `(0, -sin δ, cos δ)`.
-        let delta = (-en[1]).atan2(en[2]);
+        let delta = (-r.normal[1] / norm).atan2(r.normal[2] / norm);
+        let creep = r.creep.map(avg);
         out.patches.push(Patch {
             point: GeometryPoint {
                 side: side.index(),
@@ -170,16 +269,16 @@ impl StripContact {
                 wheel_y: avg(r.wheel_y),
                 rail_y: avg(r.rail_y),
                 curvatures: Curvatures {
-                    wheel_long: 2.0 * long,
+                    wheel_long: 2.0 * avg(r.long),
                     wheel_lat: avg(r.curv[0]),
                     rail_long: 0.0,
                     rail_lat: avg(r.curv[1]),
                 },
             },
             normal_force: n,
-            a: ellipse.a,
-            b: ellipse.b,
-            friction,
+            a,
+            b,
+            friction: avg(r.friction),
             xi: creep[0],
             eta: creep[1],
             phi: creep[2],
@@ -219,7 +318,7 @@ impl WheelRailContact for StripContact {
         };
         let slip = Slip::new(pose, kin, geometry.wheelset.wheel_radius);
         SCRATCH.with(|s| {
-            let (scratch, strips, nodes, shares) = &mut *s.borrow_mut();
+            let (scratch, strips, nodes, cells) = &mut *s.borrow_mut();
             for side in Side::BOTH {
                 geometry.strips(&gpose, side, scratch, strips)?;
                 let h = geometry.strip_step(side);
@@ -290,30 +389,23 @@ impl WheelRailContact for StripContact {
                 // Regions: maximal chains of loaded cells. Patches of a wheel are listed
                 // tread first (decreasing wheel y), as the geometry's contact order.
                 let first = out.patches.len();
-                let mut region = Region::default();
-                shares.clear();
+                cells.clear();
                 for j in 0..nodes.len() {
                     let (a, b) = (&nodes[j], nodes.get(j + 1));
                     let loaded = b.filter(|b| b.index == a.index + 1 && a.cell > 0.0).map(|b| {
                         cell_loads(a.cell, a.depth, b.depth, a.stiffness, b.stiffness)
                     });
                     match loaded {
-                        Some((w, area)) if w[0] + w[1] > 0.0 => {
-                            region.add(a, w[0]);
-                            region.add(&nodes[j + 1], w[1]);
-                            region.area += area;
-                            region.depth = region.depth.max(a.depth).max(nodes[j + 1].depth);
-                            shares.push((j, w[0]));
-                            shares.push((j + 1, w[1]));
+                        Some((load, area)) if load[0] + load[1] > 0.0 => {
+                            cells.push(Cell { node: j, load, area });
                         }
                         _ => {
-                            self.close(side, &region, shares, nodes, &slip, out)?;
-                            region = Region::default();
-                            shares.clear();
+                            self.close(side, cells, nodes, &slip, out)?;
+                            cells.clear();
                         }
                     }
                 }
-                self.close(side, &region, shares, nodes, &slip, out)?;
+                self.close(side, cells, nodes, &slip, out)?;
                 out.patches[first..].reverse();
             }
             Ok(())

@@ -121,11 +121,11 @@ fn warm_start_matches_cold() {
 ///
 /// With the strip-wise contact (the default) 95 of 96 converge; the one that does not is
 /// diagnosed: the Manchester vehicle on R 80 m at 0.16 m cant, μ 0.6, 10 km/h (cant excess
-/// 0.95 m/s²) climbs its leading outer flange near R 97 m (Y/Q 0.80 against Nadal's 0.81;
-/// with the diagnosis switched off the solve stalls there, as a steady state should when
-/// the flange climbs). With the multi-Hertzian zones 4 of 96 stalled (discontinuities
-/// instrumented in docs/curving.md). No failure may be a stall: every one must name wheel
-/// lift or flange climbing.
+/// 0.95 m/s²) climbs its leading outer flange near R 98 m: the continuation stalls with
+/// Y/Q = 0.80 against Nadal's 0.81 (`diagnose::CLIMBING_RATIO`), as a steady state must
+/// when the flange holds no more. With the multi-Hertzian zones 4 of 96 stalled
+/// (discontinuities instrumented in docs/curving.md). No failure may be a stall: every
+/// one must name wheel lift or flange climbing.
 #[test]
 fn coarse_service_envelope_sweep() {
     let mut failures = Vec::new();
