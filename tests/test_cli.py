@@ -107,16 +107,21 @@ def test_reproduce_paper_inputs_small(tmp_path, monkeypatch):
 
 
 def test_outer_wheel_runs_with_both_contacts():
-    """The outer wheel of the third axle flanges: two patches (flange root and flange) from the
-    curving, each with its own κ, both in the Monte Carlo (the second's inputs are the
-    ``_1`` columns, sampled within Table 4's ranges around its own nominal values);
-    ``squeal.contacts = "largest"`` keeps one."""
+    """The outer wheel of the third axle flanges. With the multi-Hertzian curving contact
+    (``track.contact = "multi-hertz"``): two patches (flange root and flange), each with its
+    own κ, both in the Monte Carlo (the second's inputs are the ``_1`` columns, sampled
+    within Table 4's ranges around its own nominal values); ``squeal.contacts = "largest"``
+    keeps one. Strip-wise (the default) it is one conformal patch from the root onto the
+    flank (docs/curving.md)."""
     import dataclasses
 
     from squeal import study as st
 
-    s = dataclasses.replace(case.paper_study(), wheel_side="outer")
-    op = s.cases[0]
+    strips = dataclasses.replace(case.paper_study(), wheel_side="outer")
+    op = strips.cases[0]
+    one = st.steady_state(strips, op, paper_inputs=False)
+    assert one.others == () and 0.5 < abs(one.contact_angle) < 1.0
+    s = dataclasses.replace(strips, curving_contact="multi-hertz")
     steady = st.with_kappa(s, op, st.steady_state(s, op, paper_inputs=False))
     assert len(steady.others) == 1
     o = steady.others[0]

@@ -71,6 +71,10 @@ class Study:
     """Model of the rolling wheel (``squeal.rotation_model``): ``"gyroscopic"`` (the FE's
     Coriolis and centrifugal terms, docs/wheelfe.md) or ``"first_order"`` (each cos/sin pair
     split by ±nΩ only)."""
+    curving_contact: str = "strips"
+    """Wheel/rail normal contact of the steady curving (``track.contact``): ``"strips"``
+    (strip-wise, continuous in the pose) or ``"multi-hertz"`` (a Hertz zone per gap minimum);
+    see :func:`squeal.curving.solve`."""
     contact_model: str = "fastsim"
     """Creep model of the per-run linearisation (``squeal.contact_model``): ``"fastsim"`` on
     ``fastsim_grid`` cells per semi-axis, or ``"exact"`` (Kalker's exact theory, 66 × 52)."""
@@ -80,7 +84,7 @@ _SCHEMA: dict[str, dict[str, tuple[type, Any]]] = {
     # section -> key -> (type, default); default None = required
     "vehicle": {"builtin": (str, "x60")},
     "track": {"radius": (float, None), "cant": (float, 0.0), "direction": (str, "left"),
-              "inclination": (float, 0.025)},
+              "inclination": (float, 0.025), "contact": (str, "strips")},
     "squeal": {"axle": (int, 3), "wheel": (str, "inner"), "lambda": (float, 0.65), "kappa_method": (str, "she"),
                "fastsim_grid": (int, 40), "f_min": (float, 50.0), "f_max": (float, 10000.0),
                "directions": (list, list(DIRECTIONS)), "rotation": (bool, False),
@@ -211,6 +215,7 @@ def parse(text: str, source: str = "<string>") -> Study:
         (abs(t["inclination"]) <= 0.2, "track.inclination",
          f"must be within ±0.2 rad (rail inclinations are 1:20 to 1:40, 0.05 to 0.025 rad), got {t['inclination']}"),
         (t["direction"] in ("left", "right"), "track.direction", "must be \"left\" or \"right\""),
+        (t["contact"] in ("strips", "multi-hertz"), "track.contact", "must be \"strips\" or \"multi-hertz\""),
         (q["axle"] >= 1, "squeal.axle", "must be >= 1"),
         (q["wheel"] in ("inner", "outer"), "squeal.wheel", "must be \"inner\" or \"outer\""),
         (0.0 <= q["lambda"] <= 1.0, "squeal.lambda", "must be in [0, 1]"),
@@ -258,7 +263,7 @@ def parse(text: str, source: str = "<string>") -> Study:
         wheel=s["wheel"]["builtin"], modal_table=s["wheel"]["modal_table"] or None, rail=s["rail"]["model"],
         runs=mc["runs"], seed=mc["seed"], ranges=ranges, cases=cases, source=source,
         directions=tuple(q["directions"]), rotation=q["rotation"], contacts=q["contacts"],
-        rotation_model=q["rotation_model"],
+        rotation_model=q["rotation_model"], curving_contact=t["contact"],
     )
 
 

@@ -124,7 +124,7 @@ def steady_state(study: Study, op: OperatingPoint, *, paper_inputs: bool) -> Ste
     veh = curving.Vehicle.builtin(study.vehicle)
     track = curving.Track(study.radius, study.cant, direction=study.direction, inclination=study.inclination,
                           friction=op.friction)
-    res = curving.solve(veh, track, op.speed)
+    res = curving.solve(veh, track, op.speed, contact=study.curving_contact)
     inner = study.wheel_side == "inner"
     rows = res.contacts.filter((pl.col("axle") == study.axle) & (pl.col("inner") == inner))
     if rows.is_empty():
