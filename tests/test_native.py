@@ -281,7 +281,7 @@ def _check_study(tmp_path, s, paper_inputs, counts, kappas, runs):
 
 
 @pytest.mark.parametrize("paper_inputs, counts, kappas", [(True, [34, 0, 0], [0.0113, 0.0193, 0.0090]),
-                                                           (False, [15, 0, 0], [0.0073, 0.0124, 0.0065])])
+                                                           (False, [2, 0, 0], [0.0073, 0.0123, 0.0064])])
 def test_paper_model_gives_the_readme_counts(tmp_path, monkeypatch, paper_inputs, counts, kappas):
     """The README's "paper model" row (``case.paper_model``: lateral, normal and spin coupled,
     a standing wheel, fixed modes; 50 runs, seed 0): squealing runs per case on both routes,
@@ -289,17 +289,21 @@ def test_paper_model_gives_the_readme_counts(tmp_path, monkeypatch, paper_inputs
     numbers (not of the paper's): a change that moves them must say why in the README.
     16 -> 15 on the contact-mechanics route (issue 12): Case 1 run 48 had one downward crossing
     at 259.5 Hz ((1,0), margin 1.61) cancelled by an upward crossing on another branch; the
-    per-branch rule reported it, the net count over all branches (the criterion) is 0."""
+    per-branch rule reported it, the net count over all branches (the criterion) is 0.
+    15 -> 2 with the strip-wise curving contact (issue 17): the full chain's ξ rose 8 % (the
+    load centre of the tread patch sits 0.2 mm from the gap minimum), η/ξ fell from 1.74 to
+    1.60, where the paper model's Case 1 probability vanishes (README, threshold table)."""
     monkeypatch.setenv("SQUEAL_CACHE", str(tmp_path / "cache"))
     _check_study(tmp_path, case.paper_model(case.paper_study()), paper_inputs, counts, kappas, 50)
 
 
 @pytest.mark.parametrize("paper_inputs, counts, kappas", [(True, [10, 0, 5], [0.0113, 0.0193, 0.0090]),
-                                                           (False, [10, 6, 6], [0.0073, 0.0124, 0.0065])])
+                                                           (False, [10, 9, 6], [0.0073, 0.0123, 0.0064])])
 def test_default_model_gives_the_readme_counts(tmp_path, monkeypatch, paper_inputs, counts, kappas):
     """The faithful default (all four directions, the rolling wheel with its gyroscopic terms,
     the wheel's modal uncertainty): the first 10 runs of the README's 50 (seed 0; run i uses
-    ChaCha stream i, so they are the same runs), where the README has 50/0/24 and 50/40/33."""
+    ChaCha stream i, so they are the same runs), where the README has 50/0/24 and 50/49/31
+    (50/40/33 and [10, 6, 6] with the multi-Hertzian curving contact, before issue 17)."""
     monkeypatch.setenv("SQUEAL_CACHE", str(tmp_path / "cache"))
     _check_study(tmp_path, case.paper_study(), paper_inputs, counts, kappas, 10)
 

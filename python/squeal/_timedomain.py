@@ -88,8 +88,11 @@ def _row(case: str, state: str, run, duration: float, res, labels, inst: pl.Data
 
 def time_domain(study, op, s, table: Path, runs: pl.DataFrame, inst: pl.DataFrame, *, duration: float,
                 seed: int) -> tuple[pl.DataFrame, object | None]:
-    """Rows for the nominal state and the fastest-growing unstable run (if any), and that run's
-    result (for the sound; ``None`` without squealing runs)."""
+    """Rows for the nominal state and the fastest-growing unstable run (if any), and the result
+    the sound is made from: the fastest run's if its winner grows in the time domain, else the
+    nominal state's if its winner grows (``None`` without either). A winner that decays (the
+    simulation found no squeal) is the largest of the ringing modes; turned into a tone through
+    a shape that barely moves the contact it was 20–30 dB too loud."""
     from squeal import study as st
 
     labels = wheel.read_modal_table(table)
@@ -110,7 +113,9 @@ def time_domain(study, op, s, table: Path, runs: pl.DataFrame, inst: pl.DataFram
         w, state, fr = _of_run(study, s, table, r)
         fastest = _simulate(study, w, state, fr, duration, seed)
         rows.append(_row(op.name, "fastest run", run, duration, fastest, labels, inst.filter(pl.col("run") == run)))
-    return pl.DataFrame(rows, schema={c: _SCHEMA[c] for c in COLUMNS}, orient="row"), fastest
+    grows = [r for r in (fastest, res) if r is not None and r.summary.growth_rate > 0.0]
+    source = grows[0] if fastest is not None and grows else None
+    return pl.DataFrame(rows, schema={c: _SCHEMA[c] for c in COLUMNS}, orient="row"), source
 
 
 _SCHEMA = {"case": pl.Utf8, "state": pl.Utf8, "run": pl.Int64, "duration": pl.Float64, "winning_mode": pl.Int64,
