@@ -15,6 +15,7 @@ pub mod model;
 pub mod newton;
 pub mod pose;
 pub mod profile_geometry;
+pub mod secant;
 pub mod solve;
 pub mod spec;
 pub mod track;

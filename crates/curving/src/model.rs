@@ -71,7 +71,25 @@ pub struct Scratch {
     pub states: Vec<State>,
     pub poses: Vec<Pose>,
     pub contact: WheelsetContact,
+    /// Per wheelset, at the last [`Model::residual`]: the contact term's generalised force
+    /// on its wheelset (the base of the Jacobian's differences and of the secant updates).
+    pub contact_terms: Vec<ContactTerm>,
+    /// Per wheelset, `∂(contact term)/∂(state)` (row: equation component, column: state
+    /// component), kept between Newton iterations by [`crate::secant`].
+    pub blocks: Vec<Block>,
 }
+
+/// The contact term of one wheelset at one state.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct ContactTerm {
+    /// Generalised force, [`component`] order.
+    pub force: [f64; 7],
+    /// Resultant in the wheelset's local track frame: force, moment, axle moment.
+    pub raw: [f64; 7],
+}
+
+/// Derivatives of a 7-component term by a 7-component state.
+pub type Block = [[f64; 7]; 7];
 
 /// The assembled equations of a vehicle on a track.
 pub struct Model<'a> {
@@ -363,30 +381,68 @@ impl<'a> Model<'a> {
         }
     }
 
-    /// Residual `r(q)` (N, N m). `s` must hold the states of `q` ([`Self::fill_states`]).
+    /// Residual `r(q)` (N, N m). `s` must hold the states of `q` ([`Self::fill_states`]);
+    /// fills `s.contact_terms`.
     pub fn residual(&self, curve: &Curve, s: &mut Scratch, r: &mut [f64]) -> Result<()> {
         r.iter_mut().for_each(|x| *x = 0.0);
+        let first = self.vehicle.first_wheelset;
+        s.contact_terms
+            .resize(self.vehicle.bodies.len() - first, ContactTerm::default());
         let mut out: Contribution = [(0, [0.0; 7]); 2];
         for &t in &self.terms {
             let n = self.term(t, curve, s, &mut out)?;
-            for &(b, g) in &out[..n] {
-                for c in 0..7 {
-                    if let Some(i) = self.index[b][c] {
-                        r[i] += g[c];
-                    }
-                }
+            if let Term::Contact(b) = t {
+                let c = &s.contact;
+                let mut raw = [0.0; 7];
+                raw[..3].copy_from_slice(&c.force);
+                raw[3..6].copy_from_slice(&c.moment);
+                raw[6] = c.axle_moment;
+                s.contact_terms[b - first] = ContactTerm {
+                    force: out[0].1,
+                    raw,
+                };
             }
+            self.add(&out[..n], r);
         }
         Ok(())
     }
 
+    fn add(&self, contributions: &[(usize, [f64; 7])], r: &mut [f64]) {
+        for &(b, g) in contributions {
+            for c in 0..7 {
+                if let Some(i) = self.index[b][c] {
+                    r[i] += g[c];
+                }
+            }
+        }
+    }
+
     /// Jacobian `∂r/∂q` by term-local forward differences. `s` holds the states of `q`.
     pub fn jacobian(&self, curve: &Curve, s: &mut Scratch, jac: &mut Mat<f64>) -> Result<()> {
+        let mut r = vec![0.0; self.size()];
+        self.residual(curve, s, &mut r)?;
+        self.contact_blocks(curve, s)?;
+        self.suspension_jacobian(curve, s, jac)?;
+        self.add_contact_blocks(&s.blocks, jac);
+        Ok(())
+    }
+
+    /// The Jacobian of the inertial and suspension terms (cheap: no contact evaluation)
+    /// into `jac`, by the same differences as [`Self::contact_blocks`].
+    pub fn suspension_jacobian(
+        &self,
+        curve: &Curve,
+        s: &mut Scratch,
+        jac: &mut Mat<f64>,
+    ) -> Result<()> {
         jac.fill(0.0);
         let bodies = &self.vehicle.bodies;
         let mut base: Contribution = [(0, [0.0; 7]); 2];
         let mut pert: Contribution = [(0, [0.0; 7]); 2];
         for &t in &self.terms {
+            if let Term::Contact(_) = t {
+                continue;
+            }
             let n = self.term(t, curve, s, &mut base)?;
             let (involved, m) = self.bodies_of(t);
             for &b in &involved[..m] {
@@ -416,6 +472,69 @@ impl<'a> Model<'a> {
             }
         }
         Ok(())
+    }
+
+    /// Every wheelset's contact block by forward differences into `s.blocks`, from the
+    /// states and `s.contact_terms` of the last [`Self::residual`].
+    pub fn contact_blocks(&self, curve: &Curve, s: &mut Scratch) -> Result<()> {
+        let count = self.vehicle.bodies.len() - self.vehicle.first_wheelset;
+        s.blocks.resize(count, [[0.0; 7]; 7]);
+        for w in 0..count {
+            self.contact_block(w, curve, s)?;
+        }
+        Ok(())
+    }
+
+    /// The contact block of wheelset `w` (0-based) into `s.blocks[w]`, as
+    /// [`Self::contact_blocks`].
+    pub fn contact_block(&self, w: usize, curve: &Curve, s: &mut Scratch) -> Result<()> {
+        let b = self.vehicle.first_wheelset + w;
+        let body = &self.vehicle.bodies[b];
+        let base = s.contact_terms[w];
+        let saved_state = s.states[b];
+        let saved_pose = s.poses[b];
+        let mut pert: Contribution = [(0, [0.0; 7]); 2];
+        for c in 0..7 {
+            if self.index[b][c].is_none() {
+                continue;
+            }
+            let h = STEP[c];
+            s.states[b][c] += h;
+            s.poses[b] = pose(curve, body.x, body.height, &s.states[b]);
+            let g1 = if c == 0 {
+                // The contact sees no longitudinal position: only the projection moves.
+                let fr = s.poses[b].frame;
+                let raw = &base.raw;
+                let f = fr * Vector3::new(raw[0], raw[1], raw[2]);
+                let m = fr * Vector3::new(raw[3], raw[4], raw[5]);
+                Ok(Self::project(curve, body, f, m, raw[6]))
+            } else {
+                self.term(Term::Contact(b), curve, s, &mut pert)
+                    .map(|_| pert[0].1)
+            };
+            s.states[b] = saved_state;
+            s.poses[b] = saved_pose;
+            let g1 = g1?;
+            for rc in 0..7 {
+                s.blocks[w][rc][c] = (g1[rc] - base.force[rc]) / h;
+            }
+        }
+        Ok(())
+    }
+
+    /// Add the contact blocks to `jac`.
+    pub fn add_contact_blocks(&self, blocks: &[Block], jac: &mut Mat<f64>) {
+        for (w, block) in blocks.iter().enumerate() {
+            let ix = &self.index[self.vehicle.first_wheelset + w];
+            for c in 0..7 {
+                let Some(col) = ix[c] else { continue };
+                for rc in 0..7 {
+                    if let Some(row) = ix[rc] {
+                        jac[(row, col)] += block[rc][c];
+                    }
+                }
+            }
+        }
     }
 
     /// Scale of equation `i` for the convergence test (the reference wheel load; moments

@@ -2,6 +2,7 @@
 
 use crate::model::{Model, Scratch};
 use crate::pose::Curve;
+use crate::secant::Secant;
 use contact::{Error, Result};
 use faer::Mat;
 use faer::linalg::solvers::Solve;
@@ -69,7 +70,33 @@ fn fail(model: &Model, iterations: usize, r: &[f64], why: &str) -> Error {
 }
 
 /// Newton on one curve; `q` is the start and, on success, the solution.
+///
+/// The contact blocks of the Jacobian (nearly all of its cost) are refreshed by finite
+/// differences only when the last step fell short of its linear prediction (backtracked,
+/// Levenberg–Marquardt, or the scaled residual norm fell by less than half the step
+/// fraction); otherwise they are Broyden-updated ([`crate::secant`]) and the inertial and
+/// suspension part is recomputed. Blocks carry over from the previous converged call (a
+/// guess like any stale block). A stale Jacobian that gives no acceptable step is
+/// refreshed and the step retried, so every failure is that of a fresh Jacobian, as with
+/// plain Newton.
 pub fn newton(
+    model: &Model,
+    curve: &Curve,
+    q: &mut [f64],
+    opt: &NewtonOptions,
+    s: &mut Scratch,
+    stats: &mut Stats,
+) -> Result<()> {
+    let r = quasi_newton(model, curve, q, opt, s, stats);
+    if r.is_err() {
+        // Blocks from where Newton failed mislead the next attempt (measured: a sweep
+        // of 72 cold solves took ~60 % longer keeping them).
+        s.blocks.clear();
+    }
+    r
+}
+
+fn quasi_newton(
     model: &Model,
     curve: &Curve,
     q: &mut [f64],
@@ -80,11 +107,17 @@ pub fn newton(
     let n = model.size();
     let mut r = vec![0.0; n];
     let mut jac = Mat::<f64>::zeros(n, n);
+    let mut dx = Mat::<f64>::zeros(n, 1);
     let mut trial = vec![0.0; n];
+    let mut saved = vec![0.0; n];
     let mut rt = vec![0.0; n];
+    let mut secant = Secant::default();
     model.fill_states(q, curve, s);
     model.residual(curve, s, &mut r)?;
-    for it in 0..opt.max_iterations {
+    let mut refresh = s.blocks.len() != s.contact_terms.len();
+    let mut fresh = false;
+    let mut stalls = 0;
+    for _ in 0..opt.max_iterations {
         let (worst, _, merit) = scaled_norm(model, &r);
         stats.residual = worst;
         if !worst.is_finite() {
@@ -94,20 +127,25 @@ pub fn newton(
             return Ok(());
         }
         stats.iterations += 1;
-        model.jacobian(curve, s, &mut jac)?;
+        if refresh {
+            model.contact_blocks(curve, s)?;
+            fresh = true;
+        }
+        model.suspension_jacobian(curve, s, &mut jac)?;
+        model.add_contact_blocks(&s.blocks, &mut jac);
+        secant.save(model, s);
         let lu = jac.partial_piv_lu();
-        let mut dx = Mat::<f64>::from_fn(n, 1, |i, _| -r[i]);
+        for i in 0..n {
+            dx[(i, 0)] = -r[i];
+        }
         lu.solve_in_place(dx.as_mut());
         let mut cap: f64 = 1.0;
+        let mut finite = true;
         for i in 0..n {
             let v = dx[(i, 0)];
             if !v.is_finite() {
-                return Err(fail(
-                    model,
-                    stats.iterations,
-                    &r,
-                    "singular Jacobian (a body without stiffness or a wheel off the rail)",
-                ));
+                finite = false;
+                break;
             }
             // Only wheelset steps are capped: the contact is the strongly non-linear part,
             // the suspension is linear and its first Newton step is exact.
@@ -123,22 +161,67 @@ pub fn newton(
         }
         let mut alpha = cap;
         let mut accepted = false;
-        for _ in 0..30 {
-            for i in 0..n {
-                trial[i] = q[i] + alpha * dx[(i, 0)];
+        let mut m_new = f64::NAN;
+        if finite {
+            for _ in 0..30 {
+                for i in 0..n {
+                    trial[i] = q[i] + alpha * dx[(i, 0)];
+                }
+                model.fill_states(&trial, curve, s);
+                model.residual(curve, s, &mut rt)?;
+                let (_, _, m) = scaled_norm(model, &rt);
+                if m.is_finite() && m <= (1.0 - 1e-4 * alpha) * merit {
+                    accepted = true;
+                    m_new = m;
+                    break;
+                }
+                alpha *= 0.5;
             }
-            model.fill_states(&trial, curve, s);
-            model.residual(curve, s, &mut rt)?;
-            let (_, _, m) = scaled_norm(model, &rt);
-            if m.is_finite() && m <= (1.0 - 1e-4 * alpha) * merit {
-                accepted = true;
-                break;
-            }
-            alpha *= 0.5;
         }
+        if !accepted && !fresh {
+            // A stale Jacobian misled: retry from `q` with a fresh one.
+            model.fill_states(q, curve, s);
+            secant.restore(s);
+            refresh = true;
+            continue;
+        }
+        if !finite {
+            return Err(fail(
+                model,
+                stats.iterations,
+                &r,
+                "singular Jacobian (a body without stiffness or a wheel off the rail)",
+            ));
+        }
+        let mut lm = false;
+        // Newton stalls where its direction is near-singular and only a sliver of it is
+        // accepted (a contact at its onset), for up to all remaining iterations (measured:
+        // 50 on the Manchester vehicle's Case 1): after two such fresh steps in a row,
+        // Levenberg-Marquardt, if it does better.
+        stalls = if fresh && accepted && m_new > 0.999 * merit {
+            stalls + 1
+        } else {
+            0
+        };
         if !accepted {
             accepted =
                 levenberg_marquardt(model, curve, q, &r, &jac, merit, &mut trial, &mut rt, s)?;
+            lm = true;
+        } else if stalls >= 2 {
+            stalls = 0;
+            saved.copy_from_slice(&trial);
+            // An evaluation error there only means no better point.
+            let better =
+                levenberg_marquardt(model, curve, q, &r, &jac, m_new, &mut trial, &mut rt, s);
+            if matches!(better, Ok(true)) {
+                lm = true;
+                m_new = scaled_norm(model, &rt).2;
+            } else {
+                // Back to the line search's point, in `s` too.
+                trial.copy_from_slice(&saved);
+                model.fill_states(&trial, curve, s);
+                model.residual(curve, s, &mut rt)?;
+            }
         }
         if !accepted {
             model.fill_states(q, curve, s);
@@ -149,9 +232,12 @@ pub fn newton(
                 "line search and Levenberg-Marquardt failed",
             ));
         }
+        // `s` holds the accepted point: its residual was the last one evaluated.
+        secant.update(model, s);
+        refresh = lm || alpha < cap || (m_new / merit).sqrt() > 1.0 - 0.5 * alpha;
+        fresh = false;
         q.copy_from_slice(&trial);
         std::mem::swap(&mut r, &mut rt);
-        let _ = it;
     }
     Err(fail(model, stats.iterations, &r, "iteration limit reached"))
 }
