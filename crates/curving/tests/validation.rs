@@ -417,7 +417,13 @@ fn pluggable_geometry_and_creep_law() {
     }
     let v = builtin::vehicle("bogie").unwrap();
     let t = Track::new(300.0, Direction::Left, 0.1).unwrap();
-    let reference = solve(&v, &t, 18.0, &SolveOptions::default()).unwrap();
+    // A provided geometry takes the point-contact path (zones at gap minima): the reference
+    // is the built-in geometry on that path.
+    let zones = SolveOptions {
+        contact: ContactModel::MultiHertz,
+        ..SolveOptions::default()
+    };
+    let reference = solve(&v, &t, 18.0, &zones).unwrap();
     let o = SolveOptions {
         geometry: GeometryModel::Provider(Arc::new(Provider)),
         // The shear modulus the solver derives from the material, G = E/(2(1+ν)).
@@ -489,8 +495,9 @@ fn secondary_forces_and_bump_stops() {
 /// 0.14 m, 60 km/h (cant deficiency 0.01 m/s², near balance), and on a tight uncanted
 /// curve (R = 300 m, 15 m/s, 0.75 m/s²): the solve converges, the lateral contact forces
 /// balance the inertial ones (0.5 %, as `global_lateral_balance`), and on the tight curve
-/// the leading outer (right) wheel touches its flange (|δ| > 1 rad, the S1002 flange is
-/// at 70°) while the leading inner wheel rolls on its tread (|δ| < 0.1 rad).
+/// the leading outer (right) wheel touches its flange (its steepest loaded strip at
+/// |δ| > 1 rad, the S1002 flange is at 70°) while the leading inner wheel rolls on its
+/// tread (|δ| < 0.1 rad).
 #[test]
 fn real_profiles_bogie_in_a_curve() {
     let v = builtin::vehicle("bogie").unwrap();
@@ -504,7 +511,7 @@ fn real_profiles_bogie_in_a_curve() {
                 s.patches
                     .iter()
                     .filter(|p| p.axle == 1 && p.inner == inner && p.patch.normal_force > 1e3)
-                    .map(|p| p.patch.point.contact_angle.abs())
+                    .map(|p| p.patch.flank_angle.abs())
                     .fold(0.0f64, f64::max)
             };
             assert!(lead(false) > 1.0, "outer flange: {}", lead(false));
