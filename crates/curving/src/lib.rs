@@ -25,8 +25,8 @@ pub mod wheelrail;
 
 pub use contact::{Error, Result};
 pub use solve::{
-    ContactModel, CreepModel, GeometryModel, GeometryProvider, Solution, SolveOptions, WarmStart, solve,
-    solve_from,
+    ContactModel, CreepModel, GeometryModel, GeometryProvider, Solution, SolveOptions, WarmStart,
+    solve, solve_from,
 };
 pub use track::{Direction, Track};
 pub use vehicle::Vehicle;

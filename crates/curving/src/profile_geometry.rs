@@ -277,7 +277,11 @@ type Key = (String, String, f64, f64, f64, f64);
 
 impl ProfileProvider {
     /// The geometry of a wheelset on the track (shared between equal wheelsets).
-    pub fn profile_geometry(&self, ws: &WheelsetData, track: &Track) -> Result<Arc<ProfileGeometry>> {
+    pub fn profile_geometry(
+        &self,
+        ws: &WheelsetData,
+        track: &Track,
+    ) -> Result<Arc<ProfileGeometry>> {
         let key = (
             ws.profile.clone(),
             track.rail.clone(),

@@ -7,7 +7,6 @@ use crate::newton::{NewtonOptions, Stats, continuation, newton, stopped};
 use crate::pose::{Curve, State};
 use crate::profile_geometry::ProfileProvider;
 use crate::strips::StripContact;
-use contact::mechanics::strips::StripLaw;
 use crate::track::Track;
 use crate::vehicle::{Vehicle, WheelsetData};
 use crate::wheelrail::{
@@ -16,6 +15,7 @@ use crate::wheelrail::{
 };
 use contact::error::positive;
 use contact::mechanics as mech;
+use contact::mechanics::strips::StripLaw;
 use contact::{Error, Result};
 use std::sync::Arc;
 
@@ -348,7 +348,11 @@ fn run(
             let geometry = profiles.profile_geometry(ws, track)?;
             geometries.push(geometry.clone() as Arc<dyn ContactGeometry>);
             let creep = creep.clone();
-            contacts.push(Arc::new(StripContact { geometry, law, creep }));
+            contacts.push(Arc::new(StripContact {
+                geometry,
+                law,
+                creep,
+            }));
             continue;
         }
         let geometry = provider.geometry(ws, track)?;

@@ -28,8 +28,9 @@ use crate::wheelrail::{
 use contact::Result;
 use contact::geometry::strips::StripNode;
 use contact::geometry::{GapScratch, Pose, Side};
-use contact::mechanics::hertz;
-use contact::mechanics::strips::{MIN_CURVATURE_SUM, StripLaw, cell_loads, equivalent_lateral_curvature};
+use contact::mechanics::strips::{
+    MIN_CURVATURE_SUM, StripLaw, cell_loads, equivalent_lateral_curvature,
+};
 use std::cell::RefCell;
 use std::sync::Arc;
 
@@ -63,10 +64,13 @@ struct Node {
     friction: f64,
 }
 
+/// Scan scratch, the nodes of one wheel, the loaded cells of one region.
+type Scratch = (GapScratch, Vec<StripNode>, Vec<Node>, Vec<Cell>);
+
 thread_local! {
     /// Per thread: scratch of the strip scan, the nodes of one wheel, the loaded cells of
     /// one region.
-    static SCRATCH: RefCell<(GapScratch, Vec<StripNode>, Vec<Node>, Vec<Cell>)> =
+    static SCRATCH: RefCell<Scratch> =
         RefCell::new(Default::default());
 }
 
@@ -153,18 +157,18 @@ impl StripContact {
         let long = r.long / n;
         let lat = equivalent_lateral_curvature(r.depth, r.area)
             .clamp(MIN_CURVATURE_SUM, MAX_CURVATURE_SUM);
-        let e = hertz(n, long.max(MIN_CURVATURE_SUM), lat, self.law.e_star)?;
+        let (a, b) = self.law.ellipse(n, long.max(MIN_CURVATURE_SUM), lat);
         let creep = r.creep.map(|x| x / n);
         let f = self.creep.forces(&CreepInput {
             normal_force: n,
-            a: e.a,
-            b: e.b,
+            a,
+            b,
             friction: r.friction / n,
             xi: creep[0],
             eta: creep[1],
             phi: creep[2],
         })?;
-        Ok((f, e.a, e.b))
+        Ok((f, a, b))
     }
 
     /// Tangential forces of `cells` with `weight`, added to `out` and `total`. A region
@@ -184,7 +188,7 @@ impl StripContact {
         out: &mut WheelsetContact,
     ) -> Result<()> {
         let r = sums(cells, nodes);
-        if !(r.load > 0.0) {
+        if r.load.is_nan() || r.load <= 0.0 {
             return Ok(());
         }
         let split = saddle(cells, nodes);
@@ -234,7 +238,7 @@ impl StripContact {
     ) -> Result<()> {
         let r = sums(cells, nodes);
         let n = r.load;
-        if !(n > 0.0) {
+        if n.is_nan() || n <= 0.0 {
             return Ok(());
         }
         // Normal loads, each strip along its own normal.
@@ -335,9 +339,10 @@ impl WheelRailContact for StripContact {
                     let long = 0.5 * curvatures.wheel_long;
                     let (rel, creep, frame) = slip.at(m.wheel_point, delta);
                     // Chord on the wheel profile to the next node (the radius is r0 + z).
-                    let cell = strips.get(k + 1).filter(|n| n.index == sn.index + 1).map_or(0.0, |n| {
-                        h.hypot(n.point.rolling_radius - m.rolling_radius)
-                    });
+                    let cell = strips
+                        .get(k + 1)
+                        .filter(|n| n.index == sn.index + 1)
+                        .map_or(0.0, |n| h.hypot(n.point.rolling_radius - m.rolling_radius));
                     nodes.push(Node {
                         index: sn.index,
                         depth: -m.normal_gap,
@@ -368,7 +373,10 @@ impl WheelRailContact for StripContact {
                 // (Depth, chord) of the neighbour at `dy`, from the geometry.
                 let outer = |n: &Node, dy: f64| {
                     let m = geometry.gap_at(&gpose, side, n.point.wheel_y + dy)?;
-                    Some((-m.normal_gap, h.hypot(m.rolling_radius - n.point.rolling_radius)))
+                    Some((
+                        -m.normal_gap,
+                        h.hypot(m.rolling_radius - n.point.rolling_radius),
+                    ))
                 };
                 for j in 0..nodes.len() {
                     let n = nodes[j];
@@ -392,12 +400,16 @@ impl WheelRailContact for StripContact {
                 cells.clear();
                 for j in 0..nodes.len() {
                     let (a, b) = (&nodes[j], nodes.get(j + 1));
-                    let loaded = b.filter(|b| b.index == a.index + 1 && a.cell > 0.0).map(|b| {
-                        cell_loads(a.cell, a.depth, b.depth, a.stiffness, b.stiffness)
-                    });
+                    let loaded = b
+                        .filter(|b| b.index == a.index + 1 && a.cell > 0.0)
+                        .map(|b| cell_loads(a.cell, a.depth, b.depth, a.stiffness, b.stiffness));
                     match loaded {
                         Some((load, area)) if load[0] + load[1] > 0.0 => {
-                            cells.push(Cell { node: j, load, area });
+                            cells.push(Cell {
+                                node: j,
+                                load,
+                                area,
+                            });
                         }
                         _ => {
                             self.close(side, cells, nodes, &slip, out)?;

@@ -279,6 +279,8 @@ pub(crate) struct Slip {
     pub axle: [f64; 3],
     omega: [f64; 3],
     kin: Kinematics,
+    /// `(sin, cos)` of the cant angle.
+    cant: (f64, f64),
 }
 
 impl Slip {
@@ -293,6 +295,7 @@ impl Slip {
             axle,
             omega: std::array::from_fn(|i| omega_frame[i] + kin.spin * axle[i]),
             kin: *kin,
+            cant: (sa, ca),
         }
     }
 
@@ -302,7 +305,7 @@ impl Slip {
     pub fn at(&self, pos: [f64; 3], delta: f64) -> ([f64; 3], [f64; 3], [[f64; 3]; 3]) {
         let kin = &self.kin;
         let v = kin.speed;
-        let (sa, ca) = kin.cant_angle.sin_cos();
+        let (sa, ca) = self.cant;
         // Velocity of the point fixed in the curve-following frame: rotation about the
         // curve's vertical axis, V(1 - κY, κX, 0) in the level frame (Y, X level coords).
         let gy = ca * pos[1] - sa * pos[2];

@@ -64,8 +64,17 @@ fn cases(side: &str) -> Vec<Case> {
             let k = (i..lines.len())
                 .find(|&k| lines[k].contains("FN          FX"))
                 .unwrap();
-            assert!(lines[k + 2].contains("APPROACH"), "layout at line {}", k + 3);
-            rows.push((tr[3], w[1], floats(lines[k + 1])[0], floats(lines[k + 3])[3]));
+            assert!(
+                lines[k + 2].contains("APPROACH"),
+                "layout at line {}",
+                k + 3
+            );
+            rows.push((
+                tr[3],
+                w[1],
+                floats(lines[k + 1])[0],
+                floats(lines[k + 3])[3],
+            ));
         }
     }
     assert_eq!((poses.len(), rows.len()), (21, 21));
@@ -87,7 +96,10 @@ fn cases(side: &str) -> Vec<Case> {
 /// angle of the load-weighted normal, load-weighted wheel position, patches).
 fn ours(c: &StripContact, side: Side, case: &Case) -> (f64, f64, f64, usize) {
     let g = c.geometry.inner();
-    let rigid = RigidSolver::new(g).solve(case.shift, -case.yaw).unwrap().pose;
+    let rigid = RigidSolver::new(g)
+        .solve(case.shift, -case.yaw)
+        .unwrap()
+        .pose;
     let kin = Kinematics {
         speed: 2.0,
         curvature: 0.0,
@@ -111,17 +123,29 @@ fn ours(c: &StripContact, side: Side, case: &Case) -> (f64, f64, f64, usize) {
     let (mut lo, mut hi) = (0.0, 2e-4);
     for _ in 0..50 {
         let mid = 0.5 * (lo + hi);
-        if load(mid) < case.normal { lo = mid } else { hi = mid }
+        if load(mid) < case.normal {
+            lo = mid
+        } else {
+            hi = mid
+        }
     }
     load(hi);
-    let mine: Vec<_> = out.patches.iter().filter(|p| p.point.side == side.index()).collect();
+    let mine: Vec<_> = out
+        .patches
+        .iter()
+        .filter(|p| p.point.side == side.index())
+        .collect();
     let n: f64 = mine.iter().map(|p| p.normal_force).sum();
     let (sy, sz) = mine.iter().fold((0.0, 0.0), |(y, z), p| {
         let (s, c) = p.point.contact_angle.sin_cos();
         (y + p.normal_force * s, z + p.normal_force * c)
     });
     let depth = mine.iter().map(|p| -p.point.gap).fold(0.0, f64::max);
-    let wy = mine.iter().map(|p| p.normal_force * p.point.wheel_y).sum::<f64>() / n;
+    let wy = mine
+        .iter()
+        .map(|p| p.normal_force * p.point.wheel_y)
+        .sum::<f64>()
+        / n;
     (depth, side.sign() * sy.atan2(sz), wy, mine.len())
 }
 
@@ -192,8 +216,20 @@ fn manchester_a22_normal_contact() {
         position[1] * 1e3,
         approach * 100.0
     );
-    assert!(angle < 0.42_f64.to_radians(), "contact angle off by {}°", angle.to_degrees());
-    assert!(position[0] < 1.5e-3, "tread load centre off by {} mm", position[0] * 1e3);
-    assert!(position[1] < 0.1e-3, "flange load centre off by {} mm", position[1] * 1e3);
+    assert!(
+        angle < 0.42_f64.to_radians(),
+        "contact angle off by {}°",
+        angle.to_degrees()
+    );
+    assert!(
+        position[0] < 1.5e-3,
+        "tread load centre off by {} mm",
+        position[0] * 1e3
+    );
+    assert!(
+        position[1] < 0.1e-3,
+        "flange load centre off by {} mm",
+        position[1] * 1e3
+    );
     assert!(approach < 0.22, "approach off by {} %", approach * 100.0);
 }

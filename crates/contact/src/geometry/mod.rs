@@ -18,8 +18,8 @@ pub mod gap;
 pub mod regime;
 pub mod rigid;
 pub mod setup;
-pub mod strips;
 mod solve1d;
+pub mod strips;
 
 pub use gap::{GapMinimum, GapScratch, MAX_MINIMA, Pose};
 pub use regime::{FlangeFlank, Regime, nadal_limit};

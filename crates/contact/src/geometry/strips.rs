@@ -4,9 +4,12 @@
 //! The nodes are the wheel's scan grid ([`SCAN_STEP`](super::setup::SCAN_STEP)) subdivided [`STRIP_DIVISIONS`]
 //! times, so a node is the same wheel slice in every pose and the strip loads vary
 //! continuously with the pose. Only nodes that can overlap are evaluated: a scan cell is
-//! refined when one of its ends has a gap below [`SCREEN_GAP`]. Between two scan nodes
-//! 1 mm apart the gap cannot dip by that much below its chord (it would need a relative
-//! curvature of 4000 1/m, a 0.25 mm radius; new profiles have none below 10 mm).
+//! refined when the lower of its ends is within reach of zero, `min(g_i, g_{i+1}) <
+//! SCREEN_FACTOR · max|Δ²g| + SCREEN_GAP` with `Δ²g` the second differences of the scan
+//! around the cell. Between two scan nodes the gap dips at most `h² max|g''|/8 ≈ Δ²g/8`
+//! below its chord; the factor 4 on that covers a curvature that changes within the
+//! stencil (a profile's arc junction), the floor 5 µm rounding. So every overlapping strip
+//! is found, and which cells are refined does not change the loads.
 
 use super::gap::{Frame, GapMinimum, GapScratch, Pose};
 use super::setup::{ContactGeometry, Side};
@@ -16,8 +19,11 @@ use crate::Result;
 /// lateral coordinate (0.73 mm of surface on a 70° flange).
 pub const STRIP_DIVISIONS: usize = 4;
 
-/// A scan cell is refined into strips when one of its ends has a gap below this (m).
-pub const SCREEN_GAP: f64 = 0.5e-3;
+/// Floor of the refinement threshold (m), see the module doc.
+pub const SCREEN_GAP: f64 = 5e-6;
+
+/// Safety factor on the dip bound `Δ²g/8` (0.5 = 4 × 1/8), see the module doc.
+pub const SCREEN_FACTOR: f64 = 0.5;
 
 /// One strip node.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -56,47 +62,59 @@ impl ContactGeometry {
         let n = grid.y.len();
         let h = self.strip_step(side);
         let node_y = |j: usize| grid.y[0] + j as f64 * h;
-        let gap = |j: usize| self.gap_exact(&f, side, node_y(j));
-        // The strip nodes of every screened scan cell, in order; a node's gap is computed
-        // once (runs may span several cells).
-        let mut last: Option<(usize, Option<f64>)> = None;
-        let mut pending: Option<usize> = None; // open node before a run
+        // Each node of the refined cells is described once (runs span cells); the open
+        // node before a run is kept until the run starts.
+        let mut last: Option<usize> = None;
+        let mut pending: Option<StripNode> = None;
         let mut in_run = false;
-        let describe = |j: usize| {
-            self.describe(&f, side, node_y(j))
-                .map(|point| StripNode { index: j, point })
+        let g = &scratch.gap;
+        // |Δ²g| at scan node k (infinite next to the rail's ends: refine there).
+        let d2 = |k: usize| {
+            if k == 0 || k + 1 >= n {
+                return 0.0;
+            }
+            let v = (g[k - 1] - 2.0 * g[k] + g[k + 1]).abs();
+            if v.is_nan() { f64::INFINITY } else { v }
         };
         for i in 0..n.saturating_sub(1) {
-            let (g0, g1) = (scratch.gap[i], scratch.gap[i + 1]);
-            if !(g0.min(g1) < SCREEN_GAP) {
+            let low = g[i].min(g[i + 1]);
+            if !(low < 1e-3) {
+                continue; // farther than any dip (Δ²g/8 < 1 mm for any profile pair)
+            }
+            let reach = (i.saturating_sub(1)..=(i + 2).min(n - 1))
+                .map(d2)
+                .fold(0.0, f64::max);
+            if !(low < SCREEN_FACTOR * reach + SCREEN_GAP) {
                 continue;
             }
             for j in i * STRIP_DIVISIONS..=(i + 1) * STRIP_DIVISIONS {
-                if last.is_some_and(|(l, _)| l >= j) {
+                if last.is_some_and(|l| l >= j) {
                     continue;
                 }
-                // A gap between screened cells: the run (if any) ends there.
-                if last.is_some_and(|(l, _)| l + 1 < j) && in_run {
-                    in_run = false;
+                if last.is_some_and(|l| l + 1 < j) {
+                    // A gap between refined cells: no run continues across it.
+                    (in_run, pending) = (false, None);
                 }
-                let g = gap(j);
-                let overlap = g.is_some_and(|g| g < 0.0);
-                if overlap {
-                    if !in_run {
-                        if let Some(p) = pending.filter(|&p| p + 1 == j) {
-                            out.extend(describe(p));
+                last = Some(j);
+                let node = self
+                    .describe(&f, side, node_y(j))
+                    .map(|point| StripNode { index: j, point });
+                match node {
+                    Some(nd) if nd.point.gap < 0.0 => {
+                        if !in_run {
+                            out.extend(pending.take().filter(|p| p.index + 1 == j));
+                            in_run = true;
                         }
-                        in_run = true;
+                        out.push(nd);
                     }
-                    out.extend(describe(j));
-                } else {
-                    if in_run && g.is_some() {
-                        out.extend(describe(j)); // the open node closing the run
+                    Some(nd) => {
+                        if in_run {
+                            out.push(nd); // the open node closing the run
+                        }
+                        (in_run, pending) = (false, Some(nd));
                     }
-                    in_run = false;
-                    pending = g.map(|_| j);
+                    None => (in_run, pending) = (false, None),
                 }
-                last = Some((j, g));
             }
         }
         Ok(())
@@ -143,9 +161,54 @@ mod tests {
             // Every overlapping node of a fine brute-force scan is in the run.
             let deepest = inner.iter().map(|s| s.point.gap).fold(0.0, f64::min);
             let mut minima = Vec::new();
-            g.gap_minima(&pose, side, &mut scratch, &mut minima).unwrap();
-            assert!((deepest - minima[0].gap).abs() < 2e-7, "{deepest} vs {}", minima[0].gap);
+            g.gap_minima(&pose, side, &mut scratch, &mut minima)
+                .unwrap();
+            assert!(
+                (deepest - minima[0].gap).abs() < 2e-7,
+                "{deepest} vs {}",
+                minima[0].gap
+            );
         }
+    }
+
+    #[test]
+    fn screening_finds_every_overlapping_strip() {
+        // Against every strip of the profile (no screening): the same overlapping nodes,
+        // tread to flange (0–9 mm of shift), yawed both ways, lowered 5 µm to 0.15 mm.
+        let g = geometry();
+        let (mut scratch, mut out) = (GapScratch::new(), Vec::new());
+        let mut checked = 0;
+        for shift in (0..=36).map(|i| i as f64 * 0.25e-3) {
+            for yaw in [-6e-3, 0.0, 6e-3] {
+                let rigid = RigidSolver::new(&g).solve(shift, yaw).unwrap();
+                for dz in [5e-6, 4e-5, 1.5e-4] {
+                    let pose = Pose {
+                        vertical: rigid.pose.vertical - dz,
+                        ..rigid.pose
+                    };
+                    for side in Side::BOTH {
+                        g.strips(&pose, side, &mut scratch, &mut out).unwrap();
+                        let found: Vec<usize> = out
+                            .iter()
+                            .filter(|s| s.point.gap < 0.0)
+                            .map(|s| s.index)
+                            .collect();
+                        let y = &g.grid[side.index()].y;
+                        let all = (y.len() - 1) * STRIP_DIVISIONS + 1;
+                        let h = g.strip_step(side);
+                        let brute: Vec<usize> = (0..all)
+                            .filter(|&j| {
+                                g.gap_at(&pose, side, y[0] + j as f64 * h)
+                                    .is_some_and(|m| m.gap < 0.0)
+                            })
+                            .collect();
+                        assert_eq!(found, brute, "shift {shift} yaw {yaw} dz {dz} {side:?}");
+                        checked += brute.len();
+                    }
+                }
+            }
+        }
+        assert!(checked > 10_000, "{checked}");
     }
 
     #[test]

@@ -55,6 +55,32 @@ fn table() -> &'static [f64] {
     })
 }
 
+/// Hertz's semi-axes `(a, b)` at `N = 1`, `A + B = 1`, `E* = 1` on `ln(A/B)`: they scale
+/// as `(N/(E* (A+B)))^{1/3}`.
+fn axes() -> &'static [(f64, f64)] {
+    static T: OnceLock<Vec<(f64, f64)>> = OnceLock::new();
+    T.get_or_init(|| {
+        (0..TABLE)
+            .map(|i| {
+                let t = -LOG_RATIO + 2.0 * LOG_RATIO * i as f64 / (TABLE - 1) as f64;
+                let rho = t.exp();
+                let h = hertz(1.0, rho / (1.0 + rho), 1.0 / (1.0 + rho), 1.0)
+                    .expect("ratio within Hertz's range");
+                (h.a, h.b)
+            })
+            .collect()
+    })
+}
+
+/// Position of `A/B` on the tables: index and fraction.
+#[inline]
+fn locate(a: f64, b: f64) -> (usize, f64) {
+    let t = (a / b).ln().clamp(-LOG_RATIO, LOG_RATIO);
+    let x = (t + LOG_RATIO) / (2.0 * LOG_RATIO) * (TABLE - 1) as f64;
+    let i = (x.floor() as usize).min(TABLE - 2);
+    (i, x - i as f64)
+}
+
 /// The strip law of one material pair.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StripLaw {
@@ -75,12 +101,24 @@ impl StripLaw {
     #[inline]
     pub fn stiffness(&self, a: f64, b: f64) -> f64 {
         let (a, b) = (a.max(MIN_CURVATURE_SUM), b.max(MIN_CURVATURE_SUM));
-        let t = (a / b).ln().clamp(-LOG_RATIO, LOG_RATIO);
-        let x = (t + LOG_RATIO) / (2.0 * LOG_RATIO) * (TABLE - 1) as f64;
-        let i = (x.floor() as usize).min(TABLE - 2);
-        let f = x - i as f64;
+        let (i, f) = locate(a, b);
         let tab = table();
         0.75 * self.e_star * (tab[i] + f * (tab[i + 1] - tab[i]))
+    }
+
+    /// Semi-axes `(a, b)` (m, rolling and lateral) of the Hertz ellipse carrying `normal_force`
+    /// (N) with curvature sums `A`, `B` (1/m, positive): [`hertz`]'s, from a table on
+    /// `ln(A/B)` (within 1e-5, test; `hertz` itself solves for the eccentricity, ~5 µs).
+    #[inline]
+    pub fn ellipse(&self, normal_force: f64, a: f64, b: f64) -> (f64, f64) {
+        let (i, f) = locate(a, b);
+        let tab = axes();
+        let s = (normal_force / (self.e_star * (a + b))).cbrt();
+        let lerp = |u: f64, v: f64| u + f * (v - u);
+        (
+            s * lerp(tab[i].0, tab[i + 1].0),
+            s * lerp(tab[i].1, tab[i + 1].1),
+        )
     }
 }
 
@@ -137,7 +175,10 @@ mod tests {
         let c = law.stiffness(a, b);
         (0..n - 1)
             .map(|j| {
-                let (y0, y1) = (-y_max + j as f64 * h + shift, -y_max + (j + 1) as f64 * h + shift);
+                let (y0, y1) = (
+                    -y_max + j as f64 * h + shift,
+                    -y_max + (j + 1) as f64 * h + shift,
+                );
                 let (w, _) = cell_loads(h, delta - b * y0 * y0, delta - b * y1 * y1, c, c);
                 w[0] + w[1]
             })
@@ -150,16 +191,28 @@ mod tests {
         // conformal tread (B ≪ A). Tolerance: the clipped-linear interpolation of the
         // parabola on 41 nodes across 1.3 × the overlap, O(h²) = 0.3 %.
         let law = StripLaw::new(E_STAR).unwrap();
-        for (a, b) in [(1.09, 1.67), (1.09, 40.0), (1.0, 0.6), (0.5, 200.0), (3.0, 0.5)] {
+        for (a, b) in [
+            (1.09, 1.67),
+            (1.09, 40.0),
+            (1.0, 0.6),
+            (0.5, 200.0),
+            (3.0, 0.5),
+        ] {
             let delta = 50e-6;
             let hz = hertz_zone(delta, a, b, E_STAR).unwrap().normal_force;
             for shift in [0.0, 1.3e-5, 1e-4] {
                 let n = strip_load(&law, a, b, delta, 41, shift);
-                assert!((n / hz - 1.0).abs() < 3e-3, "A {a} B {b} shift {shift}: {n} vs {hz}");
+                assert!(
+                    (n / hz - 1.0).abs() < 3e-3,
+                    "A {a} B {b} shift {shift}: {n} vs {hz}"
+                );
             }
             // Converges to Hertz as the grid is refined.
             let fine = strip_load(&law, a, b, delta, 401, 0.0);
-            assert!((fine / hz - 1.0).abs() < 5e-5, "A {a} B {b}: {fine} vs {hz}");
+            assert!(
+                (fine / hz - 1.0).abs() < 5e-5,
+                "A {a} B {b}: {fine} vs {hz}"
+            );
         }
     }
 
@@ -167,12 +220,44 @@ mod tests {
     fn stiffness_table_matches_hertz() {
         // Off the table's nodes; the direct Hertz value beside it.
         let law = StripLaw::new(E_STAR).unwrap();
-        for (a, b) in [(1.0871, 1.6667), (1.0, 77.3), (0.93, 0.51), (1.0, 4.1e3), (2.0e4, 1.0)] {
+        for (a, b) in [
+            (1.0871, 1.6667),
+            (1.0, 77.3),
+            (0.93, 0.51),
+            (1.0, 4.1e3),
+            (2.0e4, 1.0),
+        ] {
             let k = hertz_zone(1e-6, a, b, E_STAR).unwrap().coefficient;
             let exact = 0.75 * k * b.sqrt();
             let c = law.stiffness(a, b);
-            assert!((c / exact - 1.0).abs() < 1e-5, "A {a} B {b}: {c} vs {exact}");
+            assert!(
+                (c / exact - 1.0).abs() < 1e-5,
+                "A {a} B {b}: {c} vs {exact}"
+            );
         }
+    }
+
+    #[test]
+    fn ellipse_table_matches_hertz() {
+        let law = StripLaw::new(E_STAR).unwrap();
+        for (n, a, b) in [
+            (7e4, 1.0871, 1.6667),
+            (1.2e4, 0.37, 77.3),
+            (9e4, 1.09, 0.51),
+            (10.0, 3.0, 4.1e3),
+        ] {
+            let h = contact_hertz(n, a, b);
+            let (ea, eb) = law.ellipse(n, a, b);
+            assert!(
+                (ea / h.0 - 1.0).abs() < 1e-5 && (eb / h.1 - 1.0).abs() < 1e-5,
+                "{n} {a} {b}"
+            );
+        }
+    }
+
+    fn contact_hertz(n: f64, a: f64, b: f64) -> (f64, f64) {
+        let h = hertz(n, a, b, E_STAR).unwrap();
+        (h.a, h.b)
     }
 
     #[test]
