@@ -7,6 +7,7 @@
 //!
 //! Errors are [`contact::Error`], shared by the whole chain.
 
+pub mod branch;
 pub mod builtin;
 pub mod cone;
 pub mod diagnose;

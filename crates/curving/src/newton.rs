@@ -382,6 +382,7 @@ pub fn continuation(
     let mut done = 0.0;
     let mut dt: f64 = 1.0;
     let mut trial = q.to_vec();
+    let mut jumps = 0;
     while done < 1.0 {
         let t = (done + dt).min(1.0);
         trial.copy_from_slice(q);
@@ -418,6 +419,31 @@ pub fn continuation(
             }
             Err(e) => {
                 dt *= 0.5;
+                if dt < opt.min_continuation_step && jumps < crate::branch::MAX_JUMPS {
+                    // The tread branch may end in a fold (saturated treads): look for the
+                    // flange branch at the failed curve (`branch`).
+                    jumps += 1;
+                    let t = (done + 2.0 * dt).min(1.0);
+                    let climbing = crate::diagnose::nadal(model, &at(done), q, s)
+                        .starts_with("flange climbing");
+                    let seeds = if climbing {
+                        Vec::new()
+                    } else {
+                        crate::branch::flange_seeds(model, q)
+                    };
+                    let found = seeds.into_iter().find_map(|mut seed| {
+                        let ok = newton(model, &at(t), &mut seed, opt, s, stats).is_ok()
+                            && crate::diagnose::negotiation(model, &at(t), &seed, s).is_none();
+                        ok.then_some(seed)
+                    });
+                    if let Some(seed) = found {
+                        q.copy_from_slice(&seed);
+                        done = t;
+                        stats.continuation_steps += 1;
+                        dt = 2.0 * opt.min_continuation_step;
+                        continue;
+                    }
+                }
                 if dt < opt.min_continuation_step {
                     let nadal = crate::diagnose::nadal(model, &at(done), q, s);
                     let limit = [envelope, nadal.as_str()]
