@@ -233,3 +233,79 @@ fn manchester_a22_normal_contact() {
     );
     assert!(approach < 0.22, "approach off by {} %", approach * 100.0);
 }
+
+/// Continuity through the flange onset (the multi-Hertzian zones' test in
+/// `profile_geometry`, which allows one conformal-valley jump): the right wheel's normal
+/// load, swept in 1 µm steps of shift from 5.8 to 6.8 mm at a fixed height 80 µm below the
+/// rigid pose of 6.25 mm, for three yaws. Bound per step: 5 % + 1.5 kN, with no exception
+/// (the zones jump by up to 57 kN there, docs/curving.md); and the wheelset's force (normal
+/// and creep, μ 0.35) changes per step by at most a few times its previous step (a kink
+/// where a strip enters, never a jump).
+#[test]
+fn strip_loads_are_continuous_through_the_flange_onset() {
+    let t = Track::new(300.0, Direction::Left, 0.0).unwrap();
+    let m = Material::default();
+    let c = StripContact {
+        geometry: Arc::new(
+            ProfileGeometry::new(&Profile::s1002(), &Profile::rail_60e1(), &t, 1.360, 0.46)
+                .unwrap(),
+        ),
+        law: contact::mechanics::strips::StripLaw::new(m.contact_modulus().unwrap()).unwrap(),
+        creep: Arc::new(MechanicsCreep {
+            model: contact::mechanics::CreepModel::ShenHedrickElkins,
+            shear_modulus: m.shear_modulus(),
+            poisson: m.poisson,
+        }),
+    };
+    let kin = Kinematics {
+        speed: 16.7,
+        curvature: 1.0 / 300.0,
+        cant_angle: 0.0,
+        spin: 16.7 / 0.46,
+    };
+    let mut out = WheelsetContact::default();
+    for yaw in [-6e-3, 0.0, 6e-3] {
+        let p0 = RigidSolver::new(c.geometry.inner())
+            .solve(6.25e-3, yaw)
+            .unwrap()
+            .pose;
+        let (mut last_n, mut last_f, mut last_step): (Option<f64>, Option<[f64; 3]>, f64) =
+            (None, None, f64::INFINITY);
+        let mut loaded = 0;
+        for i in 0..1000 {
+            let shift = 5.8e-3 + i as f64 * 1e-6;
+            let pose = WheelsetPose {
+                y: -shift,
+                z: p0.vertical - 8e-5,
+                roll: p0.roll,
+                yaw,
+            };
+            c.evaluate(&pose, &kin, &t, &mut out).unwrap();
+            let n: f64 = out
+                .patches
+                .iter()
+                .filter(|p| p.point.side == 1)
+                .map(|p| p.normal_force)
+                .sum();
+            if let Some(l) = last_n.filter(|&l| l > 1e3) {
+                loaded += 1;
+                assert!(
+                    (n - l).abs() < 0.05 * l + 1.5e3,
+                    "yaw {yaw} shift {shift}: {l} -> {n}"
+                );
+            }
+            if let Some(lf) = last_f {
+                let step = (0..3)
+                    .map(|k| (out.force[k] - lf[k]).abs())
+                    .fold(0.0, f64::max);
+                assert!(
+                    step < 4.0 * last_step + 100.0,
+                    "yaw {yaw} shift {shift}: step {step} after {last_step}"
+                );
+                last_step = step;
+            }
+            (last_n, last_f) = (Some(n), Some(out.force));
+        }
+        assert!(loaded > 500, "the sweep must load the wheel: {loaded}");
+    }
+}
