@@ -308,11 +308,7 @@ impl WheelRailContact for StripContact {
         track: &Track,
         out: &mut WheelsetContact,
     ) -> Result<()> {
-        out.patches.clear();
-        out.scratch.clear();
-        out.force = [0.0; 3];
-        out.moment = [0.0; 3];
-        out.axle_moment = 0.0;
+        out.reset();
         let geometry = self.geometry.inner();
         let gpose = Pose {
             lateral: pose.y,

@@ -157,6 +157,17 @@ pub struct WheelsetContact {
     pub scratch: Vec<GeometryPoint>,
 }
 
+impl WheelsetContact {
+    /// Empty, keeping the allocations.
+    pub fn reset(&mut self) {
+        self.patches.clear();
+        self.scratch.clear();
+        self.force = [0.0; 3];
+        self.moment = [0.0; 3];
+        self.axle_moment = 0.0;
+    }
+}
+
 /// Wheel/rail contact of one wheelset: what the solver calls.
 pub trait WheelRailContact: Send + Sync {
     fn evaluate(
@@ -211,11 +222,7 @@ impl WheelRailContact for ProfileContact {
         track: &Track,
         out: &mut WheelsetContact,
     ) -> Result<()> {
-        out.patches.clear();
-        out.scratch.clear();
-        out.force = [0.0; 3];
-        out.moment = [0.0; 3];
-        out.axle_moment = 0.0;
+        out.reset();
         self.geometry.points(pose, &mut out.scratch)?;
         let slip = Slip::new(pose, kin, self.geometry.nominal_radius());
         for k in 0..out.scratch.len() {

@@ -149,14 +149,12 @@ fn ours(c: &StripContact, side: Side, case: &Case) -> (f64, f64, f64, usize) {
     (depth, side.sign() * sy.atan2(sz), wy, mine.len())
 }
 
-#[test]
-fn manchester_a22_normal_contact() {
-    let t = Track::new(1e9, Direction::Left, 0.0).unwrap();
+/// The default strip-wise contact (SHE creep) of S1002 on 60E1 at `t`'s gauge.
+fn strip_contact(t: &Track) -> StripContact {
     let m = Material::default();
-    let c = StripContact {
+    StripContact {
         geometry: Arc::new(
-            ProfileGeometry::new(&Profile::s1002(), &Profile::rail_60e1(), &t, 1.360, 0.46)
-                .unwrap(),
+            ProfileGeometry::new(&Profile::s1002(), &Profile::rail_60e1(), t, 1.360, 0.46).unwrap(),
         ),
         law: contact::mechanics::strips::StripLaw::new(m.contact_modulus().unwrap()).unwrap(),
         creep: Arc::new(MechanicsCreep {
@@ -164,7 +162,13 @@ fn manchester_a22_normal_contact() {
             shear_modulus: m.shear_modulus(),
             poisson: m.poisson,
         }),
-    };
+    }
+}
+
+#[test]
+fn manchester_a22_normal_contact() {
+    let t = Track::new(1e9, Direction::Left, 0.0).unwrap();
+    let c = strip_contact(&t);
     let (mut angle, mut approach) = (0.0_f64, 0.0_f64);
     let mut position = [0.0_f64; 2]; // tread, flange
     for (side, name) in [(Side::Left, "left"), (Side::Right, "right")] {
@@ -244,19 +248,7 @@ fn manchester_a22_normal_contact() {
 #[test]
 fn strip_loads_are_continuous_through_the_flange_onset() {
     let t = Track::new(300.0, Direction::Left, 0.0).unwrap();
-    let m = Material::default();
-    let c = StripContact {
-        geometry: Arc::new(
-            ProfileGeometry::new(&Profile::s1002(), &Profile::rail_60e1(), &t, 1.360, 0.46)
-                .unwrap(),
-        ),
-        law: contact::mechanics::strips::StripLaw::new(m.contact_modulus().unwrap()).unwrap(),
-        creep: Arc::new(MechanicsCreep {
-            model: contact::mechanics::CreepModel::ShenHedrickElkins,
-            shear_modulus: m.shear_modulus(),
-            poisson: m.poisson,
-        }),
-    };
+    let c = strip_contact(&t);
     let kin = Kinematics {
         speed: 16.7,
         curvature: 1.0 / 300.0,
