@@ -424,8 +424,9 @@ pub fn continuation(
                     // flange branch at the failed curve (`branch`).
                     jumps += 1;
                     let t = (done + 2.0 * dt).min(1.0);
-                    let climbing = crate::diagnose::nadal(model, &at(done), q, s)
-                        .starts_with("flange climbing");
+                    let nadal = crate::diagnose::nadal(model, &at(done), q, s);
+                    let climbing =
+                        nadal.starts_with("flange climbing") || nadal.starts_with("Nadal limit");
                     let seeds = if climbing {
                         Vec::new()
                     } else {
