@@ -197,9 +197,12 @@ class CurvingResult:
     angle_of_attack (rad, towards the outer rail), spin (rad/s)."""
     contacts: pl.DataFrame
     """Per contact patch: axle, side ("left"/"right"), inner, contact (index on the wheel),
-    normal_force (N), angle_of_attack (rad), contact_angle (rad), rolling_radius, wheel_y,
-    rail_y, y, z (m), penetration (m), a, b (m), friction, xi, eta (-), phi (1/m), fx, fy
-    (N), mz (N m), t_gamma (N)."""
+    normal_force (N), angle_of_attack (rad), contact_angle (rad; strip-wise: of the patch's
+    load-weighted normal), flank_angle (rad, the patch's steepest loaded strip: flange
+    contact when above 45°), rolling_radius, wheel_y, rail_y, y, z (m; strip-wise: the load
+    centre), penetration (m; strip-wise: the deepest strip's), a, b (m; strip-wise: of the
+    equivalent Hertz ellipse), friction, xi, eta (-), phi (1/m), fx, fy (N), mz (N m),
+    t_gamma (N)."""
     wheels: pl.DataFrame
     """Per wheel: axle, side, inner, y_force, q_force (N, track axes, rail on wheel),
     y_over_q (positive when the rail pushes the wheel towards the track centre) and

@@ -10,6 +10,9 @@
 //! exact for a parabolic gap), with the region's load-weighted creepages and friction.
 //! The creep force is shared out over the strips in proportion to their load and acts in
 //! each strip's own tangent plane; the spin moment acts about the region's mean normal.
+//! A region with two lobes blends "one patch" and "each lobe its own patch" by the depth
+//! of the saddle between them (`StripContact::tangential`), so regions split and merge
+//! without a jump in the creep forces.
 //!
 //! Why: the multi-Hertzian law ([`crate::laws::MultiHertz`] on [`crate::profile_geometry`])
 //! places one Hertz zone at each gap minimum with the minimum's own normal and curvature.
