@@ -267,3 +267,19 @@ def test_ground_image_adds_in_energy():
     ratio = sound.stationary_lines(rad, u, hard)[0] / sound.stationary_lines(rad, u, free)[0]
     assert abs(ratio - (1 + q * q * (dy * dy + dz * dz) / (dy * dy + dz2 * dz2))) < 1e-12
     assert abs(dz2 - (1.2 + 0.43 + 0.4)) < 1e-12
+
+
+def test_the_sound_comes_from_a_winner_that_grows():
+    """A time-domain winner that decays (the simulation found no squeal) makes no tone: turned
+    into one through a mode shape that barely moves the contact it was 20-30 dB too loud
+    (Case 2, full chain: 133 dB). The fastest run's winner if it grows, else the nominal
+    state's; nothing without squealing runs."""
+    from types import SimpleNamespace as NS
+
+    from squeal import _timedomain as td
+
+    grows, decays = NS(summary=NS(growth_rate=47.4)), NS(summary=NS(growth_rate=-7.8))
+    assert td.sound_source(grows, decays) is grows
+    assert td.sound_source(decays, grows) is grows
+    assert td.sound_source(decays, decays) is None
+    assert td.sound_source(None, grows) is None

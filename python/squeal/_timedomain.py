@@ -113,9 +113,16 @@ def time_domain(study, op, s, table: Path, runs: pl.DataFrame, inst: pl.DataFram
         w, state, fr = _of_run(study, s, table, r)
         fastest = _simulate(study, w, state, fr, duration, seed)
         rows.append(_row(op.name, "fastest run", run, duration, fastest, labels, inst.filter(pl.col("run") == run)))
-    grows = [r for r in (fastest, res) if r is not None and r.summary.growth_rate > 0.0]
-    source = grows[0] if fastest is not None and grows else None
-    return pl.DataFrame(rows, schema={c: _SCHEMA[c] for c in COLUMNS}, orient="row"), source
+    return pl.DataFrame(rows, schema={c: _SCHEMA[c] for c in COLUMNS}, orient="row"), sound_source(fastest, res)
+
+
+def sound_source(fastest, nominal):
+    """The simulation the sound is made from: the fastest run's if its winner grows, else the
+    nominal state's if its winner grows; ``None`` without a squealing run (``fastest``) or
+    without a growing winner."""
+    if fastest is None:
+        return None
+    return next((r for r in (fastest, nominal) if r.summary.growth_rate > 0.0), None)
 
 
 _SCHEMA = {"case": pl.Utf8, "state": pl.Utf8, "run": pl.Int64, "duration": pl.Float64, "winning_mode": pl.Int64,
