@@ -169,6 +169,13 @@ pub const CLIMBING_RATIO: f64 = 0.95;
 /// "Nadal limit exceeded at axle k (Y/Q = …, limit …)" above it, "flange climbing at axle k
 /// (… at Nadal's limit …)" above [`CLIMBING_RATIO`] of it, "" without flange contact.
 pub fn nadal(model: &Model, curve: &Curve, q: &[f64], s: &mut Scratch) -> String {
+    let (_, text) = nadal_ratio(model, curve, q, s);
+    text
+}
+
+/// As [`nadal`], with the highest `Y/Q` over Nadal's limit itself (NaN without flange
+/// contact): what the continuation decides on, the text what it reports.
+pub fn nadal_ratio(model: &Model, curve: &Curve, q: &[f64], s: &mut Scratch) -> (f64, String) {
     model.fill_states(q, curve, s);
     let v = model.vehicle;
     let mut c = WheelsetContact::default();
@@ -188,7 +195,7 @@ pub fn nadal(model: &Model, curve: &Curve, q: &[f64], s: &mut Scratch) -> String
             }
         }
     }
-    match worst {
+    let text = match worst {
         Some((r, axle, side, yq, limit)) if r > 1.0 => format!(
             "Nadal limit exceeded at axle {axle} ({} wheel, Y/Q = {yq:.2}, limit {limit:.2})",
             inner_outer(model, side)
@@ -203,5 +210,6 @@ pub fn nadal(model: &Model, curve: &Curve, q: &[f64], s: &mut Scratch) -> String
             inner_outer(model, side)
         ),
         None => String::new(),
-    }
+    };
+    (worst.map_or(f64::NAN, |w| w.0), text)
 }

@@ -424,10 +424,9 @@ pub fn continuation(
                     // flange branch at the failed curve (`branch`).
                     jumps += 1;
                     let t = (done + 2.0 * dt).min(1.0);
-                    let nadal = crate::diagnose::nadal(model, &at(done), q, s);
-                    let climbing =
-                        nadal.starts_with("flange climbing") || nadal.starts_with("Nadal limit");
-                    let seeds = if climbing {
+                    let (ratio, _) = crate::diagnose::nadal_ratio(model, &at(done), q, s);
+                    // At (or past) Nadal's limit the stall is flange climbing, not a fold.
+                    let seeds = if ratio > crate::diagnose::CLIMBING_RATIO {
                         Vec::new()
                     } else {
                         crate::branch::flange_seeds(model, q)

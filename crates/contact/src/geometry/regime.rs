@@ -162,17 +162,10 @@ impl ContactGeometry {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::{RigidSolver, Track, Wheelset};
-    use crate::profiles::Profile;
+    use crate::geometry::RigidSolver;
 
     fn geometry() -> ContactGeometry {
-        ContactGeometry::new(
-            &Profile::s1002(),
-            &Profile::rail_60e1(),
-            Track::default(),
-            Wheelset::default(),
-        )
-        .unwrap()
+        crate::geometry::setup::s1002_on_60e1()
     }
 
     /// S1002's flange flank is 70° (EN 13715), its tip ~28 mm above the tread datum on the

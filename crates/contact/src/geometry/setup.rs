@@ -220,3 +220,15 @@ fn place_rail(r: &Profile, track: &Track, sin_b: f64, cos_b: f64) -> Result<(f64
     let ug = at(0.5 * (a + b)).0;
     Ok((0.5 * track.gauge - ug, -ztop))
 }
+
+/// S1002 on 60E1 at the default track and wheelset: the unit tests' geometry.
+#[cfg(test)]
+pub(crate) fn s1002_on_60e1() -> ContactGeometry {
+    ContactGeometry::new(
+        &Profile::s1002(),
+        &Profile::rail_60e1(),
+        Track::default(),
+        Wheelset::default(),
+    )
+    .unwrap()
+}

@@ -124,17 +124,10 @@ impl ContactGeometry {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::{RigidSolver, Track, Wheelset};
-    use crate::profiles::Profile;
+    use crate::geometry::RigidSolver;
 
     fn geometry() -> ContactGeometry {
-        ContactGeometry::new(
-            &Profile::s1002(),
-            &Profile::rail_60e1(),
-            Track::default(),
-            Wheelset::default(),
-        )
-        .unwrap()
+        crate::geometry::setup::s1002_on_60e1()
     }
 
     #[test]
