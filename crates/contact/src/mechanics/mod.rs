@@ -13,6 +13,7 @@ pub mod hertz;
 pub mod kalker;
 pub mod linear;
 pub mod linearise;
+pub mod nonsteady;
 pub mod patch;
 pub mod polach;
 pub mod saturation;
@@ -30,5 +31,6 @@ pub use hertz::{
 pub use kalker::{CreepStiffness, kalker_coefficients};
 pub use linear::LinearContact;
 pub use linearise::{linearise, linearise_fastsim_falling};
+pub use nonsteady::{LocalLaw, Memory, NonsteadyContact, NonsteadyOptions};
 pub use patch::Patch;
 pub use saturation::{Saturation, saturation_creepage};

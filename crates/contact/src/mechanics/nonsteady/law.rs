@@ -1,0 +1,137 @@
+//! The local friction law of the non-steady FASTSIM and CONTACT's friction memory.
+//!
+//! A non-steady contact needs a *local* law, μ of the slip at each point, where the paper's
+//! eq. (1) is a law of the patch's total creepage. It carries over as the same function of
+//! the local slip magnitude `σ = |s|` (per unit rolled distance; the slip velocity is `V σ`):
+//! `μ_s(σ) = μ0 (1 − λ e^(−κ/σ))`. In a saturated patch the local slip is close to the
+//! rigid creepage everywhere, so the steady creep curve is close to FASTSIM with eq. (1)
+//! (measured in `tests/mechanics_nonsteady.rs`).
+//!
+//! **Friction memory** (CONTACT user guide, "Friction memory"; Vollebregt 2012): μ does not
+//! follow `μ_s` instantaneously but relaxes towards it over a sliding distance `d_c`,
+//! `dμ/dt = −max(V σ, s0)/d_c · (μ − μ_s(σ))`, discretised per step of length `h` as CONTACT
+//! does (backward Euler): `μ = θ μ_prev + (1 − θ) μ_s`, `θ = d_c / (d_c + h max(σ, s0/V))`.
+//! Without it a falling local law makes the non-steady problem ill-posed (a cell's traction
+//! equation loses uniqueness once `|μ_s'| p_n` exceeds the cell's elastic stiffness `h/L`).
+
+use crate::error::{Error, Result, finite, friction_coefficient, non_negative, positive, unit_interval};
+
+/// Local friction law `μ_s(σ)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum LocalLaw {
+    /// Constant μ.
+    Coulomb { mu: f64 },
+    /// The paper's eq. (1) as a law of the local slip `σ`: `μ0 (1 − λ e^(−κ/σ))`.
+    Kraft { mu0: f64, lambda: f64, kappa: f64 },
+    /// Slip-velocity law `μ0 ((1 − A) e^(−B V σ) + A)` (CONTACT's exponential law `L = 4`
+    /// with one term: `A = fkin/fstat`, `B = ln 2 / sabsh1`).
+    SlipVelocity { mu0: f64, a_ratio: f64, b_decay: f64 },
+}
+
+impl LocalLaw {
+    pub fn validate(&self) -> Result<()> {
+        match *self {
+            LocalLaw::Coulomb { mu } => {
+                friction_coefficient("friction", mu)?;
+            }
+            LocalLaw::Kraft { mu0, lambda, kappa } => {
+                friction_coefficient("mu0", mu0)?;
+                unit_interval("lambda", lambda)?;
+                positive("kappa", kappa)?;
+            }
+            LocalLaw::SlipVelocity {
+                mu0,
+                a_ratio,
+                b_decay,
+            } => {
+                friction_coefficient("mu0", mu0)?;
+                unit_interval("a_ratio", a_ratio)?;
+                non_negative("b_decay", b_decay)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// μ at zero slip.
+    pub fn mu_static(&self) -> f64 {
+        match *self {
+            LocalLaw::Coulomb { mu } => mu,
+            LocalLaw::Kraft { mu0, .. } | LocalLaw::SlipVelocity { mu0, .. } => mu0,
+        }
+    }
+
+    /// `(μ_s(σ), dμ_s/dσ)` at slip `σ ≥ 0` (per unit rolled distance), rolling speed `v`.
+    pub fn eval(&self, sigma: f64, v: f64) -> (f64, f64) {
+        match *self {
+            LocalLaw::Coulomb { mu } => (mu, 0.0),
+            LocalLaw::Kraft { mu0, lambda, kappa } => {
+                if sigma <= 0.0 {
+                    return (mu0, 0.0);
+                }
+                let e = (-kappa / sigma).exp();
+                (
+                    mu0 * (1.0 - lambda * e),
+                    -mu0 * lambda * e * kappa / (sigma * sigma),
+                )
+            }
+            LocalLaw::SlipVelocity {
+                mu0,
+                a_ratio,
+                b_decay,
+            } => {
+                let e = (-b_decay * v * sigma.max(0.0)).exp();
+                (
+                    mu0 * ((1.0 - a_ratio) * e + a_ratio),
+                    -mu0 * (1.0 - a_ratio) * b_decay * v * e,
+                )
+            }
+        }
+    }
+
+    /// The same law with its slip dependence removed: μ frozen (the `λ = 0` test of a
+    /// mechanism uses the state's own μ per cell, see [`super::NonsteadyContact::constant_friction`]).
+    pub fn is_constant(&self) -> bool {
+        matches!(self, LocalLaw::Coulomb { .. })
+    }
+}
+
+/// CONTACT's friction memory: characteristic sliding distance `d_c` (m) and background slip
+/// velocity `s0` (m/s).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Memory {
+    pub distance: f64,
+    pub velocity: f64,
+}
+
+impl Memory {
+    /// The values of the shared CONTACT reference runs (`contact-transient/`): `d_c` = 10 µm,
+    /// `s0` = 1 mm/s. The CONTACT user guide puts `d_c` "in the order of µm".
+    pub const REFERENCE: Memory = Memory {
+        distance: 10e-6,
+        velocity: 1e-3,
+    };
+
+    pub fn validate(&self) -> Result<()> {
+        finite("memory_distance", self.distance)?;
+        if !(self.distance > 0.0 && self.distance <= 1e-3) {
+            return Err(Error::input(
+                "memory_distance",
+                format!("must be in (0, 1 mm], got {} m", self.distance),
+            ));
+        }
+        non_negative("memory_velocity", self.velocity)?;
+        Ok(())
+    }
+
+    /// `θ` of one step of length `h` at slip `σ` and speed `v`, and `dθ/dσ`.
+    pub fn theta(&self, h: f64, sigma: f64, v: f64) -> (f64, f64) {
+        let s0 = self.velocity / v;
+        let dc = self.distance;
+        if sigma > s0 {
+            let d = dc + h * sigma;
+            (dc / d, -dc * h / (d * d))
+        } else {
+            (dc / (dc + h * s0), 0.0)
+        }
+    }
+}
