@@ -177,18 +177,30 @@ class FallingFrictionContact:
     ``options`` as in :func:`squeal.contact.creep_force`) with the paper's falling friction
     μ0 (1 − λ e^{−κ/γ}) at the run's sampled state; μ0 and the semi-axes come from each
     contact's nominal state, the semi-axes scaled as N^(1/3) with the sampled load; steel
-    ``shear_modulus`` (Pa) and ``poisson``. The model is built and checked here, once."""
+    ``shear_modulus`` (Pa) and ``poisson``. ``dynamics``: ``"steady"`` (the quasi-static slope at
+    every frequency) or ``"nonsteady"`` (FASTSIM only: the linearised non-steady FASTSIM with eq. (1)
+    as a law of the local slip and CONTACT's friction memory of ``memory_distance`` (m) and
+    ``memory_velocity`` (m/s); docs/mechanics.md). The model is built and checked here, once."""
 
     def __init__(self, model: str = "fastsim", *, shear_modulus: float = _STEEL_G, poisson: float = _STEEL_NU,
+                 dynamics: str = "steady", memory_distance: float = 1e-5, memory_velocity: float = 1e-3,
                  **options):
         from squeal._mechanics import _options
 
         self.model, self.options = model, dict(options)
         self.shear_modulus, self.poisson = _scalar("shear_modulus", shear_modulus), _scalar("poisson", poisson)
+        if dynamics not in ("steady", "nonsteady"):
+            raise _bad("dynamics", f'must be "nonsteady" or "steady", got {dynamics!r}')
+        if dynamics == "nonsteady" and model != "fastsim":
+            raise _bad("dynamics", '"nonsteady" is the non-steady FASTSIM: it needs model="fastsim"')
+        self.dynamics = dynamics
+        self.memory = (_scalar("memory_distance", memory_distance), _scalar("memory_velocity", memory_velocity))
         self._native = _options(model, self.options)
 
     def _kwargs(self) -> dict:
-        return {"contact_model": self._native, "shear_modulus": self.shear_modulus, "poisson": self.poisson}
+        return {"contact_model": self._native, "shear_modulus": self.shear_modulus, "poisson": self.poisson,
+                "contact_dynamics": self.dynamics, "memory_distance": self.memory[0],
+                "memory_velocity": self.memory[1]}
 
     def __repr__(self) -> str:
         opts = "".join(f", {k}={v!r}" for k, v in self.options.items())
@@ -351,7 +363,7 @@ def _collect(parts: list[dict], wheel: WheelModes, n_others: int = 0) -> MonteCa
             runs = runs.with_columns(pl.Series(c, [v for p in parts for v in p.get(c, [None] * len(p["run"]))],
                                                dtype=pl.List(pl.Float64)))
     icols = ("run", "frequency", "growth_rate", "crossing_frequency", "margin", "mode", "mode_frequency",
-             "effective_damping")
+             "effective_damping", "contact_gain")
     inst = pl.DataFrame(
         {**{c: np.concatenate([p["instabilities"][c] for p in parts]) if parts else [] for c in icols},
          "mechanism": [m for p in parts for m in p["instabilities"]["mechanism"]]},

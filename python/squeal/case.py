@@ -75,6 +75,11 @@ class Study:
     """Wheel/rail normal contact of the steady curving (``track.contact``): ``"strips"``
     (strip-wise, continuous in the pose) or ``"multi-hertz"`` (a Hertz zone per gap minimum);
     see :func:`squeal.curving.solve`."""
+    contact_dynamics: str = "nonsteady"
+    """How the contact responds at the squeal frequencies (``squeal.contact_dynamics``):
+    ``"nonsteady"`` (the linearised non-steady FASTSIM with eq. (1) as a local law and friction
+    memory, docs/mechanics.md "Non-steady rolling") or ``"steady"`` (the quasi-static creep slope
+    at every frequency, the paper's)."""
     contact_model: str = "fastsim"
     """Creep model of the per-run linearisation (``squeal.contact_model``): ``"fastsim"`` on
     ``fastsim_grid`` cells per semi-axis, or ``"exact"`` (Kalker's exact theory, 66 × 52)."""
@@ -88,7 +93,8 @@ _SCHEMA: dict[str, dict[str, tuple[type, Any]]] = {
     "squeal": {"axle": (int, 3), "wheel": (str, "inner"), "lambda": (float, 0.65), "kappa_method": (str, "she"),
                "fastsim_grid": (int, 40), "f_min": (float, 50.0), "f_max": (float, 10000.0),
                "directions": (list, list(DIRECTIONS)), "rotation": (bool, False),
-               "contacts": (str, "all"), "contact_model": (str, "fastsim"), "rotation_model": (str, "gyroscopic")},
+               "contacts": (str, "all"), "contact_model": (str, "fastsim"), "rotation_model": (str, "gyroscopic"),
+               "contact_dynamics": (str, "nonsteady")},
     "wheel": {"builtin": (str, "x60"), "modal_table": (str, "")},
     "rail": {"model": (str, "timoshenko")},
     "monte_carlo": {"runs": (int, 50), "seed": (int, 0), "normal_load": (float, 0.05), "speed": (float, 0.05),
@@ -223,6 +229,10 @@ def parse(text: str, source: str = "<string>") -> Study:
          "must be \"she\", \"fastsim\" or \"exact\""),
         (q["contact_model"] in _squeal.CREEP_MODELS, "squeal.contact_model",
          f"must be one of {list(_squeal.CREEP_MODELS)}"),
+        (q["contact_dynamics"] in ("nonsteady", "steady"), "squeal.contact_dynamics",
+         "must be \"nonsteady\" or \"steady\""),
+        (q["contact_dynamics"] == "steady" or q["contact_model"] == "fastsim", "squeal.contact_dynamics",
+         "\"nonsteady\" is the non-steady FASTSIM: it needs contact_model = \"fastsim\" (or set \"steady\")"),
         (4 <= q["fastsim_grid"] <= 2000, "squeal.fastsim_grid", "must be in 4..=2000 (cells per semi-axis)"),
         (q["contacts"] in ("all", "largest"), "squeal.contacts", "must be \"all\" or \"largest\""),
         (q["rotation_model"] in ("gyroscopic", "first_order"), "squeal.rotation_model",
@@ -259,7 +269,7 @@ def parse(text: str, source: str = "<string>") -> Study:
     return Study(
         vehicle=s["vehicle"]["builtin"], radius=t["radius"], cant=t["cant"], direction=t["direction"],
         inclination=t["inclination"], axle=q["axle"], wheel_side=q["wheel"], lambda_=q["lambda"],
-        kappa_method=q["kappa_method"], fastsim_grid=q["fastsim_grid"], contact_model=q["contact_model"], f_min=q["f_min"], f_max=q["f_max"],
+        kappa_method=q["kappa_method"], fastsim_grid=q["fastsim_grid"], contact_model=q["contact_model"], contact_dynamics=q["contact_dynamics"], f_min=q["f_min"], f_max=q["f_max"],
         wheel=s["wheel"]["builtin"], modal_table=s["wheel"]["modal_table"] or None, rail=s["rail"]["model"],
         runs=mc["runs"], seed=mc["seed"], ranges=ranges, cases=cases, source=source,
         directions=tuple(q["directions"]), rotation=q["rotation"], contacts=q["contacts"],

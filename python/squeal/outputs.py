@@ -25,7 +25,7 @@ UNITS: dict[str, str] = {
     "normal_load": "N", "speed": "m/s", "kappa": "-", "lambda": "-", "contact_angle": "rad",
     "xi": "-", "eta": "-", "phi": "1/m", "lateral_position": "m", "mu": "-",
     "frequency": "Hz", "growth_rate": "1/s", "crossing_frequency": "Hz", "margin": "-",
-    "mode_frequency_factor": "-", "mode_damping": "-", "mode_frequency": "Hz", "effective_damping": "-", "nodal_diameters": "",
+    "mode_frequency_factor": "-", "mode_damping": "-", "mode_frequency": "Hz", "effective_damping": "-", "contact_gain": "-", "nodal_diameters": "",
     "mode_type": "",
     "runs": "", "failed": "", "squealing_runs": "", "instabilities": "",
     "runs_unstable": "", "probability": "-", "probability_low": "-", "probability_high": "-",

@@ -149,7 +149,8 @@ def linearisation(study: Study) -> stability.FallingFrictionContact:
     falling-friction law at the sampled state; μ0 and the semi-axes from each patch's steady
     state, the semi-axes following the sampled load as N^(1/3) (Hertz, fixed curvatures)."""
     if study.contact_model == "fastsim":
-        return stability.FallingFrictionContact("fastsim", nx=study.fastsim_grid, ny=study.fastsim_grid)
+        return stability.FallingFrictionContact("fastsim", nx=study.fastsim_grid, ny=study.fastsim_grid,
+                                                dynamics=study.contact_dynamics)
     return stability.FallingFrictionContact(study.contact_model)
 
 

@@ -10,7 +10,12 @@ use std::path::PathBuf;
 fn reference_dir() -> PathBuf {
     std::env::var_os("SQUEAL_REFERENCE")
         .map_or_else(
-            || PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/reference")),
+            || {
+                PathBuf::from(concat!(
+                    env!("CARGO_MANIFEST_DIR"),
+                    "/../../../shared/reference"
+                ))
+            },
             PathBuf::from,
         )
         .join("contact-transient")
@@ -34,7 +39,13 @@ fn reference() -> Vec<(String, String, String, f64, C64)> {
     );
     lines
         .map(|l| l.split(',').collect::<Vec<_>>())
-        .filter(|r| !r[crun].contains("dq0p5") && !r[crun].contains("_d1e-4") || r[cl] != "coulomb")
+        // the dx/2 step check and the delta = 1e-4 duplicates are CONTACT's own checks
+        .filter(|r| {
+            !r[crun].contains("dq0p5")
+                && (r[cl] != "falling_mem10um"
+                    || r[crun].contains("d1e-4")
+                    || r[crun].starts_with("steady"))
+        })
         .map(|r| {
             (
                 r[cl].to_string(),
@@ -67,32 +78,6 @@ fn idx(s: &str) -> usize {
     }
 }
 
-#[test]
-fn print_comparison() {
-    let rows = reference();
-    for (lawname, law, mem) in [
-        ("coulomb", LocalLaw::Coulomb { mu: MU0 }, None),
-        (
-            "falling_mem10um",
-            LocalLaw::SlipVelocity {
-                mu0: MU0,
-                a_ratio: 0.1225 / 0.35,
-                b_decay: std::f64::consts::LN_2 / 0.11667,
-            },
-            Some(Memory::REFERENCE),
-        ),
-    ] {
-        let m = model(law, mem, NonsteadyOptions::default());
-        println!("{lawname}: dx {:?} adhesion {} F/muN {:?} valid {}", m.cell(), m.adhesion_fraction(), m.force().map(|f| f / (MU0 * 69700.0)), m.valid_up_to());
-        for (l, i, o, f, h) in rows.iter().filter(|r| r.0 == lawname) {
-            let r: f64 = std::env::var("RSCALE").map(|v| v.parse().unwrap()).unwrap_or(1.0);
-            let ours = m.transfer(C64::new(0.0, TAU * f * r))[idx(o)][idx(i)] / MU0;
-            let h0 = rows.iter().find(|r| r.0 == *l && r.1 == *i && r.2 == *o && r.3 == 0.0).unwrap().4;
-            println!("{l} {i}->{o} f={f:6} ref {:9.3} {:9.3}  ours {:9.3} {:9.3}  err/|H0| {:.3}", h.re, h.im, ours.re, ours.im, (ours - h).norm() / h0.norm());
-        }
-    }
-}
-
 /// Shift stiffness of an elliptic patch in full adhesion from Cerruti's influence
 /// coefficients (uniform displacement difference, dense CG on the cells inside).
 fn shift_stiffness_numeric(a: f64, b: f64, g: f64, nu: f64, n: usize, dir: usize) -> f64 {
@@ -121,7 +106,9 @@ fn shift_stiffness_numeric(a: f64, b: f64, g: f64, nu: f64, n: usize, dir: usize
     let mut d = r.clone();
     let mut rr: f64 = r.iter().map(|v| v * v).sum();
     for _ in 0..2000 {
-        let ad: Vec<f64> = (0..m).map(|i| (0..m).map(|j| am[i * m + j] * d[j]).sum()).collect();
+        let ad: Vec<f64> = (0..m)
+            .map(|i| (0..m).map(|j| am[i * m + j] * d[j]).sum())
+            .collect();
         let alpha = rr / d.iter().zip(&ad).map(|(x, y)| x * y).sum::<f64>();
         for i in 0..m {
             p[i] += alpha * d[i];
@@ -139,70 +126,169 @@ fn shift_stiffness_numeric(a: f64, b: f64, g: f64, nu: f64, n: usize, dir: usize
     p.iter().sum::<f64>() * dx * dy
 }
 
-#[test]
-fn print_shift() {
-    use contact::mechanics::elliptic::complete_ke;
-    for (a, b, nu) in [(1.0, 1.0, 0.28), (6.196e-3, 4.875e-3, 0.28), (1.0, 0.5, 0.28), (0.5, 1.0, 0.28), (1.0, 0.3, 0.0)] {
-        let g = 81e9;
-        for dir in 0..2 {
-            let kn: Vec<f64> = [40, 80].iter().map(|&n| shift_stiffness_numeric(a, b, g, nu, n, dir)).collect();
-            // candidate closed form, two equal bodies: δ = 2 · Q/(2πG a1) [K − ν D] (along the major axis)
-            let (a1, b1) = (a.max(b), a.min(b));
-            let m = 1.0 - (b1 / a1).powi(2);
-            let (k, e) = complete_ke(m);
-            let dd = if m > 0.0 { (k - e) / m } else { std::f64::consts::PI / 4.0 };
-            let bb = if m > 0.0 { (e - (1.0 - m) * k) / m } else { std::f64::consts::PI / 4.0 };
-            let along_major = (dir == 0) == (a >= b);
-            let bracket = if along_major { k - nu * dd } else { k - nu * bb };
-            let kc = std::f64::consts::PI * g * a1 / bracket;
-            println!("a {a} b {b} dir {dir}: numeric {:.4e} {:.4e} closed {:.4e} ratio {:.4}", kn[0], kn[1], kc, kn[1] / kc);
+fn falling() -> LocalLaw {
+    // CONTACT's L = 4 law of the reference runs: 0.1225 + 0.2275 exp(-ln2 s/116.67 mm/s)
+    LocalLaw::SlipVelocity {
+        mu0: MU0,
+        a_ratio: 0.1225 / 0.35,
+        b_decay: std::f64::consts::LN_2 / 0.11667,
+    }
+}
+
+/// Largest `|H − H_CONTACT| / |H_CONTACT(0)|` per entry, split into the ηη entry and the
+/// others, over the reference frequencies of `law`.
+fn worst(m: &NonsteadyContact, lawname: &str) -> (f64, f64, usize) {
+    let rows = reference();
+    let (mut other, mut yy, mut n) = (0.0_f64, 0.0_f64, 0);
+    for (l, i, o, f, h) in rows.iter().filter(|r| r.0 == lawname) {
+        let ours = m.transfer(C64::new(0.0, TAU * f))[idx(o)][idx(i)] / MU0;
+        let h0 = rows
+            .iter()
+            .find(|r| r.0 == *l && r.1 == *i && r.2 == *o && r.3 == 0.0)
+            .unwrap()
+            .4;
+        let e = (ours - h).norm() / h0.norm();
+        if i == "eta" && o == "fy" {
+            yy = yy.max(e);
+        } else {
+            other = other.max(e);
         }
+        n += 1;
     }
+    (other, yy, n)
 }
 
+/// Coulomb friction, every ξ/η → Fx/Fy entry at 0–8.3 kHz. Measured: ≤ 6.8 % of the entry's
+/// |H(0)| (ξ → Fy at 1 kHz), ηη ≤ 18.5 %, of which 17 % is FASTSIM's own steady slope error
+/// at this nearly saturated state (the 0 Hz row). Tolerances 1.2× the measured errors.
 #[test]
-fn print_ratios() {
-    use contact::mechanics::Fastsim;
-    for (a, b) in [(6.196e-3, 4.875e-3), (5.18e-3, 3.62e-3), (6.23e-3, 4.78e-3), (3e-3, 6e-3), (8e-3, 2e-3)] {
-        let p = Patch::new(69_700.0, a, b, 81e9, 0.28).unwrap();
-        let l = Fastsim::flexibilities(&p);
-        let kx = shift_stiffness_numeric(a, b, 81e9, 0.28, 60, 0);
-        let ky = shift_stiffness_numeric(a, b, 81e9, 0.28, 60, 1);
-        let area = std::f64::consts::PI * a * b;
-        println!("a {a} b {b}: rx {:.4} ry {:.4}", area / kx / l[0], area / ky / l[1]);
-    }
+fn coulomb_against_contact_transient() {
+    let m = model(
+        LocalLaw::Coulomb { mu: MU0 },
+        None,
+        NonsteadyOptions::default(),
+    );
+    let (other, yy, n) = worst(&m, "coulomb");
+    assert_eq!(n, 24, "4 entries at 0, 1, 2, 3, 5, 8.3 kHz");
+    assert!(other <= 0.082, "worst entry error {other}");
+    assert!(yy <= 0.22, "eta->fy error {yy}");
 }
 
+/// The falling slip-velocity law with friction memory d_c = 10 µm (CONTACT's indicative rows,
+/// δ = 1e-4, fit residual 1–2 %). Measured: ≤ 7.3 % of the entry's |H(0)| except ηη, whose
+/// steady slope is small (|H(0)| = 9 of a matrix of norm ~60) and where the model is 54 % off at
+/// 0 Hz and 82 % at 8.3 kHz: the local-law FASTSIM's steady lateral slope, not its dynamics.
+/// Tolerances 1.2× the measured errors.
 #[test]
-fn print_convergence() {
-    let law = LocalLaw::SlipVelocity { mu0: MU0, a_ratio: 0.1225 / 0.35, b_decay: std::f64::consts::LN_2 / 0.11667 };
-    for (lname, law, mem) in [("coulomb", LocalLaw::Coulomb { mu: MU0 }, None), ("falling", law, Some(Memory::REFERENCE))] {
-        let fine = model(law, mem, NonsteadyOptions { ny: 48, cells_per_wavelength: 24.0, nx_max: 2000, ..Default::default() });
-        for (ny, cpw) in [(8, 4.0), (8, 6.0), (8, 8.0), (12, 6.0), (16, 8.0), (24, 12.0)] {
-            let m = model(law, mem, NonsteadyOptions { ny, cells_per_wavelength: cpw, ..Default::default() });
-            let mut worst: f64 = 0.0;
-            for f in [0.0, 1000.0, 2000.0, 3000.0, 5000.0, 8300.0, 10000.0, 12000.0] {
-                let s = C64::new(0.0, TAU * f);
-                let (a, b) = (m.transfer(s), fine.transfer(s));
-                let h0 = fine.steady_jacobian();
-                for i in 0..2 { for j in 0..2 {
-                    worst = worst.max((a[i][j] - b[i][j]).norm() / h0[i][j].abs());
-                }}
-            }
-            let t0 = std::time::Instant::now();
-            for k in 0..200 { std::hint::black_box(m.transfer(C64::new(0.0, 100.0 * k as f64))); }
-            println!("{lname} ny {ny} cpw {cpw}: cells {:?} worst {worst:.4} per eval {:.1} us", m.cell(), t0.elapsed().as_secs_f64() / 200.0 * 1e6);
-        }
-    }
+fn falling_memory_against_contact_transient() {
+    let m = model(
+        falling(),
+        Some(Memory::REFERENCE),
+        NonsteadyOptions::default(),
+    );
+    let (other, yy, n) = worst(&m, "falling_mem10um");
+    assert_eq!(n, 12, "4 entries at 0, 5, 8.3 kHz");
+    assert!(other <= 0.088, "worst entry error {other}");
+    assert!(yy <= 1.0, "eta->fy error {yy}");
 }
 
+/// `H(0)` is the exact Jacobian of the steady march: against central differences of the
+/// steady forces (step 1e-7 of the creepage; the march's kinks where a cell changes state
+/// limit the agreement). Measured: see the assertion's margin.
 #[test]
-fn print_falling_grid() {
-    let law = LocalLaw::SlipVelocity { mu0: MU0, a_ratio: 0.1225 / 0.35, b_decay: std::f64::consts::LN_2 / 0.11667 };
-    for cpw in [2.0, 4.0, 8.0, 16.0, 24.0] {
-        let m = model(law, Some(Memory::REFERENCE), NonsteadyOptions { ny: 8, cells_per_wavelength: cpw, nx_max: 2000, ..Default::default() });
+fn zero_frequency_is_the_steady_slope() {
+    for (law, mem) in [
+        (LocalLaw::Coulomb { mu: MU0 }, None),
+        (falling(), Some(Memory::REFERENCE)),
+        (
+            LocalLaw::Kraft {
+                mu0: MU0,
+                lambda: 0.65,
+                kappa: 3.6e-3,
+            },
+            Some(Memory::REFERENCE),
+        ),
+    ] {
+        let o = NonsteadyOptions::default();
+        let m = model(law, mem, o);
         let j = m.steady_jacobian();
-        let h = m.transfer(C64::new(0.0, TAU * 5000.0));
-        println!("cpw {cpw} dx {:.3e} F/N {:?} adh {:.3} J {:?} H5k xx {:.3} yy {:.3}", m.cell().0, m.force().map(|f| f / 69700.0), m.adhesion_fraction(), j.map(|r| r.map(|v| (v / MU0 * 10.0).round() / 10.0)), h[0][0] / MU0, h[1][1] / MU0);
+        let scale = j.iter().flatten().fold(0.0_f64, |a, v| a.max(v.abs()));
+        for c in 0..2 {
+            let h = 1e-7;
+            let (mut cp, mut cm) = (CREEP, CREEP);
+            cp[c] += h;
+            cm[c] -= h;
+            let fp = NonsteadyContact::new(&case1(), cp, law, mem, V, o)
+                .unwrap()
+                .force();
+            let fm = NonsteadyContact::new(&case1(), cm, law, mem, V, o)
+                .unwrap()
+                .force();
+            for r in 0..2 {
+                let fd = (fp[r] - fm[r]) / (2.0 * h * 69_700.0);
+                let e = (fd - j[r][c]).abs() / scale;
+                assert!(
+                    e <= 1e-3,
+                    "{law:?} d F{r}/d c{c}: H(0) {} vs FD {fd} ({e:.2e} of max |J|)",
+                    j[r][c]
+                );
+            }
+        }
     }
+}
+
+/// Mindlin's tangential stiffness of an elliptic patch (`shift_stiffness`) against Cerruti's
+/// influence coefficients solved on a 40 × 40 grid: measured ≤ 0.32 % on the circle (≤ 0.28 %
+/// on 60 × 60: the grid's own error, falling with the grid); tolerance 0.5 %.
+#[test]
+fn shift_stiffness_against_cerruti() {
+    use contact::mechanics::nonsteady::model::shift_stiffness;
+    for (a, b, nu) in [
+        (1.0, 1.0, 0.28),
+        (6.196e-3, 4.875e-3, 0.28),
+        (0.5, 1.0, 0.3),
+    ] {
+        let k = shift_stiffness(a, b, 81e9, nu);
+        for dir in 0..2 {
+            let kn = shift_stiffness_numeric(a, b, 81e9, nu, 40, dir);
+            let e = (kn / k[dir] - 1.0).abs();
+            assert!(
+                e <= 5e-3,
+                "a {a} b {b} nu {nu} dir {dir}: {kn} vs {} ({e:.4})",
+                k[dir]
+            );
+        }
+    }
+}
+
+/// Grid convergence of the default grid (16 strips, 8 cells per wavelength at 12 kHz) against
+/// a fine one (48 strips, 24 cells per wavelength), Coulomb, 0–12 kHz: measured 0.73 % of the
+/// entry's |H(0)|; tolerance 1 %.
+#[test]
+fn default_grid_converged() {
+    let law = LocalLaw::Coulomb { mu: MU0 };
+    let fine = model(
+        law,
+        None,
+        NonsteadyOptions {
+            ny: 48,
+            cells_per_wavelength: 24.0,
+            nx_max: 2000,
+            ..Default::default()
+        },
+    );
+    let m = model(law, None, NonsteadyOptions::default());
+    let h0 = fine.steady_jacobian();
+    let mut worst: f64 = 0.0;
+    for f in [0.0, 1000.0, 3000.0, 5000.0, 8300.0, 12000.0] {
+        let s = C64::new(0.0, TAU * f);
+        let (a, b) = (m.transfer(s), fine.transfer(s));
+        for i in 0..2 {
+            for j in 0..2 {
+                worst = worst.max((a[i][j] - b[i][j]).norm() / h0[i][j].abs());
+            }
+        }
+    }
+    assert!(worst <= 0.01, "default grid vs fine: {worst}");
+    assert!(m.valid_up_to() >= 12_000.0 * 0.99);
 }

@@ -12,6 +12,7 @@ use crate::stability::{options, set_instabilities};
 use crate::table::{self, PyModalTable};
 use contact::Error;
 use contact::mechanics::LinearContact;
+use contact::mechanics::{Memory, NonsteadyOptions};
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -19,6 +20,7 @@ use squeal_core::Named;
 use squeal_core::names::Side;
 use stability::coupling::Directions;
 use stability::linearisation::FallingContact;
+use stability::montecarlo::ContactDynamicsChoice;
 use stability::montecarlo::{
     ContactNominal, MonteCarlo, Nominal, Ranges, RunResult, SampledInputs, WheelSample,
     WheelSource, thread_pool,
@@ -28,6 +30,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 #[pyclass(name = "_MonteCarlo", module = "squeal._squeal", frozen)]
 pub struct PyMonteCarlo {
+    contact_dynamics: ContactDynamicsChoice::Steady,
     mc: MonteCarlo,
     cache: Option<GridCache>,
     pool: rayon::ThreadPool,
@@ -126,7 +129,8 @@ impl PyMonteCarlo {
     #[pyo3(signature = (*, nominal, others, ranges, seed, rail, f_min, f_max, base_points,
         directions, rotation, threads, table=None, side="left", damping_rule="paper",
         low_damping=1e-3, modes=None, contact_model=None, shear_modulus=8.076923076923077e10,
-        poisson=0.3, linearise=None))]
+        poisson=0.3, linearise=None, contact_dynamics="steady", memory_distance=1e-5,
+        memory_velocity=1e-3))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -150,7 +154,43 @@ impl PyMonteCarlo {
         shear_modulus: f64,
         poisson: f64,
         linearise: Option<Py<PyAny>>,
+        contact_dynamics: &str,
+        memory_distance: f64,
+        memory_velocity: f64,
     ) -> PyResult<Self> {
+        let dynamics = match contact_dynamics {
+            "steady" => ContactDynamicsChoice::Steady,
+            "nonsteady" => {
+                if linearise.is_some() {
+                    return Err(BindError::from(Error::input(
+                        "contact_dynamics",
+                        "\"nonsteady\" needs the native linearisation (a Python `linearise` gives only a steady slope)",
+                    ))
+                    .into());
+                }
+                let memory = Memory {
+                    distance: memory_distance,
+                    velocity: memory_velocity,
+                };
+                memory.validate().map_err(BindError::from)?;
+                ContactDynamicsChoice::NonSteady {
+                    shear_modulus,
+                    poisson,
+                    memory: Some(memory),
+                    options: NonsteadyOptions {
+                        f_max: f_max.max(1.0),
+                        ..NonsteadyOptions::default()
+                    },
+                }
+            }
+            other => {
+                return Err(BindError::from(Error::input(
+                    "contact_dynamics",
+                    format!("must be \"nonsteady\" or \"steady\", got {other:?}"),
+                ))
+                .into());
+            }
+        };
         let n0 = contact_nominal(nominal, "nominal")?;
         let others = others
             .iter()
@@ -230,6 +270,7 @@ impl PyMonteCarlo {
             }
         }
         let mc = MonteCarlo {
+            contact_dynamics: dynamics,
             nominal,
             ranges,
             seed,

@@ -44,6 +44,7 @@ fn linear(c: &ContactSpec) -> BindResult<Contact> {
     Ok(Contact {
         linear: LinearContact::new(*n, *v, *kn, jac, f)?,
         angle: *angle,
+        dynamics: None,
     })
 }
 
@@ -87,6 +88,7 @@ pub(crate) fn set_instabilities(
     d.set_item("mode", idx(|i| i.mode))?;
     d.set_item("mode_frequency", col(|i| i.mode_frequency))?;
     d.set_item("effective_damping", col(|i| i.effective_damping))?;
+    d.set_item("contact_gain", col(|i| i.contact_gain))?;
     d.set_item(
         "mechanism",
         inst.iter().map(|i| i.mechanism.name()).collect::<Vec<_>>(),

@@ -332,10 +332,18 @@ impl<'a> SPlane<'a> {
         let inv_s = 1.0 / s;
         self.g.fill(ZERO);
         for (c, (av, au)) in self.laws.iter().enumerate() {
+            // a frequency-dependent contact: its law at this s (exact, off the axis too)
+            let dynamic = self.model.contacts[c]
+                .dynamics
+                .is_some()
+                .then(|| self.model.law_s(c, s, None));
             for i in 0..DOF {
                 let row = c * DOF + i;
                 for k in 0..DOF {
-                    let a = av[i][k] + inv_s * au[i][k];
+                    let a = match &dynamic {
+                        Some(l) => l[i][k],
+                        None => av[i][k] + inv_s * au[i][k],
+                    };
                     if a == ZERO {
                         continue;
                     }

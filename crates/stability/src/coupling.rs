@@ -14,6 +14,7 @@
 //! (its row and column of `A` are zero), which is the same as a wheel and rail that are rigid
 //! in that direction at the contact.
 
+use crate::contact_dynamics::ContactDynamics;
 use crate::rail::{M4, Rail, rotate};
 use crate::wheel::{DOF, WheelModes};
 use contact::error::finite;
@@ -21,16 +22,62 @@ use contact::mechanics::LinearContact;
 use contact::{Error, Result};
 use num_complex::Complex64 as C64;
 use std::f64::consts::TAU;
+use std::sync::Arc;
 
 /// Index of each contact-law DOF in the 4-vector `[x, y, z, spin]`.
 pub const TANGENTIAL: [usize; 3] = [0, 1, 3];
 
 /// One contact patch of the coupled model.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Contact {
     pub linear: LinearContact,
     /// Contact angle (rad), used to rotate the rail mobility.
     pub angle: f64,
+    /// The non-steady tangential law `H(s)` replacing `J` (`None`: quasi-static, `J` at
+    /// every frequency). Its `H(0)` is the contact's own steady slope.
+    pub dynamics: Option<Arc<ContactDynamics>>,
+}
+
+impl Contact {
+    /// A quasi-static contact.
+    pub fn steady(linear: LinearContact, angle: f64) -> Self {
+        Self {
+            linear,
+            angle,
+            dynamics: None,
+        }
+    }
+}
+
+/// The complex law `A(s) = A_v(s) + A_u/s` (4×4) of a contact: [`contact_law`] with the
+/// tangential block `(N/V) H(s)` where the contact has dynamics (`axis`: `s = i 2π f` with `f`
+/// given, from the dynamics' table).
+pub fn contact_law_s(
+    c: &Contact,
+    directions: Directions,
+    s: C64,
+    axis: Option<f64>,
+) -> [[C64; DOF]; DOF] {
+    let (av, au) = contact_law(&c.linear, directions);
+    let inv_s = 1.0 / s;
+    let mut a: [[C64; DOF]; DOF] =
+        std::array::from_fn(|i| std::array::from_fn(|j| C64::from(av[i][j]) + inv_s * au[i][j]));
+    if let Some(d) = &c.dynamics {
+        let h = match axis {
+            Some(f) => d.on_axis(f),
+            None => d.at(s),
+        };
+        let g = c.linear.normal_load / c.linear.speed;
+        let mask = directions.mask();
+        for (p, &i) in TANGENTIAL.iter().enumerate() {
+            for (q, &j) in TANGENTIAL.iter().enumerate() {
+                if mask[i] && mask[j] {
+                    a[i][j] = g * h[p][q] + inv_s * au[i][j];
+                }
+            }
+        }
+    }
+    a
 }
 
 /// The contact directions `[x, y, z, spin]` that take part in the vibration.
@@ -183,9 +230,19 @@ impl Model {
         self
     }
 
-    /// Contact law of contact `c` with this model's directions.
+    /// Contact law of contact `c` with this model's directions (quasi-static part).
     pub fn law(&self, c: usize) -> Law {
         contact_law(&self.contacts[c].linear, self.directions)
+    }
+
+    /// Whether any contact has a frequency-dependent law.
+    pub fn has_dynamics(&self) -> bool {
+        self.contacts.iter().any(|c| c.dynamics.is_some())
+    }
+
+    /// The complex law of contact `c` at `s` ([`contact_law_s`]).
+    pub fn law_s(&self, c: usize, s: C64, axis: Option<f64>) -> [[C64; DOF]; DOF] {
+        contact_law_s(&self.contacts[c], self.directions, s, axis)
     }
 
     /// Size of the open loop: 4 per contact.
@@ -226,15 +283,14 @@ impl Model {
     /// `g = A(ω) y` for a given total mobility `y`.
     pub fn close_with_contact(&self, frequency: f64, y: &[C64], g: &mut [C64]) {
         let m = self.dim();
-        let w = TAU * frequency;
-        let inv_iw = C64::new(0.0, -1.0 / w);
+        let s = C64::new(0.0, TAU * frequency);
         g[..m * m].fill(C64::new(0.0, 0.0));
         for c in 0..self.contacts.len() {
-            let (av, au) = self.law(c);
+            let law = self.law_s(c, s, Some(frequency));
             for i in 0..DOF {
                 let row = c * DOF + i;
                 for k in 0..DOF {
-                    let a = C64::from(av[i][k]) + inv_iw * au[i][k];
+                    let a = law[i][k];
                     if a == C64::new(0.0, 0.0) {
                         continue;
                     }

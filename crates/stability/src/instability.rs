@@ -61,4 +61,8 @@ pub struct Instability {
     /// pair, of its most negatively damped combination.
     pub effective_damping: f64,
     pub mechanism: Mechanism,
+    /// `Re(γ̂ᵀ H γ̂)/γ̂ᵀ H(0) γ̂` of the nominal contact at `frequency`: the share of the steady
+    /// creep slope along the creep direction that the contact keeps there (1 for the
+    /// quasi-static law; `crate::contact_dynamics`).
+    pub contact_gain: f64,
 }

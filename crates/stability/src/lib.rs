@@ -8,6 +8,7 @@
 pub mod beam;
 pub mod closed_loop;
 pub mod complex_s;
+pub mod contact_dynamics;
 pub mod coupling;
 pub mod eig;
 pub mod grid;

@@ -15,7 +15,10 @@
 //! not touch, giving ζ_eff = ζ exactly, while the instability came from the friction force's
 //! normal-load variation (μ ΔN) through the rail's normal response.
 
-use crate::coupling::{Law, Model};
+use crate::coupling::Model;
+
+/// A contact's complex 4×4 law at one frequency.
+type Law4 = [[C64; DOF]; DOF];
 use crate::eig::ComplexEig;
 pub use crate::instability::Mechanism;
 use crate::instability::{Crossing, Instability};
@@ -30,14 +33,13 @@ const DEGENERATE: f64 = 1e-6;
 /// `K = (I − A Y_r)⁻¹ A` at angular frequency `w` (row-major `dim × dim`): the contact force
 /// per unit wheel velocity at the contacts with the rail's response condensed in (`K = A` on a
 /// rigid rail). If `I − A Y_r` is singular the rail is left out (`K = A`).
-fn condensed_law(model: &Model, laws: &[Law], w: f64) -> Vec<C64> {
+fn condensed_law(model: &Model, laws: &[Law4], w: f64) -> Vec<C64> {
     let m = model.dim();
-    let inv_iw = C64::new(0.0, -1.0 / w);
     let mut a = vec![C64::new(0.0, 0.0); m * m];
-    for (c, (av, au)) in laws.iter().enumerate() {
+    for (c, l) in laws.iter().enumerate() {
         for i in 0..DOF {
             for j in 0..DOF {
-                a[(c * DOF + i) * m + c * DOF + j] = C64::from(av[i][j]) + inv_iw * au[i][j];
+                a[(c * DOF + i) * m + c * DOF + j] = l[i][j];
             }
         }
     }
@@ -160,8 +162,10 @@ pub(crate) fn describe(
 ) -> Instability {
     let w = TAU * frequency;
     let wheel = &model.wheel;
-    let laws: Vec<_> = (0..model.contacts.len()).map(|c| model.law(c)).collect();
-    let inv_iw = C64::new(0.0, -1.0 / w);
+    let s = C64::new(0.0, w);
+    let laws: Vec<Law4> = (0..model.contacts.len())
+        .map(|c| model.law_s(c, s, Some(frequency)))
+        .collect();
     let mut best = (0usize, -1.0f64);
     for r in 0..wheel.n_modes() {
         let wr = TAU * wheel.frequency()[r];
@@ -174,12 +178,12 @@ pub(crate) fn describe(
         };
         let mut apsi = 0.0;
         let mut psi2 = 0.0;
-        for (ci, (av, au)) in laws.iter().enumerate() {
+        for (ci, l) in laws.iter().enumerate() {
             let p = wheel.shape(r, ci);
             for i in 0..DOF {
                 let mut acc = C64::new(0.0, 0.0);
                 for j in 0..DOF {
-                    acc += (C64::from(av[i][j]) + inv_iw * au[i][j]) * p[j];
+                    acc += l[i][j] * p[j];
                 }
                 apsi += acc.norm_sqr();
                 psi2 += p[i] * p[i];
@@ -203,6 +207,9 @@ pub(crate) fn describe(
         mode: r,
         mode_frequency: wheel.frequency()[r],
         effective_damping,
+        contact_gain: model.contacts.first().map_or(f64::NAN, |c| {
+            c.dynamics.as_ref().map_or(1.0, |d| d.gain(frequency))
+        }),
         mechanism: if effective_damping < 0.0 {
             Mechanism::FallingFriction
         } else {

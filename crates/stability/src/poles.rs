@@ -38,6 +38,12 @@ pub fn closed_loop_poles(model: &Model) -> Result<Vec<Pole>> {
             ));
         }
     };
+    if model.has_dynamics() {
+        return Err(Error::input(
+            "contact_dynamics",
+            "the exact state-space poles need a finite-state contact: use contact_dynamics=\"steady\" (the non-steady contact's poles come from det(I - G(s)), method=\"nyquist\")",
+        ));
+    }
     let nw = wheel.n_modes();
     let nr = rail.map_or(0, |r| r.n_modes());
     let n = nw + nr;

@@ -226,6 +226,7 @@ fn hundred_fifty_modes_match_exact_poles() {
     let c = Contact {
         linear: LinearContact::new(69.7e3, 60.0 / 3.6, 1.1e9, j, [-0.1, -0.3, 0.002]).unwrap(),
         angle: 0.0,
+        dynamics: None,
     };
     let m = Model::new(wheel(&f, &z, &s), Rail::Rigid, vec![c]).unwrap();
     let r = sweep(&m, 50.0, 10_000.0);

@@ -1,3 +1,4 @@
+use stability::montecarlo::ContactDynamicsChoice;
 //! The rolling wheel with its projected gyroscopic and centrifugal terms
 //! (`stability::gyro`, rotation model "gyroscopic"): against an independent rotating-frame
 //! computation, the direct frequency-domain solve, and Nyquist against the exact poles.
@@ -369,6 +370,7 @@ fn monte_carlo_runs_of_the_rolling_wheel_equal_fresh_sweeps() {
         )
     };
     let mc = MonteCarlo {
+        contact_dynamics: ContactDynamicsChoice::Steady,
         nominal: Nominal {
             normal_load: 69.7e3,
             speed: 60.0 / 3.6,
@@ -395,6 +397,7 @@ fn monte_carlo_runs_of_the_rolling_wheel_equal_fresh_sweeps() {
         let c = Contact {
             linear: linearise(i).unwrap(),
             angle: i.contact_angle,
+            dynamics: None,
         };
         let w = base.clone().with_rotation(i.speed / 0.43).unwrap();
         assert_eq!(w.rotation_model(), RotationModel::Gyroscopic);

@@ -111,6 +111,7 @@ fn case1_mode_10(jacobian: [[f64; 3]; 3], f0: [f64; 3], pair: bool) -> Model {
     let c = Contact {
         linear: LinearContact::new(72.8e3, 16.94, 1.27e9, jacobian, f0).unwrap(),
         angle: 0.00396,
+        dynamics: None,
     };
     Model::new(w, Rail::uic60_timoshenko(), vec![c])
         .unwrap()

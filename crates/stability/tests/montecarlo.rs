@@ -1,3 +1,4 @@
+use stability::montecarlo::ContactDynamicsChoice;
 //! Monte Carlo driver: sampling, reproducibility, failure recording, and the single-mode
 //! closed form run by run, with an analytic falling friction law written here.
 
@@ -53,7 +54,9 @@ fn case1() -> Nominal {
 }
 
 fn study(wheel: WheelModes, seed: u64) -> MonteCarlo {
+    contact_dynamics: ContactDynamicsChoice::Steady,
     MonteCarlo {
+        contact_dynamics: ContactDynamicsChoice::Steady,
         nominal: case1(),
         ranges: Ranges::default(),
         seed,
@@ -225,6 +228,7 @@ fn cached_runs_equal_fresh_sweeps() {
         let c = Contact {
             linear: linearise(i).unwrap(),
             angle: i.contact_angle,
+            dynamics: None,
         };
         let m = Model::new(lateral_modes(), mc.rail.clone(), vec![c]).unwrap();
         let fresh = nyquist(&m, &mc.options, &mut Scratch::new(4)).unwrap();

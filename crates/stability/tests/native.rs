@@ -1,3 +1,4 @@
+use stability::montecarlo::ContactDynamicsChoice;
 //! The native Monte Carlo pieces: the cached transfer functions give the mobility bit for
 //! bit, the coupled-block eigenvalues are the full open loop's nonzero ones, the μ draw leaves
 //! the other draws alone, and the native linearisation is `contact::mechanics::linearise`.
@@ -43,6 +44,7 @@ fn coupled_block_holds_every_nonzero_eigenvalue() {
     let c = Contact {
         linear: LinearContact::new(7e4, 16.7, 1.2e9, j, [0.3, 0.1, 0.0]).unwrap(),
         angle: 0.02,
+        dynamics: None,
     };
     let m = Model::new(wheel(), Rail::Rigid, vec![c])
         .unwrap()
@@ -75,7 +77,9 @@ fn coupled_block_holds_every_nonzero_eigenvalue() {
 }
 
 fn study(ranges: Ranges) -> MonteCarlo {
+    contact_dynamics: ContactDynamicsChoice::Steady,
     MonteCarlo {
+        contact_dynamics: ContactDynamicsChoice::Steady,
         nominal: Nominal {
             normal_load: 69.7e3,
             speed: 60.0 / 3.6,

@@ -1,3 +1,4 @@
+use stability::montecarlo::ContactDynamicsChoice;
 //! Wheel uncertainty in the Monte Carlo: off reproduces the study as it was, bit for bit; on,
 //! the contact draws are unchanged, the factors and damping stay in their ranges, degenerate
 //! pairs stay degenerate, n < 2 modes take their own range, and results do not depend on the
@@ -62,7 +63,9 @@ fn linearise(i: &SampledInputs) -> Result<LinearContact> {
 }
 
 fn study(ranges: Ranges) -> MonteCarlo {
+    contact_dynamics: ContactDynamicsChoice::Steady,
     MonteCarlo {
+        contact_dynamics: ContactDynamicsChoice::Steady,
         nominal: Nominal {
             normal_load: 69.7e3,
             speed: 60.0 / 3.6,

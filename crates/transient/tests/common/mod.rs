@@ -106,6 +106,7 @@ impl Case {
             vec![Contact {
                 linear: self.contact.linear(),
                 angle: self.contact.angle,
+                dynamics: None,
             }],
         )
         .unwrap()

@@ -120,7 +120,11 @@ pub fn solve_cell(
     let g = mu * pn;
     // Perturbations: dr = n·dp_t, dn = (I − nnᵀ) dp_t / r, dc_L from dn.
     // dσ = −(R_r dr + R_μp dμ_p + R_cl dc_L)/R_σ with R_r = −1, R_μp = θ p_n, R_cl = −σ h/c_L².
-    let (dmu_ds, dmu_dprev) = if frozen { (0.0, 0.0) } else { (dmu_ds, dmu_dprev) };
+    let (dmu_ds, dmu_dprev) = if frozen {
+        (0.0, 0.0)
+    } else {
+        (dmu_ds, dmu_dprev)
+    };
     let rs = dmu_ds * pn + k;
     let mut jac = [[0.0; 3]; 3];
     for j in 0..3 {

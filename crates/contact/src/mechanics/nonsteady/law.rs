@@ -14,7 +14,9 @@
 //! Without it a falling local law makes the non-steady problem ill-posed (a cell's traction
 //! equation loses uniqueness once `|μ_s'| p_n` exceeds the cell's elastic stiffness `h/L`).
 
-use crate::error::{Error, Result, finite, friction_coefficient, non_negative, positive, unit_interval};
+use crate::error::{
+    Error, Result, finite, friction_coefficient, non_negative, positive, unit_interval,
+};
 
 /// Local friction law `μ_s(σ)`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -25,7 +27,11 @@ pub enum LocalLaw {
     Kraft { mu0: f64, lambda: f64, kappa: f64 },
     /// Slip-velocity law `μ0 ((1 − A) e^(−B V σ) + A)` (CONTACT's exponential law `L = 4`
     /// with one term: `A = fkin/fstat`, `B = ln 2 / sabsh1`).
-    SlipVelocity { mu0: f64, a_ratio: f64, b_decay: f64 },
+    SlipVelocity {
+        mu0: f64,
+        a_ratio: f64,
+        b_decay: f64,
+    },
 }
 
 impl LocalLaw {

@@ -67,7 +67,10 @@ impl NonsteadyOptions {
             ("nx_max", self.nx_max, 2, 4000),
         ] {
             if !(lo..=hi).contains(&v) {
-                return Err(Error::input(name, format!("must be in {lo}..={hi}, got {v}")));
+                return Err(Error::input(
+                    name,
+                    format!("must be in {lo}..={hi}, got {v}"),
+                ));
             }
         }
         if self.nx_max < self.nx_min {
@@ -143,7 +146,11 @@ pub fn shift_stiffness(a: f64, b: f64, g: f64, nu: f64) -> [f64; 2] {
     let _ = e;
     let major = PI * g * a1 / (k - nu * bb);
     let minor = PI * g * a1 / (k - nu * dd);
-    if a >= b { [major, minor] } else { [minor, major] }
+    if a >= b {
+        [major, minor]
+    } else {
+        [minor, major]
+    }
 }
 
 impl NonsteadyContact {
@@ -299,6 +306,16 @@ impl NonsteadyContact {
 
     pub fn normal_force(&self) -> f64 {
         self.inputs.patch.normal_force
+    }
+
+    /// The steady creepages `[ξ, η, φ]`.
+    pub fn creepage(&self) -> [f64; 3] {
+        self.inputs.creepage
+    }
+
+    /// `[a, b]` (m).
+    pub fn semi_axes(&self) -> [f64; 2] {
+        [self.inputs.patch.a, self.inputs.patch.b]
     }
 
     pub fn speed(&self) -> f64 {

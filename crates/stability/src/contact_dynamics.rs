@@ -1,0 +1,124 @@
+//! The contact as it responds at 1–10 kHz: the tangential law of one contact as a function of
+//! `s`, from the non-steady contact of `contact::mechanics::nonsteady`.
+//!
+//! The quasi-static law feeds back `(N/V) J` at every frequency (`crate::coupling`); the
+//! non-steady one feeds back `(N/V) H(s)` with `H(0) = J`: at `f·2a/V ≫ 1` the patch acts
+//! mostly as a tangential spring. `H(s)` is evaluated exactly for complex `s` (the
+//! closed-loop poles, `crate::complex_s`); on the frequency axis the sweep interpolates a
+//! table of `H` and `dH/dω` (cubic Hermite, [`TABLE_POINTS_PER_TRANSIT`] points per
+//! `1/T`, `T` the slowest transit time through the patch), whose error against the exact
+//! evaluation is held by `tests/contact_dynamics.rs`.
+
+use contact::mechanics::NonsteadyContact;
+use num_complex::Complex64 as C64;
+use std::f64::consts::TAU;
+
+type H3 = [[C64; 3]; 3];
+
+/// Table spacing: `Δf = 1/(TABLE_POINTS_PER_TRANSIT · T)`.
+pub const TABLE_POINTS_PER_TRANSIT: f64 = 8.0;
+
+/// One contact's frequency-dependent tangential law.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ContactDynamics {
+    model: NonsteadyContact,
+    df: f64,
+    table: Vec<(H3, H3)>,
+    steady: [[f64; 3]; 3],
+}
+
+impl ContactDynamics {
+    /// Tabulate `model` on `[0, f_max]` (Hz).
+    pub fn new(model: NonsteadyContact, f_max: f64) -> Self {
+        let (dx, dt) = model.cell();
+        let r = model.time_ratio();
+        let transit = r[0].max(r[1]).max(1.0) * dt * (2.0 * model.semi_axes()[0] / dx);
+        let df = 1.0 / (TABLE_POINTS_PER_TRANSIT * transit);
+        let n = (f_max / df).ceil() as usize + 2;
+        let table = (0..=n)
+            .map(|k| {
+                let w = TAU * df * k as f64;
+                let s = C64::new(0.0, w);
+                let e = 1e-4 / transit;
+                let (p, m) = (
+                    model.transfer(s + C64::new(0.0, e)),
+                    model.transfer(s - C64::new(0.0, e)),
+                );
+                let d = std::array::from_fn(|i| {
+                    std::array::from_fn(|j| (p[i][j] - m[i][j]) / (2.0 * e))
+                });
+                (model.transfer(s), d)
+            })
+            .collect();
+        let steady = model.steady_jacobian();
+        Self {
+            model,
+            df,
+            table,
+            steady,
+        }
+    }
+
+    pub fn model(&self) -> &NonsteadyContact {
+        &self.model
+    }
+
+    /// `H(0)`, the steady slope `J` of this model.
+    pub fn steady(&self) -> [[f64; 3]; 3] {
+        self.steady
+    }
+
+    /// `H(s)` exactly.
+    pub fn at(&self, s: C64) -> H3 {
+        self.model.transfer(s)
+    }
+
+    /// `H(i 2π f)` from the table (exact beyond it).
+    pub fn on_axis(&self, frequency: f64) -> H3 {
+        let x = frequency / self.df;
+        let k = x.floor() as usize;
+        if k + 1 >= self.table.len() || frequency < 0.0 {
+            return self.model.transfer(C64::new(0.0, TAU * frequency));
+        }
+        let t = x - k as f64;
+        let hw = TAU * self.df; // dω per table step
+        let (h00, h10, h01, h11) = (
+            (1.0 + 2.0 * t) * (1.0 - t) * (1.0 - t),
+            t * (1.0 - t) * (1.0 - t),
+            t * t * (3.0 - 2.0 * t),
+            t * t * (t - 1.0),
+        );
+        let (a, b) = (&self.table[k], &self.table[k + 1]);
+        std::array::from_fn(|i| {
+            std::array::from_fn(|j| {
+                a.0[i][j] * h00 + a.1[i][j] * (h10 * hw) + b.0[i][j] * h01 + b.1[i][j] * (h11 * hw)
+            })
+        })
+    }
+
+    /// `Re(γ̂ᵀ H γ̂) / γ̂ᵀ H(0) γ̂` at `frequency`, `γ̂` the direction of the steady `[ξ, η]`:
+    /// how much of the steady slope along the creep direction the contact keeps there.
+    pub fn gain(&self, frequency: f64) -> f64 {
+        let c = self.model.creepage();
+        let creep = [c[0], c[1]];
+        let g = creep[0].hypot(creep[1]);
+        if g == 0.0 {
+            return f64::NAN;
+        }
+        let u = [creep[0] / g, creep[1] / g];
+        let h = self.on_axis(frequency);
+        let (mut num, mut den) = (0.0, 0.0);
+        for i in 0..2 {
+            for j in 0..2 {
+                num += u[i] * h[i][j].re * u[j];
+                den += u[i] * self.steady[i][j] * u[j];
+            }
+        }
+        num / den
+    }
+
+    /// The same contact with constant friction (μ frozen per cell).
+    pub fn constant_friction(&self, f_max: f64) -> contact::Result<ContactDynamics> {
+        Ok(ContactDynamics::new(self.model.constant_friction()?, f_max))
+    }
+}
