@@ -1,7 +1,7 @@
-use stability::montecarlo::ContactDynamicsChoice;
 //! The rolling wheel with its projected gyroscopic and centrifugal terms
 //! (`stability::gyro`, rotation model "gyroscopic"): against an independent rotating-frame
 //! computation, the direct frequency-domain solve, and Nyquist against the exact poles.
+use stability::montecarlo::ContactDynamicsChoice;
 
 mod common;
 use common::*;

@@ -1,6 +1,6 @@
-use stability::montecarlo::ContactDynamicsChoice;
 //! Monte Carlo driver: sampling, reproducibility, failure recording, and the single-mode
 //! closed form run by run, with an analytic falling friction law written here.
+use stability::montecarlo::ContactDynamicsChoice;
 
 mod common;
 use common::lateral_slope;
@@ -54,7 +54,6 @@ fn case1() -> Nominal {
 }
 
 fn study(wheel: WheelModes, seed: u64) -> MonteCarlo {
-    contact_dynamics: ContactDynamicsChoice::Steady,
     MonteCarlo {
         contact_dynamics: ContactDynamicsChoice::Steady,
         nominal: case1(),

@@ -1,7 +1,7 @@
-use stability::montecarlo::ContactDynamicsChoice;
 //! The native Monte Carlo pieces: the cached transfer functions give the mobility bit for
 //! bit, the coupled-block eigenvalues are the full open loop's nonzero ones, the μ draw leaves
 //! the other draws alone, and the native linearisation is `contact::mechanics::linearise`.
+use stability::montecarlo::ContactDynamicsChoice;
 
 use contact::mechanics::{CreepModel, Fastsim, FrictionLaw, Patch, linearise};
 use stability::coupling::{Contact, Directions, Model};
@@ -77,7 +77,6 @@ fn coupled_block_holds_every_nonzero_eigenvalue() {
 }
 
 fn study(ranges: Ranges) -> MonteCarlo {
-    contact_dynamics: ContactDynamicsChoice::Steady,
     MonteCarlo {
         contact_dynamics: ContactDynamicsChoice::Steady,
         nominal: Nominal {

@@ -1,8 +1,8 @@
-use stability::montecarlo::ContactDynamicsChoice;
 //! Wheel uncertainty in the Monte Carlo: off reproduces the study as it was, bit for bit; on,
 //! the contact draws are unchanged, the factors and damping stay in their ranges, degenerate
 //! pairs stay degenerate, n < 2 modes take their own range, and results do not depend on the
 //! thread count.
+use stability::montecarlo::ContactDynamicsChoice;
 
 mod common;
 use common::lateral_slope;
@@ -63,7 +63,6 @@ fn linearise(i: &SampledInputs) -> Result<LinearContact> {
 }
 
 fn study(ranges: Ranges) -> MonteCarlo {
-    contact_dynamics: ContactDynamicsChoice::Steady,
     MonteCarlo {
         contact_dynamics: ContactDynamicsChoice::Steady,
         nominal: Nominal {

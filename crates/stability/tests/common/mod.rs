@@ -11,9 +11,9 @@ pub fn contact(n: f64, v: f64, kn: f64, j: [[f64; 3]; 3], f0: [f64; 3]) -> Conta
     Contact {
         linear: LinearContact::new(n, v, kn, j, f0).unwrap(),
         angle: 0.0,
-    },
         dynamics: None,
     }
+}
 
 pub fn model(freq: &[f64], zeta: &[f64], shapes: &[[f64; 4]], c: Contact, rail: Rail) -> Model {
     let w = WheelModes::new(
