@@ -292,3 +292,213 @@ fn default_grid_converged() {
     assert!(worst <= 0.01, "default grid vs fine: {worst}");
     assert!(m.valid_up_to() >= 12_000.0 * 0.99);
 }
+
+#[test]
+fn print_headline() {
+    let g = (CREEP[0].hypot(CREEP[1]), 0.0).0;
+    let u = [CREEP[0] / g, CREEP[1] / g];
+    for (name, law, mem) in [
+        ("coulomb", LocalLaw::Coulomb { mu: MU0 }, None),
+        ("fallmem", falling(), Some(Memory::REFERENCE)),
+        (
+            "kraft k3.6e-3 mem",
+            LocalLaw::Kraft {
+                mu0: MU0,
+                lambda: 0.65,
+                kappa: 3.6e-3,
+            },
+            Some(Memory::REFERENCE),
+        ),
+        (
+            "kraft k1e-3 mem",
+            LocalLaw::Kraft {
+                mu0: MU0,
+                lambda: 0.65,
+                kappa: 1e-3,
+            },
+            Some(Memory::REFERENCE),
+        ),
+    ] {
+        let m = model(law, mem, NonsteadyOptions::default());
+        let gg = |f: f64| {
+            let h = m.transfer(C64::new(0.0, TAU * f));
+            let mut v = C64::new(0.0, 0.0);
+            for i in 0..2 {
+                for j in 0..2 {
+                    v += u[i] * h[i][j] * u[j];
+                }
+            }
+            v / MU0
+        };
+        let g0 = gg(0.0).re;
+        print!(
+            "{name}: F/muN {:.3} gg0 {g0:.4}",
+            m.force()[0].hypot(m.force()[1]) / (MU0 * 69700.0)
+        );
+        for f in [1000.0, 2000.0, 3000.0, 5000.0, 8300.0] {
+            let v = gg(f);
+            print!(" | {f}: {:.3} ({:.3}{:+.3}i)", v.re / g0, v.re, v.im);
+        }
+        println!();
+    }
+}
+
+#[test]
+fn print_mc_state() {
+    use contact::mechanics::{Bound, Fastsim, linearise_fastsim_falling};
+    for (name, n, a, b, xi, eta, phi, kappa, mu, v) in [
+        (
+            "Case 1",
+            69700.0,
+            0.00512377627484488,
+            0.0035833899096618673,
+            0.0045,
+            0.0087,
+            -0.0355,
+            0.011311262601359538,
+            0.35,
+            16.666667,
+        ),
+        (
+            "Case 2",
+            71900.0,
+            0.005177127521124351,
+            0.0036207019052156794,
+            0.0057,
+            0.0079,
+            -0.0356,
+            0.019333308048013247,
+            0.6,
+            16.666667,
+        ),
+        (
+            "Case 3",
+            36700.0,
+            0.004137467421182289,
+            0.0028935999960435776,
+            0.0058,
+            0.0074,
+            -0.0355,
+            0.008969943610543114,
+            0.35,
+            23.888889,
+        ),
+    ] {
+        let grid = Fastsim::new(40, 40, Bound::Parabolic).unwrap();
+        let lc =
+            linearise_fastsim_falling(n, v, a, b, xi, eta, phi, mu, 0.65, kappa, 81e9, 0.28, &grid)
+                .unwrap();
+        let p = Patch::new(n, a, b, 81e9, 0.28).unwrap();
+        let g = xi.hypot(eta);
+        let u = [xi / g, eta / g];
+        let gg = |j: [[f64; 3]; 3]| {
+            let mut s = 0.0;
+            for i in 0..2 {
+                for k in 0..2 {
+                    s += u[i] * j[i][k] * u[k];
+                }
+            }
+            s
+        };
+        let nn = |j: [[f64; 3]; 3]| {
+            let w = [-u[1], u[0]];
+            let mut s = 0.0;
+            for i in 0..2 {
+                for k in 0..2 {
+                    s += w[i] * j[i][k] * w[k];
+                }
+            }
+            s
+        };
+        println!(
+            "{name} steady eq1 global FASTSIM: F/N {:?} gg {:.3} nn {:.2}",
+            lc.steady_force,
+            gg(lc.jacobian),
+            nn(lc.jacobian)
+        );
+        let target = lc.steady_force[0].hypot(lc.steady_force[1]);
+        let coarse = NonsteadyOptions {
+            f_max: 1.0,
+            ..Default::default()
+        };
+        let (cal, _) = contact::mechanics::nonsteady::law::kraft_matching_force(
+            target,
+            mu,
+            0.65,
+            kappa,
+            |l| {
+                let m = NonsteadyContact::new(
+                    &p,
+                    [xi, eta, phi],
+                    l,
+                    Some(Memory::REFERENCE),
+                    v,
+                    coarse,
+                )?;
+                let f = m.force();
+                Ok(f[0].hypot(f[1]) / n)
+            },
+        )
+        .unwrap();
+        println!("   calibrated {cal:?}");
+        for (ln, law, mem) in [
+            (
+                "local no mem",
+                LocalLaw::Kraft {
+                    mu0: mu,
+                    lambda: 0.65,
+                    kappa,
+                },
+                None,
+            ),
+            (
+                "local mem10",
+                LocalLaw::Kraft {
+                    mu0: mu,
+                    lambda: 0.65,
+                    kappa,
+                },
+                Some(Memory::REFERENCE),
+            ),
+            ("calibrated mem10", cal, Some(Memory::REFERENCE)),
+        ] {
+            let r =
+                NonsteadyContact::new(&p, [xi, eta, phi], law, mem, v, NonsteadyOptions::default());
+            match r {
+                Ok(m) => {
+                    let j = m.steady_jacobian();
+                    println!(
+                        "   {ln}: F/N {:?} adh {:.2} gg {:.3} nn {:.2}",
+                        m.force().map(|f| f / n),
+                        m.adhesion_fraction(),
+                        gg(j),
+                        nn(j)
+                    );
+                }
+                Err(e) => println!("   {ln}: {e}"),
+            }
+            if let Ok(m) =
+                NonsteadyContact::new(&p, [xi, eta, phi], law, mem, v, NonsteadyOptions::default())
+            {
+                let j0 = gg(m.steady_jacobian());
+                let gh = |f: f64| {
+                    let h = m.transfer(C64::new(0.0, TAU * f));
+                    let mut s = 0.0;
+                    for i in 0..2 {
+                        for k in 0..2 {
+                            s += u[i] * h[i][k].re * u[k];
+                        }
+                    }
+                    s / j0
+                };
+                println!(
+                    "      gain 1k {:.2} 3k {:.2} 5k {:.2} 8.3k {:.2}",
+                    gh(1000.0),
+                    gh(3000.0),
+                    gh(5000.0),
+                    gh(8300.0)
+                );
+            }
+        }
+    }
+}

@@ -10,6 +10,7 @@ mod geometry;
 mod mechanics;
 mod modes;
 mod montecarlo;
+mod nonsteady;
 mod profiles;
 mod rail;
 mod sound;
@@ -32,6 +33,7 @@ fn _squeal(m: &Bound<'_, PyModule>) -> PyResult<()> {
     modes::register(m)?;
     table::register(m)?;
     montecarlo::register(m)?;
+    nonsteady::register(m)?;
     curving::register(m)?;
     sound::register(m)?;
     transient::register(m)?;

@@ -30,7 +30,6 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 #[pyclass(name = "_MonteCarlo", module = "squeal._squeal", frozen)]
 pub struct PyMonteCarlo {
-    contact_dynamics: ContactDynamicsChoice::Steady,
     mc: MonteCarlo,
     cache: Option<GridCache>,
     pool: rayon::ThreadPool,

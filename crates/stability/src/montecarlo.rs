@@ -16,9 +16,8 @@ use crate::wheel::{DOF, WheelModes};
 pub use crate::wheel_scatter::WheelSample;
 use crate::wheel_scatter::{self, check_range};
 use contact::error::{finite, non_negative, positive};
-use contact::mechanics::{
-    LinearContact, LocalLaw, Memory, NonsteadyContact, NonsteadyOptions, Patch,
-};
+use contact::mechanics::nonsteady::law::kraft_matching_force;
+use contact::mechanics::{LinearContact, Memory, NonsteadyContact, NonsteadyOptions, Patch};
 use contact::{Error, Result};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -196,11 +195,17 @@ pub fn nonsteady_contact(
     };
     let [a, b] = i.semi_axes;
     let patch = Patch::new(i.normal_load, a, b, shear_modulus, poisson)?;
-    let law = LocalLaw::Kraft {
-        mu0: i.mu,
-        lambda: i.lambda,
-        kappa: i.kappa,
+    // eq. (1) as a local law: the one with the same steady force as eq. (1) at this state
+    let target = linear.steady_force[0].hypot(linear.steady_force[1]);
+    let coarse = NonsteadyOptions {
+        f_max: 1.0, // the steady force needs no time resolution: the coarsest grid
+        ..options
     };
+    let (law, _) = kraft_matching_force(target, i.mu, i.lambda, i.kappa, |l| {
+        let m = NonsteadyContact::new(&patch, i.creepage, l, memory, i.speed, coarse)?;
+        let f = m.force();
+        Ok(f[0].hypot(f[1]) / i.normal_load)
+    })?;
     let model = NonsteadyContact::new(&patch, i.creepage, law, memory, i.speed, options)?;
     let n = i.normal_load;
     let lin = LinearContact::new(

@@ -141,3 +141,47 @@ impl Memory {
         }
     }
 }
+
+/// The paper's eq. (1) carried over to the local slip: the [`LocalLaw::Kraft`] with the same
+/// μ0 and λ whose steady creep force at `creepage` equals eq. (1)'s `target` (|F|/N of the
+/// project's FASTSIM with eq. (1) at the same state). The same κ in the local slip is not
+/// the carry-over: the local slip in a partly adhering patch is far below the rigid creepage,
+/// so `μ_s(σ)` would stay near μ0 (measured: |F|/N 0.24 against eq. (1)'s 0.28 in Case 1).
+/// Eq. (1) is a fit of measured steady creep curves, so the local law is fitted to give the
+/// same steady force: one equation for the local `κ'` (bisection on `ln κ'`, the force falls
+/// monotonically as `κ'` falls). Returns the law and its force.
+pub fn kraft_matching_force(
+    target: f64,
+    mu0: f64,
+    lambda: f64,
+    kappa: f64,
+    force_of: impl Fn(LocalLaw) -> Result<f64>,
+) -> Result<(LocalLaw, f64)> {
+    let law = |k: f64| LocalLaw::Kraft {
+        mu0,
+        lambda,
+        kappa: k,
+    };
+    let (mut lo, mut hi) = ((kappa * 1e-4).ln(), (kappa * 1e4).ln());
+    let (flo, fhi) = (force_of(law(lo.exp()))?, force_of(law(hi.exp()))?);
+    if !(flo <= target && target <= fhi) {
+        // outside what a local Kraft law with this μ0, λ can give: the nearest end
+        let k = if target < flo { lo } else { hi };
+        let l = law(k.exp());
+        return Ok((l, force_of(l)?));
+    }
+    for _ in 0..40 {
+        let mid = 0.5 * (lo + hi);
+        let f = force_of(law(mid.exp()))?;
+        if f < target {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+        if hi - lo < 1e-6 {
+            break;
+        }
+    }
+    let l = law((0.5 * (lo + hi)).exp());
+    Ok((l, force_of(l)?))
+}
