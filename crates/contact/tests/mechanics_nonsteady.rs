@@ -502,3 +502,41 @@ fn print_mc_state() {
         }
     }
 }
+
+#[test]
+fn print_timing() {
+    let p = Patch::new(
+        69700.0,
+        0.00512377627484488,
+        0.0035833899096618673,
+        81e9,
+        0.28,
+    )
+    .unwrap();
+    let law = LocalLaw::Kraft {
+        mu0: 0.35,
+        lambda: 0.65,
+        kappa: 0.0108,
+    };
+    let t0 = std::time::Instant::now();
+    let m = NonsteadyContact::new(
+        &p,
+        [0.0045, 0.0087, -0.0355],
+        law,
+        Some(Memory::REFERENCE),
+        16.67,
+        NonsteadyOptions::default(),
+    )
+    .unwrap();
+    let t1 = t0.elapsed();
+    let t0 = std::time::Instant::now();
+    for k in 0..100 {
+        std::hint::black_box(m.transfer(C64::new(0.0, 1000.0 * k as f64)));
+    }
+    println!(
+        "build {:?} per eval {:?} cells {:?}",
+        t1,
+        t0.elapsed() / 100,
+        m.cell()
+    );
+}

@@ -176,8 +176,12 @@ impl PyMonteCarlo {
                     shear_modulus,
                     poisson,
                     memory: Some(memory),
+                    // 8 strips, 6 cells per traction wavelength at f_max: within 0.7 % of a grid
+                    // three times finer (contact tests, `default_grid_converged`)
                     options: NonsteadyOptions {
                         f_max: f_max.max(1.0),
+                        ny: 8,
+                        cells_per_wavelength: 6.0,
                         ..NonsteadyOptions::default()
                     },
                 }

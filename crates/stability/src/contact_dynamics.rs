@@ -5,9 +5,9 @@
 //! non-steady one feeds back `(N/V) H(s)` with `H(0) = J`: at `f·2a/V ≫ 1` the patch acts
 //! mostly as a tangential spring. `H(s)` is evaluated exactly for complex `s` (the
 //! closed-loop poles, `crate::complex_s`); on the frequency axis the sweep interpolates a
-//! table of `H` and `dH/dω` (cubic Hermite, [`TABLE_POINTS_PER_TRANSIT`] points per
-//! `1/T`, `T` the slowest transit time through the patch), whose error against the exact
-//! evaluation is held by `tests/contact_dynamics.rs`.
+//! table of `H` (cubic Lagrange, [`TABLE_POINTS_PER_TRANSIT`] points per `1/T`, `T` the
+//! slowest transit time through the patch), whose error against the exact evaluation is
+//! held by `tests/contact_dynamics.rs`.
 
 use contact::mechanics::NonsteadyContact;
 use num_complex::Complex64 as C64;
@@ -16,14 +16,15 @@ use std::f64::consts::TAU;
 type H3 = [[C64; 3]; 3];
 
 /// Table spacing: `Δf = 1/(TABLE_POINTS_PER_TRANSIT · T)`.
-pub const TABLE_POINTS_PER_TRANSIT: f64 = 8.0;
+pub const TABLE_POINTS_PER_TRANSIT: f64 = 6.0;
 
 /// One contact's frequency-dependent tangential law.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ContactDynamics {
     model: NonsteadyContact,
     df: f64,
-    table: Vec<(H3, H3)>,
+    /// `H(i 2π k Δf)` for `k = −1 ..` (index `k + 1`; `k = −1` is the conjugate of `k = 1`).
+    table: Vec<H3>,
     steady: [[f64; 3]; 3],
 }
 
@@ -34,22 +35,13 @@ impl ContactDynamics {
         let r = model.time_ratio();
         let transit = r[0].max(r[1]).max(1.0) * dt * (2.0 * model.semi_axes()[0] / dx);
         let df = 1.0 / (TABLE_POINTS_PER_TRANSIT * transit);
-        let n = (f_max / df).ceil() as usize + 2;
-        let table = (0..=n)
-            .map(|k| {
-                let w = TAU * df * k as f64;
-                let s = C64::new(0.0, w);
-                let e = 1e-4 / transit;
-                let (p, m) = (
-                    model.transfer(s + C64::new(0.0, e)),
-                    model.transfer(s - C64::new(0.0, e)),
-                );
-                let d = std::array::from_fn(|i| {
-                    std::array::from_fn(|j| (p[i][j] - m[i][j]) / (2.0 * e))
-                });
-                (model.transfer(s), d)
-            })
+        let n = (f_max / df).ceil() as usize + 3;
+        let mut table: Vec<H3> = (0..=n)
+            .map(|k| model.transfer(C64::new(0.0, TAU * df * k as f64)))
             .collect();
+        // H(−iω) = conj H(iω): the point before 0 for the first interval's stencil
+        let before = table[1].map(|r| r.map(|v| v.conj()));
+        table.insert(0, before);
         let steady = model.steady_jacobian();
         Self {
             model,
@@ -73,25 +65,24 @@ impl ContactDynamics {
         self.model.transfer(s)
     }
 
-    /// `H(i 2π f)` from the table (exact beyond it).
+    /// `H(i 2π f)` from the table (cubic Lagrange on the four nearest points; exact beyond it).
     pub fn on_axis(&self, frequency: f64) -> H3 {
         let x = frequency / self.df;
-        let k = x.floor() as usize;
-        if k + 1 >= self.table.len() || frequency < 0.0 {
+        let k = x.floor() as usize; // interval [k, k + 1], table index k + 1
+        if !(frequency >= 0.0) || k + 3 >= self.table.len() {
             return self.model.transfer(C64::new(0.0, TAU * frequency));
         }
         let t = x - k as f64;
-        let hw = TAU * self.df; // dω per table step
-        let (h00, h10, h01, h11) = (
-            (1.0 + 2.0 * t) * (1.0 - t) * (1.0 - t),
-            t * (1.0 - t) * (1.0 - t),
-            t * t * (3.0 - 2.0 * t),
-            t * t * (t - 1.0),
-        );
-        let (a, b) = (&self.table[k], &self.table[k + 1]);
+        let w = [
+            -t * (t - 1.0) * (t - 2.0) / 6.0,
+            (t + 1.0) * (t - 1.0) * (t - 2.0) / 2.0,
+            -(t + 1.0) * t * (t - 2.0) / 2.0,
+            (t + 1.0) * t * (t - 1.0) / 6.0,
+        ];
+        let p = &self.table[k..k + 4];
         std::array::from_fn(|i| {
             std::array::from_fn(|j| {
-                a.0[i][j] * h00 + a.1[i][j] * (h10 * hw) + b.0[i][j] * h01 + b.1[i][j] * (h11 * hw)
+                p[0][i][j] * w[0] + p[1][i][j] * w[1] + p[2][i][j] * w[2] + p[3][i][j] * w[3]
             })
         })
     }
