@@ -18,10 +18,75 @@ type H3 = [[C64; 3]; 3];
 /// Table spacing: `Δf = 1/(TABLE_POINTS_PER_TRANSIT · T)`.
 pub const TABLE_POINTS_PER_TRANSIT: f64 = 6.0;
 
+/// A tangential law with a finite state: `H(s) = D + Σ_k c_k b_kᵀ/(s − a_k)` (real poles
+/// `a_k < 0`, `c_k` outputs × `b_k` inputs): for checks against the eigenvalues of a state
+/// matrix that includes the contact's states (`tests/contact_dynamics.rs`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RationalLaw {
+    pub d: [[f64; 3]; 3],
+    pub poles: Vec<f64>,
+    pub outputs: Vec<[f64; 3]>,
+    pub inputs: Vec<[f64; 3]>,
+    /// Direction of the steady creepage `[ξ, η]` (for the contact gain).
+    pub creep: [f64; 2],
+}
+
+impl RationalLaw {
+    fn transfer(&self, s: C64) -> H3 {
+        let mut h: H3 = self.d.map(|r| r.map(C64::from));
+        for ((&a, c), b) in self.poles.iter().zip(&self.outputs).zip(&self.inputs) {
+            let f = 1.0 / (s - a);
+            for i in 0..3 {
+                for j in 0..3 {
+                    h[i][j] += f * (c[i] * b[j]);
+                }
+            }
+        }
+        h
+    }
+}
+
+/// What gives `H(s)`.
+#[derive(Debug, Clone, PartialEq)]
+pub enum DynamicLaw {
+    /// The non-steady contact of `contact::mechanics::nonsteady` (the squeal model's).
+    Nonsteady(NonsteadyContact),
+    /// A finite-state law (checks).
+    Rational(RationalLaw),
+}
+
+impl DynamicLaw {
+    fn transfer(&self, s: C64) -> H3 {
+        match self {
+            DynamicLaw::Nonsteady(m) => m.transfer(s),
+            DynamicLaw::Rational(r) => r.transfer(s),
+        }
+    }
+
+    /// The slowest time scale (s): the transit time through the patch, or `1/|a_k|`.
+    fn time_scale(&self) -> f64 {
+        match self {
+            DynamicLaw::Nonsteady(m) => {
+                let (dx, dt) = m.cell();
+                let r = m.time_ratio();
+                r[0].max(r[1]).max(1.0) * dt * (2.0 * m.semi_axes()[0] / dx)
+            }
+            DynamicLaw::Rational(r) => r.poles.iter().fold(1e-6, |t, a| t.max(1.0 / a.abs())),
+        }
+    }
+
+    fn creep(&self) -> [f64; 2] {
+        match self {
+            DynamicLaw::Nonsteady(m) => [m.creepage()[0], m.creepage()[1]],
+            DynamicLaw::Rational(r) => r.creep,
+        }
+    }
+}
+
 /// One contact's frequency-dependent tangential law.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ContactDynamics {
-    model: NonsteadyContact,
+    law: DynamicLaw,
     df: f64,
     /// `H(i 2π k Δf)` for `k = −1 ..` (index `k + 1`; `k = −1` is the conjugate of `k = 1`).
     table: Vec<H3>,
@@ -29,30 +94,33 @@ pub struct ContactDynamics {
 }
 
 impl ContactDynamics {
-    /// Tabulate `model` on `[0, f_max]` (Hz).
+    /// Tabulate the non-steady contact `model` on `[0, f_max]` (Hz).
     pub fn new(model: NonsteadyContact, f_max: f64) -> Self {
-        let (dx, dt) = model.cell();
-        let r = model.time_ratio();
-        let transit = r[0].max(r[1]).max(1.0) * dt * (2.0 * model.semi_axes()[0] / dx);
+        Self::from_law(DynamicLaw::Nonsteady(model), f_max)
+    }
+
+    /// Tabulate any `law` on `[0, f_max]` (Hz).
+    pub fn from_law(law: DynamicLaw, f_max: f64) -> Self {
+        let transit = law.time_scale();
         let df = 1.0 / (TABLE_POINTS_PER_TRANSIT * transit);
         let n = (f_max / df).ceil() as usize + 3;
         let mut table: Vec<H3> = (0..=n)
-            .map(|k| model.transfer(C64::new(0.0, TAU * df * k as f64)))
+            .map(|k| law.transfer(C64::new(0.0, TAU * df * k as f64)))
             .collect();
         // H(−iω) = conj H(iω): the point before 0 for the first interval's stencil
         let before = table[1].map(|r| r.map(|v| v.conj()));
         table.insert(0, before);
-        let steady = model.steady_jacobian();
+        let steady = law.transfer(C64::new(0.0, 0.0)).map(|r| r.map(|v| v.re));
         Self {
-            model,
+            law,
             df,
             table,
             steady,
         }
     }
 
-    pub fn model(&self) -> &NonsteadyContact {
-        &self.model
+    pub fn law(&self) -> &DynamicLaw {
+        &self.law
     }
 
     /// `H(0)`, the steady slope `J` of this model.
@@ -62,7 +130,7 @@ impl ContactDynamics {
 
     /// `H(s)` exactly.
     pub fn at(&self, s: C64) -> H3 {
-        self.model.transfer(s)
+        self.law.transfer(s)
     }
 
     /// `H(i 2π f)` from the table (cubic Lagrange on the four nearest points; exact beyond it).
@@ -70,7 +138,7 @@ impl ContactDynamics {
         let x = frequency / self.df;
         let k = x.floor() as usize; // interval [k, k + 1], table index k + 1
         if !(frequency >= 0.0) || k + 3 >= self.table.len() {
-            return self.model.transfer(C64::new(0.0, TAU * frequency));
+            return self.law.transfer(C64::new(0.0, TAU * frequency));
         }
         let t = x - k as f64;
         let w = [
@@ -90,8 +158,7 @@ impl ContactDynamics {
     /// `Re(γ̂ᵀ H γ̂) / γ̂ᵀ H(0) γ̂` at `frequency`, `γ̂` the direction of the steady `[ξ, η]`:
     /// how much of the steady slope along the creep direction the contact keeps there.
     pub fn gain(&self, frequency: f64) -> f64 {
-        let c = self.model.creepage();
-        let creep = [c[0], c[1]];
+        let creep = self.law.creep();
         let g = creep[0].hypot(creep[1]);
         if g == 0.0 {
             return f64::NAN;
@@ -110,6 +177,12 @@ impl ContactDynamics {
 
     /// The same contact with constant friction (μ frozen per cell).
     pub fn constant_friction(&self, f_max: f64) -> contact::Result<ContactDynamics> {
-        Ok(ContactDynamics::new(self.model.constant_friction()?, f_max))
+        match &self.law {
+            DynamicLaw::Nonsteady(m) => Ok(ContactDynamics::new(m.constant_friction()?, f_max)),
+            DynamicLaw::Rational(_) => Err(contact::Error::input(
+                "contact_dynamics",
+                "a rational law has no friction law to hold constant",
+            )),
+        }
     }
 }
