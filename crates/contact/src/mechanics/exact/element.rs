@@ -45,39 +45,86 @@ impl LocalFriction {
     }
 }
 
+/// A friction bound as the element problem sees it: `μ(t)` and `∂μ/∂t` at the slip `t = |s|`,
+/// an upper bound of μ over `t ≥ 0` (for the root bracket), and `∂μ/∂m`, the sensitivity to
+/// the memory state `m` (the previous μ of the material point; zero without memory).
+pub(crate) trait ElementLaw {
+    fn mu_t(&self, t: f64) -> (f64, f64);
+    fn mu_bound(&self) -> f64;
+    fn mu_m(&self, _t: f64) -> f64 {
+        0.0
+    }
+}
+
+impl ElementLaw for LocalFriction {
+    #[inline]
+    fn mu_t(&self, t: f64) -> (f64, f64) {
+        self.mu(t)
+    }
+    fn mu_bound(&self) -> f64 {
+        // Coulomb or falling (a_ratio ≤ 1): μ(0) is the largest
+        self.mu(0.0).0
+    }
+}
+
 /// The element problem. `q`: traction that would make the slip vanish, `d`: diagonal of the
 /// element's own slip response, `pn`: pressure. Returns `(p, |s|, slipping)`.
 #[inline]
-pub(crate) fn element(
+pub(crate) fn element<L: ElementLaw>(
     q: [f64; 2],
     d: [f64; 2],
     pn: f64,
-    fr: &LocalFriction,
+    fr: &L,
 ) -> ([f64; 2], f64, bool) {
-    let (p, t, slip, _) = element_jac(q, d, pn, fr, false);
-    (p, t, slip)
+    let e = element_lin(q, d, pn, fr, false);
+    (e.p, e.t, e.slip)
 }
 
-/// [`element`] and, if `jac`, its Jacobian `∂p/∂q` (row-major 2 × 2), analytic: with
-/// `z_k = d_k q_k/(t + g d_k)`, `p = g z` and `Φ(t, q) = Σ z_k² - 1 = 0` defining `t(q)`.
-#[inline]
-pub(crate) fn element_jac(
+/// The element problem with its full linearisation (memory included).
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct ElementLin {
+    pub p: [f64; 2],
+    pub t: f64,
+    pub slip: bool,
+    /// μ at the solution.
+    pub mu: f64,
+    /// `∂p/∂q` (row-major 2 × 2).
+    pub jq: [f64; 4],
+    /// `∂p/∂m` at fixed `q`.
+    pub jm: [f64; 2],
+    /// `∂μ/∂q` and `∂μ/∂m` of the solution's μ (total, through `t(q, m)`).
+    pub mu_q: [f64; 2],
+    pub mu_m: f64,
+}
+
+/// [`element`] with the derivatives of [`ElementLin`] (if `jac`).
+pub(crate) fn element_lin<L: ElementLaw>(
     q: [f64; 2],
     d: [f64; 2],
     pn: f64,
-    fr: &LocalFriction,
+    fr: &L,
     jac: bool,
-) -> ([f64; 2], f64, bool, [f64; 4]) {
-    let g0 = fr.mu(0.0).0 * pn;
+) -> ElementLin {
+    let g0 = fr.mu_t(0.0).0 * pn;
     let qn = q[0].hypot(q[1]);
     if qn <= g0 {
-        return (q, 0.0, false, [1.0, 0.0, 0.0, 1.0]);
+        return ElementLin {
+            p: q,
+            t: 0.0,
+            slip: false,
+            mu: fr.mu_t(0.0).0,
+            jq: [1.0, 0.0, 0.0, 1.0],
+            jm: [0.0; 2],
+            mu_q: [0.0; 2],
+            mu_m: fr.mu_m(0.0),
+        };
     }
-    // Σ (d_k q_k/(t + g(t) d_k))² = 1 for the slip t = |s| > 0. With g(t) ≤ g0 (Coulomb or
-    // falling friction), t0 = |Dq| - g0 max d gives f(t0) ≥ 0, and f(|Dq|) ≤ 0: a bracket.
+    // Σ (d_k q_k/(t + g(t) d_k))² = 1 for the slip t = |s| > 0. With g(t) ≤ gmax = μ_bound pn,
+    // t0 = |Dq| - gmax max d gives f(t0) ≥ 0, and f(|Dq|) ≤ 0: a bracket.
+    let gmax = fr.mu_bound() * pn;
     let dq = [d[0] * q[0], d[1] * q[1]];
     let f = |t: f64| -> (f64, f64) {
-        let (mu, dmu) = fr.mu(t);
+        let (mu, dmu) = fr.mu_t(t);
         let g = mu * pn;
         let dg = dmu * pn;
         let (mut v, mut dv) = (-1.0, 0.0);
@@ -90,7 +137,7 @@ pub(crate) fn element_jac(
         (v, dv)
     };
     let dqn = dq[0].hypot(dq[1]);
-    let (mut lo, mut hi) = ((dqn - g0 * d[0].max(d[1])).max(0.0), dqn);
+    let (mut lo, mut hi) = ((dqn - gmax * d[0].max(d[1])).max(0.0), dqn);
     let mut t = lo;
     for _ in 0..100 {
         let (v, dv) = f(t);
@@ -109,29 +156,50 @@ pub(crate) fn element_jac(
             break;
         }
     }
-    let (mu, dmu) = fr.mu(t);
+    let (mu, dmu) = fr.mu_t(t);
     let (g, dg) = (mu * pn, dmu * pn);
     let den = [t + g * d[0], t + g * d[1]];
     let z = [dq[0] / den[0], dq[1] / den[1]];
     let p = [g * z[0], g * z[1]];
+    let mut out = ElementLin {
+        p,
+        t,
+        slip: true,
+        mu,
+        ..Default::default()
+    };
     if !jac {
-        return (p, t, true, [0.0; 4]);
+        return out;
     }
     // ∂t/∂q_j = -Φ_qj/Φ_t; ∂z_k/∂q_j = δ_kj d_k/den_k - z_k (1 + g' d_k)/den_k ∂t/∂q_j
     let phi_t: f64 = (0..2)
         .map(|k| -2.0 * z[k] * z[k] * (1.0 + dg * d[k]) / den[k])
         .sum();
-    let mut m = [0.0; 4];
     for j in 0..2 {
         let phi_q = 2.0 * z[j] * d[j] / den[j];
         let dt = if phi_t != 0.0 { -phi_q / phi_t } else { 0.0 };
+        out.mu_q[j] = dmu * dt;
         for k in 0..2 {
             let delta = if k == j { d[k] / den[k] } else { 0.0 };
             let dz = delta - z[k] * (1.0 + dg * d[k]) / den[k] * dt;
-            m[2 * k + j] = dg * z[k] * dt + g * dz;
+            out.jq[2 * k + j] = dg * z[k] * dt + g * dz;
         }
     }
-    (p, t, true, m)
+    // memory state m: g_m = pn ∂μ/∂m at fixed t; ∂z_k/∂m|_t = -z_k d_k g_m/den_k
+    let mum = fr.mu_m(t);
+    if mum != 0.0 {
+        let gm = pn * mum;
+        let phi_m: f64 = (0..2)
+            .map(|k| -2.0 * z[k] * z[k] * d[k] * gm / den[k])
+            .sum();
+        let dt = if phi_t != 0.0 { -phi_m / phi_t } else { 0.0 };
+        out.mu_m = mum + dmu * dt;
+        for k in 0..2 {
+            let dz = -z[k] / den[k] * (dt * (1.0 + dg * d[k]) + d[k] * gm);
+            out.jm[k] = (gm + dg * dt) * z[k] + g * dz;
+        }
+    }
+    out
 }
 
 #[cfg(test)]
@@ -165,7 +233,7 @@ mod tests {
         // analytic Jacobian against central differences (Coulomb and falling)
         for fr in [fr, ff] {
             let q = [1.3, -0.7];
-            let (_, _, _, j) = element_jac(q, d, 1.0, &fr, true);
+            let j = element_lin(q, d, 1.0, &fr, true).jq;
             for c in 0..2 {
                 let h = 1e-6;
                 let (mut qp, mut qm) = (q, q);

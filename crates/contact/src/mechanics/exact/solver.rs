@@ -293,6 +293,27 @@ impl ExactSolver {
         })
     }
 
+    /// The grid and the (cached) normal solution of a Hertzian patch, for the transient
+    /// and frequency-response solvers. Validated.
+    pub(crate) fn normal_of(&self, patch: &Patch) -> Result<(Grid, NormalSolution)> {
+        self.check(patch, [0.0; 3], &LocalFriction::Coulomb { mu: 0.0 })?;
+        self.with_work(|w| {
+            let grid = normal_for(self, w, patch)?;
+            let normal = w.normal.as_ref().expect("solved above").1.clone();
+            Ok((grid, normal))
+        })
+    }
+
+    /// Validate a patch, creepages and friction law as [`ExactSolver::solve`] does.
+    pub(crate) fn validate(
+        &self,
+        patch: &Patch,
+        creepage: [f64; 3],
+        friction: &LocalFriction,
+    ) -> Result<()> {
+        self.check(patch, creepage, friction)
+    }
+
     /// [`ExactSolver::force`] with Coulomb friction μ.
     pub fn force_coulomb(&self, patch: &Patch, creepage: [f64; 3], mu: f64) -> Result<[f64; 3]> {
         self.force(patch, creepage, &LocalFriction::Coulomb { mu })

@@ -27,9 +27,10 @@
 
 use super::convolution::{Convolver, Spectrum};
 pub use super::element::LocalFriction;
-use super::element::{element, element_jac};
+use super::element::{ElementLaw, element, element_lin};
 use super::gmres::{GmresWork, Operator, gmres};
 use super::grid::Grid;
+use super::memory::MemoryLaw;
 use crate::error::{Error, Result};
 
 /// Kernel window kept in real space (the element and its neighbours): `WX` cells along `x`,
@@ -50,14 +51,26 @@ pub struct RollingKernel {
 impl RollingKernel {
     /// `a(kx, ky) = [A_n, A_xx, A_xy, A_yy]` at index offsets.
     pub fn new(conv: &mut Convolver, dx: f64, a: impl Fn(i64, i64) -> [f64; 4]) -> Self {
-        let b = |kx: i64, ky: i64, c: usize| (a(kx, ky)[c] - a(kx + 1, ky)[c]) / dx;
-        let bxx = conv.spectrum(|x, y| b(x, y, 1));
-        let bxy = conv.spectrum(|x, y| b(x, y, 2));
-        let byy = conv.spectrum(|x, y| b(x, y, 3));
+        Self::from_kernel(conv, |kx, ky| {
+            let (a0, a1) = (a(kx, ky), a(kx + 1, ky));
+            [
+                (a0[1] - a1[1]) / dx,
+                (a0[2] - a1[2]) / dx,
+                (a0[3] - a1[3]) / dx,
+            ]
+        })
+    }
+
+    /// Any tangential kernel `k(kx, ky) = [Kxx, Kxy, Kyy]` (slip per unit traction) at index
+    /// offsets: `B/dq` of steady rolling with a shift `dq ≠ dx`, or `A/dq` of a transient step.
+    pub fn from_kernel(conv: &mut Convolver, k: impl Fn(i64, i64) -> [f64; 3]) -> Self {
+        let bxx = conv.spectrum(|x, y| k(x, y)[0]);
+        let bxy = conv.spectrum(|x, y| k(x, y)[1]);
+        let byy = conv.spectrum(|x, y| k(x, y)[2]);
         let mut window = Vec::new();
         for ky in -(WY as i64)..=(WY as i64) {
             for kx in -(WX as i64)..=(WX as i64) {
-                window.push([b(kx, ky, 1), b(kx, ky, 2), b(kx, ky, 3)]);
+                window.push(k(kx, ky));
             }
         }
         Self {
@@ -69,7 +82,7 @@ impl RollingKernel {
     }
 
     #[inline]
-    fn w(&self, kx: i64, ky: i64) -> [f64; 3] {
+    pub(crate) fn w(&self, kx: i64, ky: i64) -> [f64; 3] {
         self.window[((ky + WY as i64) as usize) * (2 * WX + 1) + (kx + WX as i64) as usize]
     }
 }
@@ -93,6 +106,28 @@ pub struct TangentialSolution {
     pub newton_steps: usize,
     /// GMRES operator products used (each one FFT convolution pair).
     pub gmres_products: usize,
+    /// Friction coefficient per element at the solution (with friction memory: the memory
+    /// state, also outside the contact; without: the law's μ, static outside).
+    pub mu: Vec<f64>,
+}
+
+/// What a step adds to the steady problem: a known slip (a transient step's previous
+/// displacement, `-u_prev(x + dq)/dq`) and the friction memory.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct Extra<'a> {
+    pub known: Option<(&'a [f64], &'a [f64])>,
+    pub memory: Memory<'a>,
+}
+
+/// The friction memory of a solve (see [`super::memory`]); `c = dq/d_c`, `t0 = s0/V`.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) enum Memory<'a> {
+    #[default]
+    None,
+    /// Steady rolling: the upstream element's μ, marched from the leading edge (μ_s(0)).
+    Steady { c: f64, t0: f64 },
+    /// A transient step: the previous step's μ at the material point, per element.
+    Previous { mu_prev: &'a [f64], c: f64, t0: f64 },
 }
 
 /// Iteration controls of the tangential solver.
@@ -141,6 +176,12 @@ struct Newton<'a> {
     de: [f64; 2],
     /// Element Jacobians `∂Π/∂q` (row-major 2 × 2) at the current iterate.
     jp: Vec<[f64; 4]>,
+    memory: Memory<'a>,
+    /// With steady memory: `∂Π/∂m`, `∂μ/∂q`, `∂μ/∂m` per element (the march's chain).
+    jm: Vec<[f64; 2]>,
+    muq: Vec<[f64; 2]>,
+    mum: Vec<f64>,
+    mu: Vec<f64>,
     slipping: Vec<bool>,
     kx: Vec<f64>,
     ky: Vec<f64>,
@@ -148,6 +189,7 @@ struct Newton<'a> {
 
 impl Newton<'_> {
     /// `F(p)` into `f` (length 2n: x then y), the slip into `sx, sy`, and the element Jacobians.
+    /// Elements are visited row by row from the leading edge (the steady memory's march).
     fn residual(&mut self, p: &[f64], f: &mut [f64], sx: &mut [f64], sy: &mut [f64]) -> f64 {
         let n = self.nx * self.ny;
         let k = self.kernel;
@@ -155,23 +197,59 @@ impl Newton<'_> {
             .apply2(&k.bxx, &k.bxy, &k.bxy, &k.byy, &p[..n], &p[n..], sx, sy);
         let d = self.d;
         let mut f2 = 0.0;
-        for i in 0..n {
-            sx[i] += self.wx[i];
-            sy[i] += self.wy[i];
-            if self.pn[i] <= 0.0 {
-                f[i] = p[i];
-                f[n + i] = p[n + i];
-                self.jp[i] = [0.0; 4];
-                self.slipping[i] = false;
-                continue;
+        let mu_s0 = self.friction.mu_static();
+        for j in 0..self.ny {
+            let mut m_run = mu_s0;
+            for ii in (0..self.nx).rev() {
+                let i = j * self.nx + ii;
+                sx[i] += self.wx[i];
+                sy[i] += self.wy[i];
+                // outside the contact: no slip (μ of the law at rest, as CONTACT's exterior)
+                let q = if self.pn[i] > 0.0 {
+                    [p[i] - sx[i] / d[0], p[n + i] - sy[i] / d[1]]
+                } else {
+                    [0.0; 2]
+                };
+                let e = match self.memory {
+                    Memory::None => element_lin(q, d, self.pn[i], self.friction, true),
+                    Memory::Steady { c, t0 } => {
+                        let law = MemoryLaw {
+                            base: self.friction,
+                            m: m_run,
+                            c,
+                            t0,
+                        };
+                        element_lin(q, d, self.pn[i].max(0.0), &law, true)
+                    }
+                    Memory::Previous { mu_prev, c, t0 } => {
+                        let law = MemoryLaw {
+                            base: self.friction,
+                            m: mu_prev[i],
+                            c,
+                            t0,
+                        };
+                        element_lin(q, d, self.pn[i].max(0.0), &law, true)
+                    }
+                };
+                m_run = e.mu;
+                self.mu[i] = e.mu;
+                self.jm[i] = e.jm;
+                self.muq[i] = e.mu_q;
+                self.mum[i] = e.mu_m;
+                if self.pn[i] <= 0.0 {
+                    f[i] = p[i];
+                    f[n + i] = p[n + i];
+                    self.jp[i] = [0.0; 4];
+                    self.slipping[i] = false;
+                    self.muq[i] = [0.0; 2];
+                    continue;
+                }
+                f[i] = p[i] - e.p[0];
+                f[n + i] = p[n + i] - e.p[1];
+                f2 += f[i] * f[i] + f[n + i] * f[n + i];
+                self.slipping[i] = e.slip;
+                self.jp[i] = e.jq;
             }
-            let q = [p[i] - sx[i] / d[0], p[n + i] - sy[i] / d[1]];
-            let (pe, _, slip, jac) = element_jac(q, d, self.pn[i], self.friction, true);
-            f[i] = p[i] - pe[0];
-            f[n + i] = p[n + i] - pe[1];
-            f2 += f[i] * f[i] + f[n + i] * f[n + i];
-            self.slipping[i] = slip;
-            self.jp[i] = jac;
         }
         f2.sqrt()
     }
@@ -192,17 +270,31 @@ impl Operator for Newton<'_> {
             &mut self.kx,
             &mut self.ky,
         );
-        for i in 0..n {
-            if self.pn[i] <= 0.0 {
-                y[i] = v[i];
-                y[n + i] = v[n + i];
-                continue;
+        let steady_memory = matches!(self.memory, Memory::Steady { .. });
+        for jr in 0..self.ny {
+            // the steady memory's chain: δm of the element = δμ of its upstream neighbour
+            let mut dm = 0.0;
+            for ii in (0..self.nx).rev() {
+                let i = jr * self.nx + ii;
+                if self.pn[i] <= 0.0 {
+                    y[i] = v[i];
+                    y[n + i] = v[n + i];
+                    dm *= self.mum[i];
+                    continue;
+                }
+                let tx = v[i] - self.kx[i] / self.d[0];
+                let ty = v[n + i] - self.ky[i] / self.d[1];
+                let j = self.jp[i];
+                let (mut dx, mut dy) = (j[0] * tx + j[1] * ty, j[2] * tx + j[3] * ty);
+                if steady_memory {
+                    let (jm, mq) = (self.jm[i], self.muq[i]);
+                    dx += jm[0] * dm;
+                    dy += jm[1] * dm;
+                    dm = mq[0] * tx + mq[1] * ty + self.mum[i] * dm;
+                }
+                y[i] = v[i] - dx;
+                y[n + i] = v[n + i] - dy;
             }
-            let tx = v[i] - self.kx[i] / self.d[0];
-            let ty = v[n + i] - self.ky[i] / self.d[1];
-            let j = self.jp[i];
-            y[i] = v[i] - (j[0] * tx + j[1] * ty);
-            y[n + i] = v[n + i] - (j[2] * tx + j[3] * ty);
         }
     }
 
@@ -243,6 +335,33 @@ pub fn solve_tangential(
     opts: &TangentialOptions,
     out: &mut TangentialSolution,
 ) -> Result<()> {
+    solve_tangential_with(
+        grid,
+        pn,
+        kernel,
+        conv,
+        creepage,
+        friction,
+        opts,
+        &Extra::default(),
+        out,
+    )
+}
+
+/// [`solve_tangential`] with a known slip and friction memory ([`Extra`]); `kernel` is the
+/// slip's response to the unknown traction (steady `B/dx`, or `A/dq` of a transient step).
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn solve_tangential_with(
+    grid: &Grid,
+    pn: &[f64],
+    kernel: &RollingKernel,
+    conv: &mut Convolver,
+    creepage: [f64; 3],
+    friction: &LocalFriction,
+    opts: &TangentialOptions,
+    extra: &Extra<'_>,
+    out: &mut TangentialSolution,
+) -> Result<()> {
     let (nx, ny) = (grid.nx, grid.ny);
     let n = grid.len();
     let [xi, eta, phi] = creepage;
@@ -252,6 +371,12 @@ pub fn solve_tangential(
         for i in 0..nx {
             wx[j * nx + i] = xi - phi * grid.y(j);
             wy[j * nx + i] = eta + phi * (grid.x(i) + opts.spin_offset * grid.dx);
+        }
+    }
+    if let Some((kx, ky)) = extra.known {
+        for m in 0..n {
+            wx[m] += kx[m];
+            wy[m] += ky[m];
         }
     }
     let d0 = kernel.w(0, 0);
@@ -267,6 +392,7 @@ pub fn solve_tangential(
     } else {
         // FASTSIM-like march: s_I = w_I + D p_I + E p_{I+e}, element problem exact.
         for j in 0..ny {
+            let mut m_run = friction.mu_static();
             for i in (0..nx).rev() {
                 let m = j * nx + i;
                 if pn[m] <= 0.0 {
@@ -278,7 +404,24 @@ pub fn solve_tangential(
                     (0.0, 0.0)
                 };
                 let q = [-wx[m] / d[0] - ux, -wy[m] / d[1] - uy];
-                let (pe, _, _) = element(q, d, pn[m], friction);
+                let pe = match extra.memory {
+                    Memory::None => element(q, d, pn[m], friction).0,
+                    Memory::Steady { c, t0 } | Memory::Previous { c, t0, .. } => {
+                        let mm = match extra.memory {
+                            Memory::Previous { mu_prev, .. } => mu_prev[m],
+                            _ => m_run,
+                        };
+                        let law = MemoryLaw {
+                            base: friction,
+                            m: mm,
+                            c,
+                            t0,
+                        };
+                        let (pe, t, _) = element(q, d, pn[m], &law);
+                        m_run = law.mu_t(t).0;
+                        pe
+                    }
+                };
                 p[m] = pe[0];
                 p[n + m] = pe[1];
             }
@@ -310,6 +453,11 @@ pub fn solve_tangential(
         d,
         de,
         jp: vec![[0.0; 4]; n],
+        memory: extra.memory,
+        jm: vec![[0.0; 2]; n],
+        muq: vec![[0.0; 2]; n],
+        mum: vec![0.0; n],
+        mu: vec![0.0; n],
         slipping: vec![false; n],
         kx: vec![0.0; n],
         ky: vec![0.0; n],
@@ -409,6 +557,7 @@ pub fn solve_tangential(
     out.n_slip = nslip;
     out.newton_steps = iters;
     out.gmres_products = products;
+    out.mu.clone_from(&nw.mu);
     if finf > opts.tol * gmax {
         out.px.clear(); // no warm start from a failed solve
         out.py.clear();
