@@ -34,6 +34,16 @@ use super::transient::{TransientFriction, TransientSetup, harmonic_response};
 use crate::error::{Error, Result, positive};
 use crate::mechanics::patch::Patch;
 use rustfft::num_complex::Complex64 as C;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// GMRES restart length and products per solve of the linear route. The FASTSIM-march
+/// preconditioner is good in slip and at low reduced frequency; a large adhesion zone at
+/// `ωa/V ≈ 5–40` needs hundreds of products (full adhesion, circular patch 60 × 60: 250–2000).
+const RESTART: usize = 80;
+const MAX_PRODUCTS: usize = 8000;
+
+/// GMRES products used by the linear route in this process (for the speed report).
+pub static PRODUCTS: AtomicUsize = AtomicUsize::new(0);
 
 /// How [`frequency_response`] computes `H`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -222,6 +232,7 @@ impl Linearised {
         let mut b = vec![0.0; 4 * n];
         let mut x = vec![0.0; 4 * n];
         let mut result = Ok(());
+        let mut products = 0;
         for input in 0..3 {
             // δq = −D⁻¹ σ δw of a unit input; b = P(δq)
             let mut dq = vec![C::new(0.0, 0.0); 2 * n];
@@ -242,11 +253,12 @@ impl Linearised {
             }
             let bc = op.respond(&dq);
             split(&bc, &mut b);
-            let (_, rel) = gmres(&mut op, &b, &mut x, 60, 3000, rtol, work);
+            let (prods, rel) = gmres(&mut op, &b, &mut x, RESTART, MAX_PRODUCTS, rtol, work);
+            products += prods;
             if !(rel <= rtol * 10.0) {
                 result = Err(Error::Convergence {
                     what: "exact frequency response (GMRES)".into(),
-                    iterations: 3000,
+                    iterations: MAX_PRODUCTS,
                     residual: rel,
                     detail: format!("relative residual at {f} Hz, input {input}"),
                 });
@@ -268,6 +280,7 @@ impl Linearised {
                 h[out][input] = fz[out] * da / scale;
             }
         }
+        PRODUCTS.fetch_add(products, Ordering::Relaxed);
         result.map(|_| h)
     }
 }

@@ -47,6 +47,9 @@ pub struct TransientSetup {
     /// Rolled distance per step (m) and rolling speed (m/s).
     pub dq: f64,
     pub speed: f64,
+    /// The contact length `2a` (m) that sets the time route's step count: the Hertzian
+    /// `2a`, or the contact's extent on the grid for a gap.
+    pub length: f64,
     pub(crate) options: TangentialOptions,
     pub(crate) conv: Convolver,
     pub(crate) k: StepKernels,
@@ -75,7 +78,7 @@ impl TransientSetup {
     /// `(0, dx]`).
     pub fn hertz(solver: &ExactSolver, patch: &Patch, speed: f64, dq: Option<f64>) -> Result<Self> {
         let (grid, normal) = solver.normal_of(patch)?;
-        Self::build(
+        let mut s = Self::build(
             grid,
             normal.pressure,
             patch.normal_force,
@@ -84,7 +87,9 @@ impl TransientSetup {
             speed,
             dq,
             solver.options(),
-        )
+        )?;
+        s.length = 2.0 * patch.a;
+        Ok(s)
     }
 
     /// Any gap `h` (m) at the element centres of `grid` (as [`ExactSolver::solve_gap`]).
@@ -153,7 +158,8 @@ impl TransientSetup {
             let (u, v) = (a(x, y), a_s(x, y));
             part([0.0, u[1] - v[1], u[2] - v[2], u[3] - v[3]])
         });
-        Ok(Self {
+        let mut s = Self {
+            length: 0.0,
             grid,
             pressure,
             normal_force,
@@ -166,7 +172,9 @@ impl TransientSetup {
                 shifted,
                 steady,
             },
-        })
+        };
+        s.length = s.contact_length();
+        Ok(s)
     }
 
     /// The contact's extent along `x` (m): elements in contact, first to last column.
@@ -313,8 +321,8 @@ pub struct HarmonicFit {
 
 /// Route (a): roll `hold` steps at `creepage`, then perturb input `input` (0 ξ, 1 η, 2 φ in
 /// 1/m) as `c0 + δ sin ωt`, step-averaged (`(cos ωt_{k−1} − cos ωt_k)/(ω dt)`: the exact
-/// rigid shift over the step), for enough steps to roll `2a + 3 V/f` (`2a` the contact's
-/// extent along `x` on the grid), and fit `F0 + A cos ωt + B sin ωt` over the last two periods: `H = (B + iA)/δ`.
+/// rigid shift over the step), for enough steps to roll `2a + 3 V/f`
+/// ([`TransientSetup::length`] for `2a`), and fit `F0 + A cos ωt + B sin ωt` over the last two periods: `H = (B + iA)/δ`.
 pub fn harmonic_response(
     setup: &mut TransientSetup,
     creepage: [f64; 3],
@@ -342,7 +350,7 @@ pub fn harmonic_response(
         }
     }
     let (dt, w) = (setup.dt(), 2.0 * std::f64::consts::PI * frequency);
-    let length = setup.contact_length() + 3.0 * setup.speed / frequency;
+    let length = setup.length + 3.0 * setup.speed / frequency;
     let steps = (length / setup.dq).ceil() as usize;
     let mut rows = Vec::with_capacity(steps);
     for k in 1..=steps {
