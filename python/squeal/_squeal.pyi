@@ -120,6 +120,12 @@ def mech_linearise_fastsim_falling(
     mu0: NDArray[np.float64], lambda_: NDArray[np.float64], kappa: NDArray[np.float64],
     shear_modulus: float, poisson: float, nx: int, ny: int, bound: str,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]: ...
+def mech_creep_transfer_exact(
+    normal_force: float, a: float, b: float, shear_modulus: float, poisson: float,
+    creepage: tuple[float, float, float], friction: _FrictionLaw, speed: float,
+    frequencies: NDArray[np.float64], nx: int, ny: int, factor: float, dq: float,
+    memory_distance: float, memory_velocity: float, route: str, delta: float, hold: int,
+) -> NDArray[np.float64]: ...  # flat [k][out][in][re, im]; dq, memory_distance NaN: none
 
 # --- wheel ----------------------------------------------------------------------------
 

@@ -6,3 +6,4 @@ forces on the wheel; creepages of the wheel relative to the rail (Kalker's conve
 
 from squeal._geometry import *  # noqa: F401,F403
 from squeal._mechanics import *  # noqa: F401,F403
+from squeal._transfer import *  # noqa: F401,F403

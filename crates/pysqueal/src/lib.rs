@@ -15,6 +15,7 @@ mod rail;
 mod sound;
 mod stability;
 mod table;
+mod transfer;
 mod transient;
 mod wheel;
 
@@ -35,5 +36,6 @@ fn _squeal(m: &Bound<'_, PyModule>) -> PyResult<()> {
     curving::register(m)?;
     sound::register(m)?;
     transient::register(m)?;
+    transfer::register(m)?;
     Ok(())
 }
