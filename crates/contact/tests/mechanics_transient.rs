@@ -145,7 +145,7 @@ fn coulomb_response_matches_contact_transient() {
     let h = linear(&mut s, &coulomb(), &fs);
     let p1 = transfer::PRODUCTS.load(std::sync::atomic::Ordering::Relaxed);
     println!(
-        "{} frequencies in {:?} ({} GMRES products, 3 inputs each, one steady solve)",
+        "{} frequencies in {:?} ({} GMRES products (run alone), 3 inputs each, one steady solve)",
         fs.len(),
         t.elapsed(),
         p1 - p0
@@ -267,7 +267,7 @@ fn time_stepping_agrees_with_the_linear_route() {
              {:e}, hold deviation {:e}",
             fit.steps, fit.fit_residual, fit.hold_dev
         );
-        // measured 7.9e-5 (Coulomb), 3.7e-5 (memory): the finite δ and the transient left in
+        // measured 8.5e-5 (Coulomb), 2.5e-5 (memory): the finite δ and the transient left in
         // the fitted periods (CONTACT's stationarity ≈ 1e-3 of |H|), so 2.5e-4.
         assert!(w < 2.5e-4, "{law}: {w:e}");
         // the hold steps stay at the steady forces: the steady state is the stepping's own
@@ -393,4 +393,30 @@ fn bad_input_is_reported() {
     );
     assert!(FrictionMemory::new(0.0, 1e-3).is_err());
     assert!(FrictionMemory::new(1e-5, -1.0).is_err());
+}
+
+#[test]
+fn partial_slip_and_adhesion_converge_across_the_band() {
+    // The linear route's preconditioner in adhesion (deconvolution and transport march):
+    // the circle of the second patch in full adhesion and in partial slip (μ = 0.3: 2436
+    // adhesion, 148 slip elements), dq = dx, 0–25 kHz. Without the adhesion part GMRES
+    // needed 3000 products at 6.25 kHz; with it 83–115 per frequency (3 inputs).
+    let (n, a, g, nu, v) = (50_000.0, 5e-3, 81e9, 0.28, 20.0);
+    let patch = Patch::new(n, a, a, g, nu).unwrap();
+    let solver = ExactSolver::new(60, 60, 1.05).unwrap();
+    for mu in [1e3, 0.3] {
+        let fr = TransientFriction::new(LocalFriction::Coulomb { mu }, None);
+        let mut s = TransientSetup::hertz(&solver, &patch, v, None).unwrap();
+        let c0 = [1e-4, 2e-4, 0.0];
+        let fs = [0.0, 3000.0, 12_500.0, 25_000.0];
+        let h = frequency_response_with(&mut s, c0, &fr, &fs, &TransferOptions::default()).unwrap();
+        // high reduced frequency: Im H ξ → Fx tends to the spring V k_t/(ω μ0 N), as above
+        let kt = 4.0 * g * a / (2.0 - nu);
+        let w = 2.0 * std::f64::consts::PI * 25_000.0;
+        let spring = h[3][0][0] * mu * n * Complex64::new(0.0, w) / v / kt;
+        println!("μ = {mu}: H μN iω/(V k_t) at 25 kHz = {spring:.4}");
+        // measured |… + 1| = 0.8 % (full adhesion, dq = dx: transport and grid) and 1.4 %
+        // (μ = 0.3: the slip ring's tangent stiffness is below Mindlin's), so 2 %
+        assert!((spring + 1.0).norm() < 0.02, "{spring}");
+    }
 }

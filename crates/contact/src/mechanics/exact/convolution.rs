@@ -39,6 +39,33 @@ impl fmt::Debug for Convolver {
 #[derive(Clone, Debug)]
 pub struct Spectrum(Vec<C>);
 
+/// The inverse of the symmetric 2 × 2 kernel matrix `[[xx, xy], [xy, yy]]` wavenumber by
+/// wavenumber (the periodic deconvolution on the padded grid), as spectra for
+/// [`Convolver::apply2`]: a preconditioner (the padded inverse is not the grid's).
+pub(crate) fn invert2(
+    conv: &Convolver,
+    xx: &Spectrum,
+    xy: &Spectrum,
+    yy: &Spectrum,
+) -> [Spectrum; 3] {
+    // stored spectra carry 1/(mx my); so must the inverse: S⁻¹ = 1/(S (mx my)²)
+    let m2 = ((conv.mx * conv.my) as f64).powi(2);
+    let n = xx.0.len();
+    let (mut a, mut b, mut c) = (
+        Vec::with_capacity(n),
+        Vec::with_capacity(n),
+        Vec::with_capacity(n),
+    );
+    for k in 0..n {
+        let (p, q, r) = (xx.0[k], xy.0[k], yy.0[k]);
+        let det = (p * r - q * q) * m2;
+        a.push(r / det);
+        b.push(-q / det);
+        c.push(p / det);
+    }
+    [Spectrum(a), Spectrum(b), Spectrum(c)]
+}
+
 /// The smallest `2^a 3^b ≥ n`: rustfft's fastest (AVX radix-2/3) lengths; a prime factor such
 /// as 13 (104 = 8·13 for CONTACT's 52 rows) runs a scalar butterfly several times slower.
 fn smooth_size(n: usize) -> usize {

@@ -16,8 +16,9 @@
 //!   `K = (A − z⁻¹ A_s)/dq`, `z⁻¹ = e^{−iω dt}` (the previous step), `σ = (1 − z⁻¹)/(iω dt)`
 //!   (the step-averaged input). With friction memory the previous μ of the material point
 //!   enters, `δm_I = z⁻¹ δμ_{I+e_x}`, marched from the leading edge. One complex linear system
-//!   per frequency and input, by GMRES on the real 2×-sized system with a complex FASTSIM-march
-//!   preconditioner. Exact for `δ → 0` (away from elements exactly at the slip/adhesion
+//!   per frequency and input, by GMRES on the real 2×-sized system, preconditioned by a
+//!   complex FASTSIM march in slip and, in adhesion, by `K ≈ (A/dq)(I − z⁻¹S)` inverted as a
+//!   periodic deconvolution followed by the transport march. Exact for `δ → 0` (away from elements exactly at the slip/adhesion
 //!   boundary).
 //! * [`Route::Time`]: [`super::transient::harmonic_response`], the nonlinear stepping with a
 //!   small harmonic input and the README's fit (a reference: 100–300 nonlinear steps per entry).
@@ -36,13 +37,13 @@ use crate::mechanics::patch::Patch;
 use rustfft::num_complex::Complex64 as C;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-/// GMRES restart length and products per solve of the linear route. The FASTSIM-march
-/// preconditioner is good in slip and at low reduced frequency; a large adhesion zone at
-/// `ωa/V ≈ 5–40` needs hundreds of products (full adhesion, circular patch 60 × 60: 250–2000).
+/// GMRES restart length and products per solve of the linear route (with the preconditioner
+/// below: 25–40 products per solve in full slip, partial slip and full adhesion, 0–25 kHz).
 const RESTART: usize = 80;
 const MAX_PRODUCTS: usize = 8000;
 
-/// GMRES products used by the linear route in this process (for the speed report).
+/// GMRES products used by the linear route in this process (for the speed report; tests
+/// running in parallel add to it).
 pub static PRODUCTS: AtomicUsize = AtomicUsize::new(0);
 
 /// How [`frequency_response`] computes `H`.
@@ -225,8 +226,12 @@ impl Linearised {
             zinv,
             k0,
             kup,
+            adhesion: true,
             buf: vec![0.0; 8 * n],
         };
+        op.adhesion = op.adhesion
+            && (op.setup.dq - grid.dx).abs() <= 1e-9 * grid.dx
+            && (0..n).any(|m| pressure[m] > 0.0 && !self.el[m].slip);
         let scale = self.mu0 * op.setup.normal_force;
         let mut h = [[C::new(0.0, 0.0); 3]; 3];
         let mut b = vec![0.0; 4 * n];
@@ -303,6 +308,8 @@ struct Op<'a> {
     zinv: C,
     k0: [C; 2],
     kup: [C; 2],
+    /// Adhesion elements get the deconvolution-and-transport preconditioner (`dq = dx`).
+    adhesion: bool,
     buf: Vec<f64>,
 }
 
@@ -405,12 +412,43 @@ impl Operator for Op<'_> {
     }
 
     /// FASTSIM's march with the element's own and upstream-neighbour terms of `K`:
-    /// `(I − J_q (I − D⁻¹K0)) y_I = r_I − J_q D⁻¹ K_up y_{I+e}`, from the leading edge.
+    /// `(I − J_q (I − D⁻¹K0)) y_I = r_I − J_q D⁻¹ K_up y_{I+e}`, from the leading edge. In
+    /// adhesion (`dq = dx`) instead `K ≈ (A/dq)(I − z⁻¹ S)`, `S` the shift to the upstream
+    /// element (`A_s p = A S p` away from the trailing edge): `y = (I − z⁻¹S)⁻¹ (A/dq)⁻¹ D r`,
+    /// the inverse of `A/dq` by periodic deconvolution and `(I − z⁻¹S)⁻¹` the causal march
+    /// (the transport of the traction with the material). The local march alone stalls in a
+    /// large adhesion zone at `ωa/V ≈ 5–40`, where `K`'s non-local part dominates.
     fn precondition(&mut self, r: &[f64], y: &mut [f64]) {
         let (nx, ny) = (self.nx, self.ny);
         let n = nx * ny;
         let d = self.lin.d;
         let g = |k: usize| C::new(r[k], r[2 * n + k]);
+        let adh = |m: usize| self.pn[m] > 0.0 && !self.lin.el[m].slip;
+        let mut t = Vec::new();
+        if self.adhesion {
+            let (u, rest) = self.buf.split_at_mut(4 * n);
+            let (ux_r, u) = u.split_at_mut(n);
+            let (uy_r, u) = u.split_at_mut(n);
+            let (ux_i, uy_i) = u.split_at_mut(n);
+            for m in 0..n {
+                let on = if adh(m) { 1.0 } else { 0.0 };
+                ux_r[m] = on * d[0] * r[m];
+                uy_r[m] = on * d[1] * r[n + m];
+                ux_i[m] = on * d[0] * r[2 * n + m];
+                uy_i[m] = on * d[1] * r[3 * n + m];
+            }
+            let (tx_r, rest) = rest.split_at_mut(n);
+            let (ty_r, rest) = rest.split_at_mut(n);
+            let (tx_i, ty_i) = rest.split_at_mut(n);
+            let [ixx, ixy, iyy] = &self.setup.k.inverse;
+            let conv = &mut self.setup.conv;
+            conv.apply2(ixx, ixy, ixy, iyy, ux_r, uy_r, tx_r, ty_r);
+            conv.apply2(ixx, ixy, ixy, iyy, ux_i, uy_i, tx_i, ty_i);
+            t = (0..n)
+                .map(|m| C::new(tx_r[m], tx_i[m]))
+                .chain((0..n).map(|m| C::new(ty_r[m], ty_i[m])))
+                .collect();
+        }
         let mut out = vec![C::new(0.0, 0.0); 2 * n];
         for j in 0..ny {
             for i in (0..nx).rev() {
@@ -418,6 +456,17 @@ impl Operator for Op<'_> {
                 if self.pn[m] <= 0.0 {
                     out[m] = g(m);
                     out[n + m] = g(n + m);
+                    continue;
+                }
+                let up = i + 1 < nx && self.pn[m + 1] > 0.0;
+                if self.adhesion && adh(m) {
+                    let (yx, yy) = if up {
+                        (out[m + 1], out[n + m + 1])
+                    } else {
+                        (C::new(0.0, 0.0), C::new(0.0, 0.0))
+                    };
+                    out[m] = t[m] + self.zinv * yx;
+                    out[n + m] = t[n + m] + self.zinv * yy;
                     continue;
                 }
                 let jq = self.lin.el[m].jq;

@@ -12,7 +12,7 @@
 //! its default fixed edge position one `dx` ahead of the last interior element, so it is
 //! not modelled.
 
-use super::convolution::Convolver;
+use super::convolution::{Convolver, Spectrum, invert2};
 use super::grid::Grid;
 use super::influence::{InfluenceTable, coefficients};
 use super::memory::FrictionMemory;
@@ -34,6 +34,8 @@ pub(crate) struct StepKernels {
     pub current: RollingKernel,
     pub shifted: RollingKernel,
     pub steady: RollingKernel,
+    /// The periodic inverse of `A/dq` (xx, xy, yy): `dq A⁻¹`, for the adhesion preconditioner.
+    pub inverse: [Spectrum; 3],
 }
 
 /// One patch prepared for transient rolling and its frequency response: grid, pressure,
@@ -158,6 +160,7 @@ impl TransientSetup {
             let (u, v) = (a(x, y), a_s(x, y));
             part([0.0, u[1] - v[1], u[2] - v[2], u[3] - v[3]])
         });
+        let inverse = invert2(&conv, &current.bxx, &current.bxy, &current.byy);
         let mut s = Self {
             length: 0.0,
             grid,
@@ -171,6 +174,7 @@ impl TransientSetup {
                 current,
                 shifted,
                 steady,
+                inverse,
             },
         };
         s.length = s.contact_length();
