@@ -44,8 +44,8 @@ def test_matches_contact_transient_reference(refdir):
 
 def test_zero_frequency_equals_creep_force_slope():
     # H(0) against central differences of creep_force("exact") on the same grid (every input
-    # and output; Mz/(μN) is in m). Measured 4e-7 of the slopes (δ = 1e-6: O(δ²) and the
-    # steady solver's tolerance), so 1.5e-6 relative to the largest slope.
+    # and output; Mz/(μN) is in m). Measured 4.4e-7 (δ = 1e-6: O(δ²) and the steady
+    # solver's tolerance), so 1.3e-6; the issue asks 1e-3.
     t = sc.creep_transfer("exact", **CASE1, **STATE, friction=MU, speed=SPEED, frequencies=[0.0])
     h = {(r["input"], r["output"]): r["re"] for r in t.iter_rows(named=True)}
     scale = MU * CASE1["normal_force"]
@@ -61,21 +61,21 @@ def test_zero_frequency_equals_creep_force_slope():
             # put Mz (m) and the spin (1/m) on the forces' footing with a
             s = (1 / CASE1["a"] if out == "mz" else 1.0) * (CASE1["a"] if name == "phi" else 1.0)
             worst = max(worst, abs(h[(name, out)] - fd) * s)
-    assert worst < 1.5e-6 * 80.5, worst
+    assert worst < 1.3e-6, worst
 
 
 def test_memory_option_changes_the_falling_law():
     # CONTACT's falling law (μ0 = 0.35, μ∞/μ0 = 0.35, half-value slip 116.67 mm/s) with and
-    # without its friction memory (d_c = 10 µm): the steady η → Fy slope is 5.79 without and
-    # 9.08 with memory (CONTACT's steady_c1_falling / _fallmem10; measured to 4e-5 and 1e-3
-    # of |H(0)| in the Rust tests).
+    # without its friction memory (d_c = 10 µm): the steady η → Fy slope is 5.789 without and
+    # 9.076 with memory (CONTACT's steady_c1_falling / _fallmem10). Measured 2.2e-4 and
+    # 9.1e-3 (CONTACT's slip-velocity loop stops at 1e-3 relative), so 6.5e-4 and 0.027.
     law = sc.ExponentialFriction(mu0=0.35, a_ratio=0.35, b_decay=np.log(2) / 0.11667)
     kw = dict(**CASE1, **STATE, friction=law, speed=SPEED, frequencies=[0.0])
     h = sc.creep_transfer("exact", **kw).filter((pl.col("input") == "eta") & (pl.col("output") == "fy"))
     hm = sc.creep_transfer("exact", **kw, memory_distance=1e-5).filter(
         (pl.col("input") == "eta") & (pl.col("output") == "fy"))
-    assert abs(h["re"][0] - 5.7887) < 0.02 * 5.79
-    assert abs(hm["re"][0] - 9.0762) < 0.02 * 9.08
+    assert abs(h["re"][0] - 5.78869) < 6.5e-4
+    assert abs(hm["re"][0] - 9.07625) < 0.027
 
 
 @pytest.mark.parametrize("change, name", [
