@@ -44,7 +44,7 @@ def main() -> None:
                 done = int((r["n_unstable"] >= 0).sum())
                 k = int((r["n_unstable"] > 0).sum())
                 lo, hi = outputs.wilson(pl.lit(k), pl.lit(done))
-                lo, hi = pl.select(lo, hi).row(0)
+                lo, hi = pl.select(lo.alias("lo"), hi.alias("hi")).row(0)
                 mech = i.group_by("mechanism").len().sort("mechanism")
                 rows.append({
                     "contact_dynamics": dyn, "route": "paper inputs" if paper_inputs else "full chain",
