@@ -247,3 +247,16 @@ impl Model {
         }
     }
 }
+
+impl Model {
+    /// The same model with constant friction: every contact's creep Jacobian replaced by
+    /// its constant-friction one (μ held at the state's value, λ = 0 in eq. (1);
+    /// [`LinearContact::constant_friction`]); steady forces and normal terms unchanged.
+    pub fn with_constant_friction(&self) -> Model {
+        let mut m = self.clone();
+        for c in &mut m.contacts {
+            c.linear.jacobian = c.linear.constant_friction();
+        }
+        m
+    }
+}

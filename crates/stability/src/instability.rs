@@ -1,28 +1,31 @@
 //! What a Nyquist sweep reports: crossings of the real axis beyond +1, the instabilities
 //! they predict and their mechanism (the classifier itself is `crate::mechanism`).
 
-/// Objective mechanism classification of an instability.
+/// What drives an instability, decided by tests on the model (`crate::cause`), not by a
+/// threshold on a mode's damping.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Mechanism {
-    /// The dominant wheel mode (or a combination of its degenerate cos/sin group), alone on
-    /// the rail with the full contact, is negatively damped: a single-mode friction
-    /// instability. The energy comes from the falling creep slope or, where that slope is
-    /// near zero, from the friction force's normal-load variation through the rail; either
-    /// way, in the paper's cases it needs the falling friction (with λ = 0 the creep slope
-    /// damps it). Caveat: on a flexible rail a contact with zero creep slope can destabilise
-    /// one mode through the normal-load variation alone; it is labelled so too.
+    /// The instability needs the falling friction (it is gone with μ held at the state's
+    /// value, λ = 0) and survives with only its dominant wheel mode kept (or that mode's
+    /// degenerate cos/sin group or rotating pair): one mode fed by the falling slope.
     FallingFriction,
-    /// The dominant mode (or degenerate group) alone is stable: the instability needs modes
-    /// of different frequencies exchanging energy through the contact coupling.
+    /// It needs the falling friction and several wheel modes of different frequencies
+    /// sharing the falling slope: it is gone with its dominant mode (group) alone.
+    FallingFrictionShared,
+    /// It survives with constant friction (λ = 0): the non-symmetric (circulatory) part of
+    /// the contact law (e.g. the friction force's normal-load variation f0·ΔN) couples modes
+    /// — normal–tangential mode coupling.
     ModeCoupling,
 }
 
+squeal_core::named!(Mechanism, "mechanism",
+    FallingFriction => "falling_friction",
+    FallingFrictionShared => "falling_friction_shared",
+    ModeCoupling => "mode_coupling");
+
 impl Mechanism {
     pub fn name(self) -> &'static str {
-        match self {
-            Mechanism::FallingFriction => "falling_friction",
-            Mechanism::ModeCoupling => "mode_coupling",
-        }
+        squeal_core::names::Named::as_str(self)
     }
 }
 
@@ -58,7 +61,8 @@ pub struct Instability {
     pub mode_frequency: f64,
     /// Its damping ratio with the whole contact law closed through the rail,
     /// `ζ − Re ψᵀKψ/(2ω_r)`, `K = (I − A Y_r)⁻¹ A` (`crate::mechanism`); for a degenerate
-    /// pair, of its most negatively damped combination.
+    /// pair, of its most negatively damped combination. Informative only: it does not
+    /// decide [`Mechanism`].
     pub effective_damping: f64,
     pub mechanism: Mechanism,
 }

@@ -6,6 +6,7 @@
 //! Errors are [`contact::Error`], shared by the whole chain.
 
 pub mod beam;
+pub mod cause;
 pub mod closed_loop;
 pub mod complex_s;
 pub mod coupling;

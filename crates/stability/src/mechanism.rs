@@ -1,19 +1,15 @@
-//! What drives an instability: the dominant wheel mode at a Nyquist crossing and whether it
-//! (or its degenerate cos/sin group) is unstable on its own, coupled to the rail through the
-//! full linearised contact — or needs other wheel modes.
+//! The dominant wheel mode of an instability and its effective damping, an informative
+//! number; the mechanism itself is decided by tests on the model (`crate::cause`).
 //!
 //! The modal equation of mode `r` alone is `(ω_r² − ω² + 2iζω_rω) q = iω ψᵀK(ω)ψ q`, where
 //! `K = (I − A Y_r)⁻¹ A` is the contact law `A(ω)` (creep velocity *and* normal-load terms)
 //! closed through the rail mobility `Y_r`: the force per wheel contact velocity. Near ω_r,
 //! `Re ψᵀKψ` acts as negative damping, so the effective damping ratio is
 //! `ζ − Re ψᵀKψ / (2ω_r)`; for a degenerate group, `ψᵀKψ` is the group's matrix and its
-//! eigenvalue of largest real part decides (degenerate perturbation: each eigenvector is a
-//! mode of the group). On a rigid rail with only velocity terms this is the old rule,
-//! `ζ − ψᵀA_vψ/(2ω_r)`. The old rule, without the rail and the normal-load terms, labelled the
-//! same (1,0) instability of Case 1 `mode_coupling` whenever the lateral creep slope was near
-//! zero: the group's "most fed-back" member was then the sin member, which the contact does
-//! not touch, giving ζ_eff = ζ exactly, while the instability came from the friction force's
-//! normal-load variation (μ ΔN) through the rail's normal response.
+//! eigenvalue of largest real part is taken (degenerate perturbation: each eigenvector is a
+//! mode of the group). A sign of this number used to decide the label (negative: falling
+//! friction, else mode coupling); it called "mode coupling" instabilities that vanish with
+//! constant friction (issue 25), so it is now reported only.
 
 use crate::coupling::{Law, Model};
 use crate::eig::ComplexEig;
@@ -203,10 +199,6 @@ pub(crate) fn describe(
         mode: r,
         mode_frequency: wheel.frequency()[r],
         effective_damping,
-        mechanism: if effective_damping < 0.0 {
-            Mechanism::FallingFriction
-        } else {
-            Mechanism::ModeCoupling
-        },
+        mechanism: crate::cause::classify(model, r, frequency, growth_rate),
     }
 }

@@ -13,6 +13,8 @@ use contact::{Error, Result};
 use num_complex::Complex64 as C64;
 use std::f64::consts::TAU;
 
+mod subset;
+
 /// Number of degrees of freedom per contact: longitudinal, lateral, normal, spin.
 pub const DOF: usize = 4;
 

@@ -11,6 +11,10 @@
 //! ~1e-16 κ/h ≈ 1e-12 (accuracy test: `mechanics_linearise.rs`, against the analytic linear and SHE
 //! Jacobians and a Richardson-extrapolated FASTSIM Jacobian).
 //!
+//! Every route also gives the constant-friction Jacobian (μ held at the state's value, the
+//! law without `∂F/∂μ · ∇μ`): FASTSIM's before the friction term is added, SHE's with
+//! `∇μ = 0`, and the difference routes by differencing again with `FrictionLaw::Constant`.
+//!
 //! The Hertz stiffness is that of the prescribed semi-axes and load, `E* = G/(1-ν)`.
 
 use super::creep::{CreepModel, check_creepage};
@@ -73,6 +77,7 @@ fn analytic(
     speed: f64,
     force: [f64; 3],
     jac: [[f64; 3]; 3],
+    constant_friction: [[f64; 3]; 3],
 ) -> Result<LinearContact> {
     let n = patch.normal_force;
     let hz = hertz_from_semi_axes(
@@ -87,23 +92,17 @@ fn analytic(
         hz.stiffness,
         jac.map(|r| r.map(|v| v / n)),
         force.map(|v| v / n),
-    )
+    )?
+    .with_constant_friction_jacobian(constant_friction.map(|r| r.map(|v| v / n)))
 }
 
-fn assemble<F: FnMut([f64; 3]) -> [f64; 3]>(
+/// `∂F/∂c / N` by central differences (steps in the module doc).
+fn fd_jacobian<F: FnMut([f64; 3]) -> [f64; 3]>(
     patch: &Patch,
-    speed: f64,
     creepage: [f64; 3],
     mut force: F,
-) -> Result<LinearContact> {
+) -> [[f64; 3]; 3] {
     let n = patch.normal_force;
-    let hz = hertz_from_semi_axes(
-        n,
-        patch.a,
-        patch.b,
-        contact_modulus_shear(patch.shear_modulus, patch.poisson)?,
-    )?;
-    let f0 = force(creepage).map(|v| v / n);
     let steps = [FD_STEP, FD_STEP, FD_STEP / (patch.a * patch.b).sqrt()];
     let mut jac = [[0.0; 3]; 3];
     for j in 0..3 {
@@ -115,7 +114,36 @@ fn assemble<F: FnMut([f64; 3]) -> [f64; 3]>(
             jac[i][j] = (fp[i] - fm[i]) / (2.0 * steps[j] * n);
         }
     }
-    LinearContact::new(n, speed, hz.stiffness, jac, f0)
+    jac
+}
+
+/// Central differences of `force(c, law)` with the friction law, and again with μ held at
+/// its value at `creepage` (the constant-friction Jacobian).
+fn assemble<F: FnMut([f64; 3], &FrictionLaw) -> [f64; 3]>(
+    patch: &Patch,
+    speed: f64,
+    creepage: [f64; 3],
+    friction: &FrictionLaw,
+    mut force: F,
+) -> Result<LinearContact> {
+    let n = patch.normal_force;
+    let hz = hertz_from_semi_axes(
+        n,
+        patch.a,
+        patch.b,
+        contact_modulus_shear(patch.shear_modulus, patch.poisson)?,
+    )?;
+    let f0 = force(creepage, friction).map(|v| v / n);
+    let jac = fd_jacobian(patch, creepage, |c| force(c, friction));
+    let constant = FrictionLaw::Constant {
+        mu: friction.mu(creepage, patch.a, patch.b, speed),
+    };
+    let jac_const = if constant == *friction {
+        jac
+    } else {
+        fd_jacobian(patch, creepage, |c| force(c, &constant))
+    };
+    LinearContact::new(n, speed, hz.stiffness, jac, f0)?.with_constant_friction_jacobian(jac_const)
 }
 
 /// Linearise any model with any friction law at the steady creepages.
@@ -135,31 +163,32 @@ pub fn linearise(
             let f = patch
                 .stiffness
                 .linear(creepage[0], creepage[1], creepage[2]);
-            analytic(patch, speed, f, linear_matrix(patch))
+            let l = linear_matrix(patch);
+            analytic(patch, speed, f, l, l)
         }
         CreepModel::ShenHedrickElkins => {
             let (a, b) = (patch.a, patch.b);
             let mu = friction.mu(creepage, a, b, speed);
             let dmu = friction.mu_gradient(creepage, a, b, speed);
             let f = model.force_mu(patch, creepage, mu);
-            analytic(patch, speed, f, she_jacobian(patch, creepage, mu, dmu))
+            let jac = she_jacobian(patch, creepage, mu, dmu);
+            let jac_const = she_jacobian(patch, creepage, mu, [0.0; 3]);
+            analytic(patch, speed, f, jac, jac_const)
         }
         CreepModel::Fastsim(grid) => fastsim_linear(grid, patch, speed, creepage, friction),
-        CreepModel::Polach { .. } => assemble(patch, speed, creepage, |c| {
-            model.force_law(patch, c, friction, speed)
+        CreepModel::Polach { .. } => assemble(patch, speed, creepage, friction, |c, law| {
+            model.force_law(patch, c, law, speed)
         }),
         // Central differences as for Polach (the solver converges to 1e-9 of μ p0, so the
         // difference error is ~1e-9 μN/(1e-7) ≈ 1e-2 N per unit creepage, i.e. ~1e-7 of the
         // slope); failures are reported, not turned into NaN.
         CreepModel::Exact(solver) => {
             let mut err = None;
-            let lin = assemble(patch, speed, creepage, |c| {
-                solver
-                    .force_law(patch, c, friction, speed)
-                    .unwrap_or_else(|e| {
-                        err.get_or_insert(e);
-                        [f64::NAN; 3]
-                    })
+            let lin = assemble(patch, speed, creepage, friction, |c, law| {
+                solver.force_law(patch, c, law, speed).unwrap_or_else(|e| {
+                    err.get_or_insert(e);
+                    [f64::NAN; 3]
+                })
             });
             match err {
                 Some(e) => Err(e),
@@ -180,14 +209,15 @@ fn fastsim_linear(
 ) -> Result<LinearContact> {
     if grid.flexibility() != Flexibility::PerDirection {
         // the weighted flexibility depends on the creepages: central differences
-        return assemble(patch, speed, c, |cc| {
-            let mu = friction.mu(cc, patch.a, patch.b, speed);
+        return assemble(patch, speed, c, friction, |cc, law| {
+            let mu = law.mu(cc, patch.a, patch.b, speed);
             grid.force(patch, cc, mu)
         });
     }
     let (a, b) = (patch.a, patch.b);
     let mu = friction.mu(c, a, b, speed);
     let (f, mut jac) = grid.force_jacobian(patch, c, mu);
+    let jac_const = jac;
     if mu > 0.0 {
         let dmu = friction.mu_gradient(c, a, b, speed);
         for row in jac.iter_mut().zip(f) {
@@ -199,7 +229,7 @@ fn fastsim_linear(
             }
         }
     }
-    analytic(patch, speed, f, jac)
+    analytic(patch, speed, f, jac, jac_const)
 }
 
 /// Fast entry point for the Monte Carlo: FASTSIM on a reusable `grid` with the paper's
