@@ -181,10 +181,12 @@ def test_real_profiles(model):
 
 
 def test_table3_beside_the_paper_as_documented():
-    """docs/curving.md and the README: our steady state of the third axle's inner wheel beside the
-    paper's Table 3 (strip-wise contact) — N of Cases 1–2 within 0.9 %, angle of attack and η
-    10–20 % low, ξ 1–6 % high (each bound the printed figure's rounding: 0.9 % is < 0.95 %,
-    10–20 % is 9.5–20.5 %, 1–6 % is 0.5–6.5 %)."""
+    """docs/curving.md: our steady state of the third axle's inner wheel beside the paper's
+    Table 3 (strip-wise contact; a regression pin of our own output against the documented
+    figures) — N of Cases 1–2 within 7 % (measured +5.3 %, +6.7 %), angle of attack and η
+    7–16 % low (measured 7.2–15.4 %), ξ 1–9 % low (measured 1.3–8.8 %); each bound the
+    printed figure's rounding. (Before issue 25, with the x60's cars held at their arcs:
+    N within 0.9 %, angle of attack and η 10–20 % low, ξ 1–6 % high.)"""
     from squeal import case, study
 
     sd = case.paper_study()
@@ -193,23 +195,37 @@ def test_table3_beside_the_paper_as_documented():
         s, p = study.steady_state(sd, op, paper_inputs=False), op.paper
         rel[op.name] = {q: getattr(s, q) / getattr(p, q) - 1 for q in ("normal_force", "angle_of_attack", "eta", "xi")}
     for name in ("Case 1", "Case 2"):
-        assert abs(rel[name]["normal_force"]) < 0.0095, rel[name]
+        assert abs(rel[name]["normal_force"]) < 0.07, rel[name]
     for r in rel.values():
-        assert -0.205 <= r["angle_of_attack"] <= -0.095 and -0.205 <= r["eta"] <= -0.095, r
-        assert 0.005 <= r["xi"] <= 0.065, r
+        assert -0.165 <= r["angle_of_attack"] <= -0.065 and -0.165 <= r["eta"] <= -0.065, r
+        assert -0.095 <= r["xi"] <= -0.005, r
 
 
 def test_wheel_lift_is_diagnosed_with_fraction_limit_and_state():
-    """Issue 17: the x60 on R = 80 m with 0.15 m cant near balance raised "singular
-    Jacobian"; its inner wheel of axle 7 lifts near R 110 m (docs/curving.md). The error
-    says so and carries the continuation fraction reached and the last converged state."""
+    """A wheel that lifts is diagnosed (issue 17): the x60 on R 300 m without cant at
+    150 km/h (cant deficiency 5.8 m/s²) unloads its inner wheels below the rigid-body
+    overturning bound (fraction 0.88 of the path; measured 0.58, the suspension's roll,
+    ``crates/curving/tests/envelope.rs``). The error says so and carries the continuation
+    fraction reached and the last converged state. (Issue 25: the lift at R 110 m near
+    balance was an artefact of cars held at their arcs.)"""
     x60 = curving.Vehicle.builtin("x60")
     with pytest.raises(squeal.ConvergenceError) as e:
-        curving.solve(x60, curving.Track(80.0, 0.15), 30 / 3.6)
+        curving.solve(x60, curving.Track(300.0, 0.0), 150 / 3.6)
     err = e.value
-    assert "wheel lift at axle" in err.limit and "singular" not in str(err)
-    assert 0.5 < err.fraction < 0.75
-    assert len(err.state) == 149 and "ws7.y" in err.state
+    assert "wheel lift at axle" in err.limit and "inner wheel" in err.limit and "singular" not in str(err)
+    assert 0.5 < err.fraction < 0.88
+    assert len(err.state) == 161 and "ws7.y" in err.state and "car1.x" in err.state
+
+
+def test_x60_takes_tight_curves_with_cant_excess():
+    """Issue 25: R 110 m, 0.14 m cant, 20 km/h (cant excess 0.64 m/s²) solves, the inner
+    wheels carry more than the outer ones (static load transfer), every wheel keeps over
+    half its static load (the Rust test ``x60_cant_excess.rs`` checks the whole range
+    against the hand calculation)."""
+    r = curving.solve(curving.Vehicle.builtin("x60"), curving.Track(110.0, 0.14), 20 / 3.6)
+    w = r.wheels
+    assert w.filter(pl.col("inner"))["q_force"].sum() > w.filter(~pl.col("inner"))["q_force"].sum()
+    assert w["q_force"].min() > 35e3
 
 
 def test_warm_start_matches_cold_and_checks_its_argument(x60_case1):

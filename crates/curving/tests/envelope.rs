@@ -24,15 +24,19 @@ fn speeds(radius: f64, cant: f64, n: usize) -> Vec<f64> {
         .collect()
 }
 
-/// The x60 on R = 80 m with 0.15 m cant near balance (30 km/h) failed with "singular
-/// Jacobian … wheel off the rail": the continuation followed a mid-train wheelset up its
-/// flange after its inner wheel had lifted (instrumented: axle 7's inner wheel load falls
-/// from 81 kN on tangent track to 0 near R = 110 m). Now it stops there and says so.
+/// A wheel that does lift is diagnosed: the x60 on R 300 m without cant at 150 km/h (cant
+/// deficiency 5.79 m/s², outside the envelope) unloads its inner wheels. The continuation
+/// scales the curvature, so the lift comes at the lateral acceleration `f V²/R`. Hand
+/// check: the train as one rigid body tips at `g b0/h̄ = 5.09 m/s²` (`h̄ = 1.445 m`, the
+/// mass-weighted height), `f = 0.88`; the suspension's roll lowers it (at cant excess it
+/// raises the load transfer by 1.5×: `f ≈ 0.59`). Measured 0.578. (Before issue 25 the
+/// x60 "lifted" its inner wheel at R 110 m near balance: an artefact of cars held at their
+/// arcs, `x60_cant_excess.rs`.)
 #[test]
-fn x60_on_80_m_reports_wheel_lift() {
+fn x60_overturning_reports_wheel_lift() {
     let v = builtin::vehicle("x60").unwrap();
-    let t = track(80.0, 0.15, 0.35, Direction::Left);
-    match solve(&v, &t, 30.0 / 3.6, &SolveOptions::default()).unwrap_err() {
+    let t = track(300.0, 0.0, 0.35, Direction::Left);
+    match solve(&v, &t, 150.0 / 3.6, &SolveOptions::default()).unwrap_err() {
         Error::Continuation {
             detail,
             fraction,
@@ -41,10 +45,11 @@ fn x60_on_80_m_reports_wheel_lift() {
             ..
         } => {
             assert!(limit.contains("wheel lift at axle"), "{limit}");
+            assert!(limit.contains("inner wheel unloaded"), "{limit}");
             assert!(!detail.contains("singular"), "{detail}");
-            // Lift between R 160 m and 107 m (probe): fraction 0.5…0.75 of the path.
-            assert!(fraction > 0.5 && fraction < 0.75, "{fraction}");
-            assert_eq!(state.len(), 149);
+            // Below the rigid-body bound, within 15 % of the roll-amplified estimate.
+            assert!(fraction > 0.5 && fraction < 0.88, "{fraction}");
+            assert_eq!(state.len(), 161);
         }
         other => panic!("{other}"),
     }
@@ -113,7 +118,7 @@ fn warm_start_matches_cold() {
 
 /// A coarse sweep of the service envelope, both built-in vehicles (the full sweep of
 /// ≥ 300 points is `benches/curving_sweep.py`): R from 80 m (Manchester vehicle) or 150 m
-/// (x60, which lifts a wheel below ~110–160 m), cant 0 and 0.16 m, μ 0.1 and 0.6, both
+/// (x60), cant 0 and 0.16 m, μ 0.1 and 0.6, both
 /// directions, three speeds per chain from the cant-excess (1.0 m/s²) to the cant-
 /// deficiency (1.5 m/s²) limit, each warm-started from the previous one. Every point
 /// converges, or fails with the continuation's diagnosis (`Error::Continuation`, never a
