@@ -339,3 +339,52 @@ fn bad_input() {
     .unwrap_err();
     assert!(matches!(e, contact::Error::Input { ref name, .. } if name == "mu0"));
 }
+
+/// The constant-friction Jacobian of every route is the Jacobian of the same state with μ
+/// held at the state's value (`FrictionLaw::Constant`): FASTSIM's before the friction term,
+/// SHE's with ∇μ = 0, the difference routes differenced again. Identical code paths, so
+/// equal to round-off (1e-12 of the largest entry); and the falling part it removes is
+/// not zero.
+#[test]
+fn constant_friction_jacobian_holds_mu() {
+    let p = patch();
+    let law = FrictionLaw::paper(0.35, 0.007);
+    let c = [0.003, 0.006, -0.05];
+    let grid = Fastsim::new(30, 30, Bound::Parabolic).unwrap();
+    for model in [
+        CreepModel::Linear,
+        CreepModel::ShenHedrickElkins,
+        CreepModel::Fastsim(grid),
+        CreepModel::Polach { k_a: 1.0, k_s: 1.0 },
+    ] {
+        let full = linearise(&model, &p, 20.0, c, &law).unwrap();
+        let mu = law.mu(c, p.a, p.b, 20.0);
+        let held = linearise(&model, &p, 20.0, c, &FrictionLaw::Constant { mu }).unwrap();
+        let got = full
+            .constant_friction_jacobian
+            .expect("every route gives it");
+        let scale = held
+            .jacobian
+            .iter()
+            .flatten()
+            .fold(0.0_f64, |m, v| m.max(v.abs()));
+        for i in 0..3 {
+            for j in 0..3 {
+                assert!(
+                    (got[i][j] - held.jacobian[i][j]).abs() <= 1e-12 * scale,
+                    "{model:?} [{i}][{j}]: {} vs {}",
+                    got[i][j],
+                    held.jacobian[i][j]
+                );
+            }
+        }
+        let falling = (0..2)
+            .map(|i| (full.jacobian[i][1] - got[i][1]).abs())
+            .fold(0.0, f64::max);
+        if matches!(model, CreepModel::Linear) {
+            assert_eq!(falling, 0.0);
+        } else {
+            assert!(falling > 1e-3 * scale, "{model:?}: no falling part");
+        }
+    }
+}

@@ -447,3 +447,33 @@ fn two_contacts_scale_as_their_shapes() {
         }
     }
 }
+
+/// `WheelModes::restricted` (the mechanism test's "dominant mode alone"): keeping every
+/// mode gives the same mobility bit for bit; keeping one pair of the n = 3 block keeps that
+/// pair's own Coriolis and centrifugal terms (the block's 1 × 1 corner) and drops the rest.
+#[test]
+fn restricted_wheel_keeps_the_kept_modes_terms() {
+    let w = wheel(1e-3, OMEGA, true);
+    let all = w.restricted(&[0, 1, 2, 3, 4, 5]).unwrap();
+    let (mut a, mut b) = (vec![C64::new(0.0, 0.0); 16], vec![C64::new(0.0, 0.0); 16]);
+    for f in [300.0, 1100.0, 1480.0] {
+        w.mobility_into(f, &mut a);
+        all.mobility_into(f, &mut b);
+        assert_eq!(a, b, "{f} Hz");
+    }
+    let pair = w.restricted(&[0, 1]).unwrap();
+    assert_eq!(pair.n_modes(), 2);
+    assert_eq!(pair.pairs().len(), 1);
+    let blocks = pair.rotation_blocks();
+    assert_eq!(blocks.len(), 1);
+    assert_eq!(
+        (blocks[0].cos.clone(), blocks[0].sin.clone()),
+        (vec![0], vec![1])
+    );
+    assert_eq!(blocks[0].gyroscopic, vec![G3[0]]);
+    assert_eq!(blocks[0].centrifugal, vec![K3[0]]);
+    assert_eq!(pair.rotation_model(), RotationModel::Gyroscopic);
+    // an axisymmetric (n = 0) mode alone keeps its block too
+    let one = w.restricted(&[5]).unwrap();
+    assert_eq!(one.rotation_blocks()[0].centrifugal, vec![K0[3]]);
+}

@@ -158,3 +158,140 @@ fn case1_mode_10_is_a_single_mode_instability_in_every_form() {
     rigid.rail = Rail::Rigid;
     assert!(sweep(&rigid, 50.0, 1000.0).instabilities.is_empty());
 }
+
+/// `contact` with its constant-friction Jacobian given (the classifier's λ = 0 test).
+fn with_constant(c: Contact, j: [[f64; 3]; 3]) -> Contact {
+    Contact {
+        linear: c.linear.with_constant_friction_jacobian(j).unwrap(),
+        ..c
+    }
+}
+
+/// One label per construction (issue 25), each failing if the label changes.
+///
+/// `falling_friction`: one lateral mode, rigid rail, a falling slope twice its threshold
+/// `s* = 2ζωV/(Nψ²)` and no other term; with the slope removed (constant friction: J = 0)
+/// nothing is left to drive it, and the mode is the whole wheel.
+#[test]
+fn label_falling_friction_one_mode() {
+    let (f, zeta, psi, n, v) = (2000.0, 1e-4, 0.2, 7e4, 16.7);
+    let s = 2.0 * 2.0 * zeta * TAU * f * v / (n * psi * psi);
+    let c = with_constant(
+        contact(n, v, 1.2e9, lateral_slope(s), [0.0; 3]),
+        [[0.0; 3]; 3],
+    );
+    let m = model(&[f], &[zeta], &[[0.0, psi, 0.0, 0.0]], c, Rail::Rigid);
+    let r = sweep(&m, 50.0, 10_000.0);
+    assert_eq!(r.instabilities.len(), 1, "{r:?}");
+    assert_eq!(r.instabilities[0].mechanism, Mechanism::FallingFriction);
+}
+
+/// `falling_friction_shared`: two distinct modes (1000 and 1000.5 Hz, closer than their
+/// half-power bandwidth of 2 Hz) with the same lateral shape, each damped to 1.5× its own
+/// threshold (stable alone), share the slope: near-coincident, they act as one mode with
+/// ψ² doubled, whose threshold is 0.5× their damping. The closed form: with
+/// Δω → 0 the pair's feedback is `N s (ψ₁² + ψ₂²)/(2Vω)`.
+#[test]
+fn label_falling_friction_shared_two_modes() {
+    let (zeta, psi, n, v) = (1e-3, 0.2, 7e4, 16.7);
+    let f = [1000.0, 1000.5];
+    let s = 2.0 * zeta * TAU * f[0] * v / (n * psi * psi) / 1.5;
+    let build = |freq: &[f64], shapes: &[[f64; 4]]| {
+        let c = with_constant(
+            contact(n, v, 1.2e9, lateral_slope(s), [0.0; 3]),
+            [[0.0; 3]; 3],
+        );
+        model(freq, &vec![zeta; freq.len()], shapes, c, Rail::Rigid)
+    };
+    let shape = [0.0, psi, 0.0, 0.0];
+    for k in 0..2 {
+        let alone = build(&[f[k]], &[shape]);
+        assert!(
+            unstable_poles(&alone).unwrap().is_empty(),
+            "mode {k} alone must be stable"
+        );
+    }
+    let both = build(&f, &[shape, shape]);
+    let r = sweep(&both, 50.0, 10_000.0);
+    assert_eq!(r.instabilities.len(), 1, "{r:?}");
+    assert_eq!(
+        r.instabilities[0].mechanism,
+        Mechanism::FallingFrictionShared,
+        "{r:?}"
+    );
+    // the old rule called it mode coupling: its dominant mode alone is damped
+    assert!(r.instabilities[0].effective_damping > 0.0);
+}
+
+/// `mode_coupling`: constant friction (λ = 0, the Jacobian is its own constant-friction
+/// Jacobian; lateral slope −2, stabilising) and the circulatory normal-to-lateral term
+/// f0_y ΔN couple two modes of 1000 and 1120 Hz into flutter (each alone stable).
+#[test]
+fn label_mode_coupling_circulatory() {
+    let j = lateral_slope(-2.0);
+    let build = |freq: &[f64], shapes: &[[f64; 4]]| {
+        let c = with_constant(contact(7e4, 16.7, 1e8, j, [0.0, -0.8, 0.0]), j);
+        model(freq, &vec![1e-4; freq.len()], shapes, c, Rail::Rigid)
+    };
+    let shapes = [[0.0, 0.05, 0.3, 0.0], [0.0, 0.3, 0.02, 0.0]];
+    let m = build(&[1000.0, 1120.0], &shapes);
+    assert!(!unstable_poles(&m).unwrap().is_empty());
+    for k in 0..2 {
+        assert!(
+            unstable_poles(&build(&[[1000.0, 1120.0][k]], &[shapes[k]]))
+                .unwrap()
+                .is_empty()
+        );
+    }
+    let r = sweep(&m, 50.0, 10_000.0);
+    assert!(!r.instabilities.is_empty(), "{r:?}");
+    for i in &r.instabilities {
+        assert_eq!(i.mechanism, Mechanism::ModeCoupling, "{i:?}");
+    }
+}
+
+/// The same circulatory flutter plus a falling slope on the lateral direction (the
+/// constant-friction Jacobian given without it): it survives with λ = 0, so it is still
+/// `mode_coupling` — the label follows the cause, not the sign of the slope.
+#[test]
+fn label_mode_coupling_with_a_falling_slope_too() {
+    let j_const = lateral_slope(-2.0);
+    let j = lateral_slope(0.5);
+    let c = with_constant(contact(7e4, 16.7, 1e8, j, [0.0, -0.8, 0.0]), j_const);
+    let m = model(
+        &[1000.0, 1120.0],
+        &[1e-4, 1e-4],
+        &[[0.0, 0.05, 0.3, 0.0], [0.0, 0.3, 0.02, 0.0]],
+        c,
+        Rail::Rigid,
+    );
+    let r = sweep(&m, 50.0, 10_000.0);
+    assert!(!r.instabilities.is_empty(), "{r:?}");
+    assert!(
+        r.instabilities
+            .iter()
+            .any(|i| i.mechanism == Mechanism::ModeCoupling),
+        "{r:?}"
+    );
+}
+
+/// Without a constant-friction Jacobian the classifier takes `J` less the positive part
+/// of its symmetric (ξ, η) block; for the isotropic sliding law that is exactly the λ = 0
+/// Jacobian `−(μ/γ)(I − γ̂γ̂ᵀ)` (round-off).
+#[test]
+fn constant_friction_fallback_is_exact_for_isotropic_sliding() {
+    let (xi, eta) = (0.004, 0.007);
+    let j = sliding_jacobian(xi, eta);
+    let c = LinearContact::new(7e4, 16.7, 1e9, j, [0.0; 3]).unwrap();
+    let g = xi.hypot(eta);
+    let (mu, _) = falling(0.35, 0.65, 0.009, g);
+    let u = [xi / g, eta / g];
+    let got = c.constant_friction();
+    for p in 0..2 {
+        for q in 0..2 {
+            let d = if p == q { 1.0 } else { 0.0 };
+            let want = -(mu / g) * (d - u[p] * u[q]);
+            assert!((got[p][q] - want).abs() < 1e-12 * mu / g, "{p}{q}");
+        }
+    }
+}
