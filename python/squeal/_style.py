@@ -32,8 +32,10 @@ RC = {
 
 # Colour-blind safe (Okabe-Ito); marker as a second cue for grey-scale prints.
 MECHANISM = {
-    "falling_friction": {"color": "#D55E00", "marker": "o", "label": "falling friction (mode alone unstable)"},
-    "mode_coupling": {"color": "#0072B2", "marker": "s", "label": "mode coupling (mode alone stable)"},
+    "falling_friction": {"color": "#D55E00", "marker": "o", "label": "falling friction, one mode"},
+    "falling_friction_shared": {"color": "#E69F00", "marker": "^",
+                                "label": "falling friction shared by modes"},
+    "mode_coupling": {"color": "#0072B2", "marker": "s", "label": "mode coupling (survives constant friction)"},
 }
 CASE_COLOURS = ("#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9")
 DIRECTION = {"axial": {"color": "#0072B2", "ls": "-"}, "radial": {"color": "#009E73", "ls": "--"}}

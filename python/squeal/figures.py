@@ -139,8 +139,10 @@ def figure5(study, tables: dict[str, pl.DataFrame], modal_table: Path, path: Pat
              f"probability {counts[op.name]['high']:.0%})." for op in quiet if op.name in counts]
     text = " ".join(lines) + (" " if lines else "")
     legend_text = ("Each marker is one instability (a Nyquist crossing) of one Monte Carlo run; colour "
-                   "and marker give the mechanism: falling friction if the dominant mode (or its degenerate pair), "
-                   "alone on the rail, is negatively damped by the contact; mode coupling if it needs other modes. "
+                   "and marker give the mechanism, each decided by a test on the model: mode coupling if the "
+                   "instability survives with constant friction (the friction's fall with creepage removed); "
+                   "otherwise falling friction, of one mode if it survives with only its dominant mode (or its "
+                   "cos/sin pair) kept, shared by modes if it needs several. "
                    "Labels: the dominant wheel modes. Background: the wheel's point mobility at the contact point.")
     bottom = _style.caption(fig, text + legend_text if busy else text.strip())
     if panels:

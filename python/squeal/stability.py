@@ -116,8 +116,11 @@ def analyse(
     (index of the dominant wheel mode), ``mode_frequency``, ``nodal_diameters``,
     ``mode_type``, ``effective_damping`` (ζ − Re ψᵀKψ/2ω_r of that mode alone on the rail,
     K = (I − A·Y_rail)⁻¹A the contact law closed through the rail; for a degenerate cos/sin
-    pair, its most negatively damped combination) and ``mechanism`` (``falling_friction`` if
-    that is negative, else ``mode_coupling``).
+    pair, its most negatively damped combination; informative) and ``mechanism``, decided by
+    tests on the model (docs/stability.md): ``mode_coupling`` if the instability survives
+    with constant friction (each contact's Jacobian without its falling part), else
+    ``falling_friction`` if it survives with only its dominant mode (its cos/sin pair) kept
+    in the wheel, else ``falling_friction_shared``.
     ``directions``: the contact directions coupled (:data:`DIRECTIONS`, default all four;
     :data:`PAPER_DIRECTIONS` is the paper's model without longitudinal coupling).
     ``rotation``: angular speed of the wheel (rad/s, V/r; > 0 rolling forward; default 0, at
