@@ -118,7 +118,9 @@ def steady_state(study: Study, op: OperatingPoint, *, paper_inputs: bool) -> Ste
             raise InputError(f"--paper-inputs: case `{op.name}` has no `paper` table")
         p = op.paper
         g = _tread_geometry(study)
-        h = contact.hertz(p.normal_force, 1.0 / g["rolling_radius"], g["wheel_curvature"] + g["rail_curvature"])
+        # Hertz's gap is A x² + B y² with the curvature *sums* A = 1/(2 r), B = (k_w + k_r)/2
+        # (issue 25: the curvatures themselves were passed, semi-axes 2^(-1/3) too small).
+        h = contact.hertz(p.normal_force, 0.5 / g["rolling_radius"], 0.5 * (g["wheel_curvature"] + g["rail_curvature"]))
         return Steady("paper Table 3", p.angle_of_attack, p.contact_angle, p.normal_force, p.xi, p.eta, p.phi,
                       float(g["wheel_y"]), h.a, h.b, friction=op.friction)
     veh = curving.Vehicle.builtin(study.vehicle)

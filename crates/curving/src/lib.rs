@@ -14,6 +14,7 @@ pub mod diagnose;
 pub mod laws;
 pub mod model;
 pub mod newton;
+pub mod patches;
 pub mod pose;
 pub mod profile_geometry;
 pub mod secant;

@@ -170,6 +170,16 @@ impl ProfileGeometry {
     }
 
     /// The underlying geometry of `contact::geometry`.
+    /// From a rigid contact geometry built by the caller (any gauge height, flange back,
+    /// inclination angle; `squeal.contact.patch_table`).
+    pub fn from_geometry(geometry: geom::ContactGeometry) -> Self {
+        ProfileGeometry {
+            flank: geometry.flange_flank(Side::Right),
+            geometry,
+            id: NEXT_ID.fetch_add(1, Ordering::Relaxed),
+        }
+    }
+
     pub fn inner(&self) -> &geom::ContactGeometry {
         &self.geometry
     }

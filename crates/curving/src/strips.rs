@@ -94,6 +94,8 @@ struct Region {
     wheel_y: f64,
     rail_y: f64,
     curv: [f64; 2],
+    /// Rigid-overlap width, half-length and area (see `Patch::overlap`).
+    overlap: [f64; 3],
 }
 
 impl Region {
@@ -135,6 +137,22 @@ fn sums(cells: &[Cell], nodes: &[Node]) -> Region {
         r.add(b, c.load[1]);
         r.area += c.area;
         r.depth = r.depth.max(a.depth).max(b.depth);
+        // The overlap: the clipped part of the cell, `2√(d⁺/A)` across it (Simpson).
+        let (u0, u1) = match (a.depth > 0.0, b.depth > 0.0) {
+            (true, true) => (0.0, 1.0),
+            (true, false) => (0.0, a.depth / (a.depth - b.depth)),
+            (false, true) => (a.depth / (a.depth - b.depth), 1.0),
+            (false, false) => (0.0, 0.0),
+        };
+        let chord = |u: f64| {
+            let d = (a.depth + u * (b.depth - a.depth)).max(0.0);
+            let long = (a.long + u * (b.long - a.long)).max(MIN_CURVATURE_SUM);
+            2.0 * (d / long).sqrt()
+        };
+        let w = a.cell * (u1 - u0);
+        r.overlap[0] += w;
+        r.overlap[1] = r.overlap[1].max(chord(u0)).max(chord(u1));
+        r.overlap[2] += w / 6.0 * (chord(u0) + 4.0 * chord(0.5 * (u0 + u1)) + chord(u1));
     }
     r
 }
@@ -293,6 +311,7 @@ impl StripContact {
             fy,
             mz,
             flank_angle: r.flank,
+            overlap: r.overlap,
         });
         Ok(())
     }

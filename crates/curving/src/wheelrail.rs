@@ -140,6 +140,10 @@ pub struct Patch {
     /// normal in `point` and the flank here (flange contact, Nadal's limit); a point
     /// patch reports its own angle.
     pub flank_angle: f64,
+    /// Rigid-overlap extents of a strip patch: `[width, length, area]` (m, m, m²), the
+    /// width along the wheel profile over the loaded strips, the length `2 max √(d/A)` in
+    /// the rolling direction, the area `∫ 2√(d⁺/A) dy`; zeros for a point-contact patch.
+    pub overlap: [f64; 3],
 }
 
 /// The contact state of one wheelset.
@@ -270,6 +274,7 @@ impl WheelRailContact for ProfileContact {
                 fy,
                 mz,
                 flank_angle: p.contact_angle,
+                overlap: [0.0; 3],
             });
         }
         Ok(())

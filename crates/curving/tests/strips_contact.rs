@@ -301,3 +301,149 @@ fn strip_loads_are_continuous_through_the_flange_onset() {
         assert!(loaded > 500, "the sweep must load the wheel: {loaded}");
     }
 }
+
+/// CONTACT's contact area of each case: elements in contact (NCON, 0.2 × 0.2 mm) and the
+/// contact map's connected regions, each as (elements, rolling extent, lateral extent) in m²
+/// and m (rows of the map run along the rail profile, columns in the rolling direction).
+fn contact_areas(side: &str) -> Vec<(f64, Vec<(f64, f64, f64)>)> {
+    const CELL: f64 = 0.2e-3;
+    let out = reference(&format!("mbench_a22_{side}.ref_out"));
+    let lines: Vec<&str> = out.lines().collect();
+    let mut res = Vec::new();
+    let mut ncon = 0.0;
+    for (i, l) in lines.iter().enumerate() {
+        if l.contains("NPOT   NCON") {
+            ncon = floats(lines[i + 1])[1];
+        }
+        if !l.contains("FORM OF THE CONTACT") {
+            continue;
+        }
+        // Rows "  85   o . . S *" (spaced) or "  13  o...SS" (compact): the row number,
+        // then one character per element once the spaces are removed.
+        let mut grid: Vec<Vec<bool>> = Vec::new();
+        for row in &lines[i + 1..] {
+            let t = row.trim_start();
+            let Some((num, rest)) = t.split_once(' ') else {
+                break;
+            };
+            if num.parse::<u32>().is_err() {
+                break;
+            }
+            grid.push(rest.chars().filter(|c| *c != ' ').map(|c| c == 'S' || c == '*').collect());
+        }
+        // 4-connected regions.
+        let mut seen: Vec<Vec<bool>> = grid.iter().map(|r| vec![false; r.len()]).collect();
+        let mut regions = Vec::new();
+        for r0 in 0..grid.len() {
+            for c0 in 0..grid[r0].len() {
+                if !grid[r0][c0] || seen[r0][c0] {
+                    continue;
+                }
+                let (mut n, mut rows, mut cols) = (0usize, (r0, r0), (c0, c0));
+                let mut stack = vec![(r0, c0)];
+                seen[r0][c0] = true;
+                while let Some((r, c)) = stack.pop() {
+                    n += 1;
+                    rows = (rows.0.min(r), rows.1.max(r));
+                    cols = (cols.0.min(c), cols.1.max(c));
+                    let mut push = |rr: usize, cc: usize| {
+                        if rr < grid.len() && cc < grid[rr].len() && grid[rr][cc] && !seen[rr][cc] {
+                            seen[rr][cc] = true;
+                            stack.push((rr, cc));
+                        }
+                    };
+                    push(r + 1, c);
+                    push(r, c + 1);
+                    if r > 0 {
+                        push(r - 1, c);
+                    }
+                    if c > 0 {
+                        push(r, c - 1);
+                    }
+                }
+                regions.push((
+                    n as f64 * CELL * CELL,
+                    (cols.1 - cols.0 + 1) as f64 * CELL,
+                    (rows.1 - rows.0 + 1) as f64 * CELL,
+                ));
+            }
+        }
+        let mapped: f64 = regions.iter().map(|r| r.0).sum();
+        assert!(
+            (mapped - ncon * CELL * CELL).abs() < 1e-12,
+            "{side}: map {mapped} vs NCON {ncon} at line {i}"
+        );
+        res.push((ncon * CELL * CELL, regions));
+    }
+    assert_eq!(res.len(), 21);
+    res
+}
+
+/// The patch sizes against CONTACT's elastic contact area at the 21 shifts of each wheel
+/// (issue 25): the strip patch's equivalent Hertz ellipse (`a`, `b`, what the squeal step
+/// is handed on the full chain), Hertz on its load-weighted curvatures, and the strips'
+/// rigid overlap, each beside CONTACT's element count and map extents.
+#[test]
+fn manchester_a22_patch_size() {
+    use curving::laws::Material;
+    use curving::patches::{loaded_patches, wheelset_contact};
+    use std::f64::consts::PI;
+    let t = Track::new(1e9, Direction::Left, 0.0).unwrap();
+    let m = Material::default();
+    let geometry = strip_contact(&t).geometry;
+    let c = wheelset_contact(geometry.clone(), curving::ContactModel::Strips, &m).unwrap();
+    let mut worst = [0.0_f64; 6]; // ellipse: area, length, width; then tread-only
+    for (side, name) in [(Side::Left, "left"), (Side::Right, "right")] {
+        for (case, (ncon, regions)) in cases(name).iter().zip(contact_areas(name)) {
+            let ours = loaded_patches(&geometry, c.as_ref(), &m, case.shift, -case.yaw, side, case.normal)
+                .unwrap();
+            let tag = format!("{name} {:4.1} mm", case.shift * 1e3);
+            let one = regions.len() == 1 && ours.len() == 1;
+            for p in &ours {
+                let q = &p.patch;
+                eprintln!(
+                    "{tag} patch {}: N {:.2} kN δ {:6.2}°; ellipse {:.2} mm² {:.2} × {:.2} mm; \
+                     Hertz(curv) {:.2} × {:.2} mm; overlap {:.2} mm² {:.2} × {:.2} mm",
+                    p.index,
+                    q.normal_force / 1e3,
+                    q.point.contact_angle.to_degrees(),
+                    PI * q.a * q.b * 1e6,
+                    2e3 * q.a,
+                    2e3 * q.b,
+                    2e3 * p.hertz.0,
+                    2e3 * p.hertz.1,
+                    q.overlap[2] * 1e6,
+                    q.overlap[1] * 1e3,
+                    q.overlap[0] * 1e3,
+                );
+            }
+            for r in &regions {
+                eprintln!(
+                    "{tag} CONTACT: {:.2} mm² {:.2} × {:.2} mm (NCON {:.2} mm², {} region(s))",
+                    r.0 * 1e6,
+                    r.1 * 1e3,
+                    r.2 * 1e3,
+                    ncon * 1e6,
+                    regions.len()
+                );
+            }
+            if one {
+                let (q, r) = (&ours[0].patch, &regions[0]);
+                let e = [
+                    (PI * q.a * q.b / r.0 - 1.0).abs(),
+                    (2.0 * q.a - r.1).abs(),
+                    (2.0 * q.b - r.2).abs(),
+                ];
+                for k in 0..3 {
+                    worst[k] = worst[k].max(e[k]);
+                }
+            }
+        }
+    }
+    eprintln!(
+        "ellipse vs CONTACT (one region): area {:.1} %, length {:.2} mm, width {:.2} mm",
+        worst[0] * 100.0,
+        worst[1] * 1e3,
+        worst[2] * 1e3
+    );
+}
