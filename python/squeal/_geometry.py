@@ -15,7 +15,7 @@ from squeal import _squeal
 from squeal.errors import InputError
 from squeal.profiles import Profile
 
-__all__ = ["equivalent_conicity", "geometry_table"]
+__all__ = ["equivalent_conicity", "geometry_table", "patch_table"]
 
 _COLUMNS = (
     "lateral_shift", "side", "contact", "wheel_y", "rail_y", "rolling_radius", "contact_angle",
@@ -114,6 +114,78 @@ def geometry_table(
     regime = np.asarray(REGIMES, dtype=object)[cols.pop("regime")]
     data = {"side": side, "regime": regime, **cols}
     return pl.DataFrame({k: data[k] for k in _COLUMNS})
+
+
+_PATCH_COLUMNS = (
+    "lateral_shift", "side", "patch", "normal_force", "area", "length", "width", "contact_angle", "y",
+    "wheel_y", "hertz_length", "hertz_width", "overlap_area", "overlap_length", "overlap_width",
+)
+
+
+def _shifts(lateral_shift, yaw):
+    try:
+        shifts = np.ascontiguousarray(np.atleast_1d(np.asarray(lateral_shift, dtype=float)).ravel())
+    except (TypeError, ValueError):
+        raise InputError("invalid argument `lateral_shift`: must be numeric") from None
+    if shifts.size == 0 or not np.all(np.isfinite(shifts)):
+        raise InputError("invalid argument `lateral_shift`: must be non-empty and finite")
+    try:
+        yaws = np.asarray(yaw, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError("invalid argument `yaw`: must be numeric") from None
+    if yaws.ndim == 0:
+        yaws = np.full(shifts.shape, float(yaws))
+    yaws = np.ascontiguousarray(yaws.ravel())
+    if yaws.shape != shifts.shape or not np.all(np.isfinite(yaws)):
+        raise InputError("invalid argument `yaw`: must be finite, a scalar or one per shift")
+    return shifts, yaws
+
+
+def patch_table(
+    wheel: Profile,
+    rail: Profile,
+    lateral_shift,
+    *,
+    normal_force: float,
+    contact: str = "strips",
+    yaw=0.0,
+    gauge: float = 1.435,
+    gauge_height: float = 0.014,
+    back_to_back: float = 1.360,
+    flange_back: float = -0.070,
+    wheel_radius: float = 0.46,
+    inclination: float = 1 / 40,
+    youngs_modulus: float = 2.1e11,
+    poisson: float = 0.28,
+) -> pl.DataFrame:
+    """The contact patches of each wheel, one row per shift, wheel side and patch.
+
+    For each ``lateral_shift`` (m, positive towards the right rail, as
+    :func:`geometry_table`) and ``yaw`` the wheelset takes its rigid pose and is lowered,
+    for each wheel in turn, until that wheel carries ``normal_force`` (N, along the patch
+    normals) with the ``contact`` of the curving solve (``"strips"`` or ``"multi-hertz"``).
+    Columns (SI): ``lateral_shift, side, patch`` (0 = tread side), ``normal_force``;
+    ``area, length, width``: the Hertz ellipse equivalent to the patch (``π a b``, ``2a``
+    in the rolling direction, ``2b`` along the profile), the semi-axes the creep law and
+    the squeal step use; ``contact_angle`` (rad, positive towards the flange), ``y`` (the
+    load centre in the track frame), ``wheel_y`` (on the wheel profile); the alternatives
+    ``hertz_length, hertz_width`` (Hertz on the patch's load-weighted curvatures, NaN
+    where conformal) and ``overlap_area, overlap_length, overlap_width`` (the strips' rigid
+    overlap, about twice the elastic area). Checked against CONTACT in docs/curving.md
+    ("The patch against CONTACT"). Track keywords as :func:`geometry_table`.
+    """
+    w, r = _profiles(wheel, rail)
+    shifts, yaws = _shifts(lateral_shift, yaw)
+    n = _check("normal_force", normal_force, positive=True)
+    if contact not in ("strips", "multi-hertz"):
+        raise InputError(f"invalid argument `contact`: must be 'strips' or 'multi-hertz', got {contact!r}")
+    cols = _squeal.patch_table(
+        w, r, shifts, yaws, n, contact,
+        *_track(gauge, gauge_height, back_to_back, flange_back, wheel_radius, inclination),
+        _check("youngs_modulus", youngs_modulus, positive=True), _check("poisson", poisson),
+    )
+    cols["side"] = np.where(cols["side"] == 0, "left", "right")
+    return pl.DataFrame({k: cols[k] for k in _PATCH_COLUMNS})
 
 
 def equivalent_conicity(

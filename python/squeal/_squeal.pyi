@@ -63,6 +63,22 @@ def equivalent_conicity(
     wheel_radius: float,
     inclination: float,
 ) -> float: ...
+def patch_table(
+    wheel: _Profile,
+    rail: _Profile,
+    lateral_shift: _NDArray[_np.float64],
+    yaw: _NDArray[_np.float64],
+    normal_force: float,
+    contact: str,
+    gauge: float,
+    gauge_height: float,
+    back_to_back: float,
+    flange_back: float,
+    wheel_radius: float,
+    inclination: float,
+    youngs_modulus: float,
+    poisson: float,
+) -> dict[str, _NDArray]: ...
 
 # --- mechanics ------------------------------------------------------------------------
 

@@ -329,7 +329,12 @@ fn contact_areas(side: &str) -> Vec<(f64, Vec<(f64, f64, f64)>)> {
             if num.parse::<u32>().is_err() {
                 break;
             }
-            grid.push(rest.chars().filter(|c| *c != ' ').map(|c| c == 'S' || c == '*').collect());
+            grid.push(
+                rest.chars()
+                    .filter(|c| *c != ' ')
+                    .map(|c| c == 'S' || c == '*')
+                    .collect(),
+            );
         }
         // 4-connected regions.
         let mut seen: Vec<Vec<bool>> = grid.iter().map(|r| vec![false; r.len()]).collect();
@@ -395,8 +400,16 @@ fn manchester_a22_patch_size() {
     let mut worst = [0.0_f64; 6]; // ellipse: area, length, width; then tread-only
     for (side, name) in [(Side::Left, "left"), (Side::Right, "right")] {
         for (case, (ncon, regions)) in cases(name).iter().zip(contact_areas(name)) {
-            let ours = loaded_patches(&geometry, c.as_ref(), &m, case.shift, -case.yaw, side, case.normal)
-                .unwrap();
+            let ours = loaded_patches(
+                &geometry,
+                c.as_ref(),
+                &m,
+                case.shift,
+                -case.yaw,
+                side,
+                case.normal,
+            )
+            .unwrap();
             let tag = format!("{name} {:4.1} mm", case.shift * 1e3);
             let one = regions.len() == 1 && ours.len() == 1;
             for p in &ours {
@@ -427,23 +440,61 @@ fn manchester_a22_patch_size() {
                     regions.len()
                 );
             }
-            if one {
-                let (q, r) = (&ours[0].patch, &regions[0]);
-                let e = [
-                    (PI * q.a * q.b / r.0 - 1.0).abs(),
-                    (2.0 * q.a - r.1).abs(),
-                    (2.0 * q.b - r.2).abs(),
-                ];
-                for k in 0..3 {
-                    worst[k] = worst[k].max(e[k]);
-                }
+            let (q, r) = (&ours[0].patch, &regions[0]);
+            let area = PI * q.a * q.b / r.0 - 1.0;
+            let (dl, dw) = ((2.0 * q.a - r.1).abs(), (2.0 * q.b - r.2).abs());
+            if case.shift < 0.25e-3 || side == Side::Right && case.shift < 0.75e-3 {
+                // Centred (and the right wheel at 0.5 mm): CONTACT's patch spans the flat S1002/60E1 gap over 14–16 mm (two
+                // lobes joined by a neck); no Hertz ellipse is that shape. Measured: area
+                // −17 to −25 %, width 5–7 mm short; the rigid overlap's width is within
+                // 1.4 mm of CONTACT's (a flat gap's elastic region is its overlap).
+                assert!(one, "{tag}");
+                assert!((-0.27..-0.15).contains(&area), "{tag}: {area}");
+                assert!(
+                    (q.overlap[0] - r.2).abs() < 1.8e-3,
+                    "{tag}: {}",
+                    q.overlap[0]
+                );
+            } else if regions.len() != ours.len()
+                || !one && side == Side::Right && case.shift < 5.25e-3
+            {
+                // Right wheel at 5.0 mm: CONTACT one patch of two regions, the strips two
+                // patches (the flange root separate); per-patch sizes are not comparable.
+                assert!(
+                    (case.shift - 5e-3).abs() < 1e-9 && side == Side::Right,
+                    "{tag}"
+                );
+            } else if q.point.contact_angle.abs() > 0.8 {
+                // Conformal flange (46–66°): 0.6–0.8 mm wide, 3–4 of CONTACT's 0.2 mm cells,
+                // so its element count resolves the area to ±30 % (perimeter × half a cell).
+                // Measured: length within 0.63 mm, width 0.23 mm, area −7 to −29 %.
+                assert!(one, "{tag}");
+                assert!(dl < 0.9e-3 && dw < 0.35e-3, "{tag}: {dl} {dw}");
+                assert!((-0.35..0.0).contains(&area), "{tag}: {area}");
+                worst[3] = worst[3].max(dl);
+                worst[4] = worst[4].max(dw);
+                worst[5] = worst[5].max(area.abs());
+            } else {
+                // One patch on the tread or the flange root (single lobe): the acceptance
+                // of issue 25 is 10 % and 1 mm. Measured: area within 6.1 %, extents within
+                // 0.56 mm (CONTACT's cells are 0.2 mm); allowed 8 % and 0.8 mm.
+                assert!(one, "{tag}");
+                assert!(area.abs() < 0.08, "{tag}: area {area}");
+                assert!(dl < 0.8e-3 && dw < 0.8e-3, "{tag}: {dl} {dw}");
+                worst[0] = worst[0].max(area.abs());
+                worst[1] = worst[1].max(dl);
+                worst[2] = worst[2].max(dw);
             }
         }
     }
     eprintln!(
-        "ellipse vs CONTACT (one region): area {:.1} %, length {:.2} mm, width {:.2} mm",
+        "ellipse vs CONTACT, single-lobe tread/root: area {:.1} %, length {:.2} mm, width {:.2} \
+         mm; flange: area {:.1} %, length {:.2} mm, width {:.2} mm",
         worst[0] * 100.0,
         worst[1] * 1e3,
-        worst[2] * 1e3
+        worst[2] * 1e3,
+        worst[5] * 100.0,
+        worst[3] * 1e3,
+        worst[4] * 1e3
     );
 }
