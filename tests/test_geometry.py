@@ -142,3 +142,30 @@ def test_cli_geometry_files_gauge_yaw_out(tmp_path, refdir):
     assert right["regime"][0] in ("tread", "two-point") and right["regime"][-1] == "beyond the profile"
     bad = CliRunner().invoke(cli, ["geometry", "--out", str(tmp_path / "no" / "dir" / "t.parquet")])
     assert bad.exit_code != 0 and "--out" in str(bad.exception or bad.output)
+
+
+def test_patch_table_contract_and_the_squeal_steps_patch(pair):
+    """``squeal.contact.patch_table`` (issue 25): one row per shift, side and patch, each
+    wheel carrying ``normal_force``; the ellipse columns are the strip patch's equivalent
+    Hertz ellipse (checked against CONTACT in ``crates/curving/tests/strips_contact.rs``:
+    single-lobe tread patches within 6.7 % of area and 0.56 mm). At the paper-inputs
+    route's tread point (6.3 mm, 69.7 kN on the inner wheel) it is Hertz on that point's
+    curvature sums: measured 0.2 % and 1.3 % on the semi-axes; 3 % allowed."""
+    wheel, rail = pair
+    t = contact.patch_table(wheel, rail, [0.0, 0.0063], normal_force=69.7e3)
+    assert t.columns[:9] == ["lateral_shift", "side", "patch", "normal_force", "area", "length", "width",
+                             "contact_angle", "y"]
+    per_wheel = t.group_by("lateral_shift", "side").agg(pl.col("normal_force").sum())
+    assert per_wheel["normal_force"].to_list() == pytest.approx([69.7e3] * 4, rel=1e-6)
+    row = t.filter((pl.col("lateral_shift") == 0.0063) & (pl.col("side") == "left")).row(0, named=True)
+    assert row["area"] == pytest.approx(math.pi * row["length"] * row["width"] / 4, rel=1e-12)
+    g = contact.geometry_table(wheel, rail, [0.0063]).filter((pl.col("side") == "left") & (pl.col("contact") == 0))
+    h = contact.hertz(69.7e3, 0.5 / g["rolling_radius"][0], 0.5 * (g["wheel_curvature"][0] + g["rail_curvature"][0]))
+    assert row["length"] == pytest.approx(2 * h.a, rel=0.03) and row["width"] == pytest.approx(2 * h.b, rel=0.03)
+    assert 0 < row["contact_angle"] < 0.02  # the tread, just off the crown
+    flange = t.filter((pl.col("lateral_shift") == 0.0063) & (pl.col("side") == "right"))
+    assert flange["contact_angle"].max() > 0.8  # the outer wheel on its flange (positive towards it)
+    with pytest.raises(squeal.InputError, match="contact"):
+        contact.patch_table(wheel, rail, [0.0], normal_force=1e4, contact="hertz")
+    with pytest.raises(squeal.InputError, match="normal_force"):
+        contact.patch_table(wheel, rail, [0.0], normal_force=-1.0)

@@ -476,7 +476,7 @@ fn manchester_a22_patch_size() {
                 worst[5] = worst[5].max(area.abs());
             } else {
                 // One patch on the tread or the flange root (single lobe): the acceptance
-                // of issue 25 is 10 % and 1 mm. Measured: area within 6.1 %, extents within
+                // of issue 25 is 10 % and 1 mm. Measured: area within 6.7 %, extents within
                 // 0.56 mm (CONTACT's cells are 0.2 mm); allowed 8 % and 0.8 mm.
                 assert!(one, "{tag}");
                 assert!(area.abs() < 0.08, "{tag}: area {area}");
