@@ -27,6 +27,9 @@ class LinearContact:
     """3×3, J[i, j] = ∂(F_i/N)/∂c_j, F = (Fx, Fy, Mz), c = (ξ, η, φ) with φ in 1/m."""
     steady_force: np.ndarray = field(repr=False)
     """(Fx/N, Fy/N, Mz/N) at the steady state."""
+    constant_friction_jacobian: np.ndarray | None = field(default=None, repr=False)
+    """3×3, the Jacobian with μ held at the state's value (λ = 0: the law without its falling
+    part), for the mechanism test (docs/stability.md); None: estimated from ``jacobian``."""
 
     def __post_init__(self) -> None:
         for name in ("normal_load", "speed", "normal_stiffness"):
@@ -43,3 +46,10 @@ class LinearContact:
             a = a.copy()
             a.setflags(write=False)
             object.__setattr__(self, name, a)
+        if self.constant_friction_jacobian is not None:
+            a = np.asarray(self.constant_friction_jacobian, dtype=float)
+            if a.shape != (3, 3) or not np.all(np.isfinite(a)):
+                raise InputError("invalid argument `constant_friction_jacobian`: must be a finite 3×3 array or None")
+            a = a.copy()
+            a.setflags(write=False)
+            object.__setattr__(self, "constant_friction_jacobian", a)

@@ -338,12 +338,13 @@ def linearise(model: str = "fastsim", *, normal_force: float, speed: float, a: f
     ``(ξ, η, φ)`` including the friction law (central differences, see docs/mechanics.md),
     the steady normalised forces and the Hertz stiffness of the patch."""
     opts = _options(model, options)
-    k, jac, f0 = _squeal.mech_linearise(opts, _num("normal_force", normal_force), _num("speed", speed),
+    k, jac, f0, jc = _squeal.mech_linearise(opts, _num("normal_force", normal_force), _num("speed", speed),
                                         _num("a", a), _num("b", b), _num("shear_modulus", shear_modulus),
                                         _num("poisson", poisson), _num("xi", xi), _num("eta", eta),
                                         _num("phi", phi), _friction(friction))
     return LinearContact(normal_load=float(normal_force), speed=float(speed), normal_stiffness=k,
-                         jacobian=np.asarray(jac).reshape(3, 3), steady_force=np.asarray(f0))
+                         jacobian=np.asarray(jac).reshape(3, 3), steady_force=np.asarray(f0),
+                         constant_friction_jacobian=None if jc is None else np.asarray(jc).reshape(3, 3))
 
 
 def linearise_fastsim_falling(*, normal_force: Any, speed: Any, a: Any, b: Any, xi: Any, eta: Any, phi: Any,

@@ -210,8 +210,9 @@ def _adapter(linearise: Callable[[SampledInputs], LinearContact]):
         c = linearise(i)
         if not isinstance(c, LinearContact):
             raise TypeError(f"linearise must return a LinearContact, got {type(c).__name__}")
+        jc = c.constant_friction_jacobian
         return (c.normal_load, c.speed, c.normal_stiffness, tuple(c.jacobian.ravel().tolist()),
-                tuple(c.steady_force.tolist()))
+                tuple(c.steady_force.tolist()), None if jc is None else tuple(jc.ravel().tolist()))
 
     return call
 

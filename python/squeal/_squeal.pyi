@@ -129,7 +129,7 @@ def mech_saturation_creepage(
 def mech_linearise(
     model: _CreepModel, normal_force: float, speed: float, a: float, b: float, shear_modulus: float,
     poisson: float, xi: float, eta: float, phi: float, friction: _FrictionLaw,
-) -> tuple[float, list[float], list[float]]: ...
+) -> tuple[float, list[float], list[float], list[float] | None]: ...
 def mech_linearise_fastsim_falling(
     normal_force: NDArray[np.float64], speed: NDArray[np.float64], a: NDArray[np.float64],
     b: NDArray[np.float64], xi: NDArray[np.float64], eta: NDArray[np.float64], phi: NDArray[np.float64],

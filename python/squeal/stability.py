@@ -79,7 +79,9 @@ __all__ = [
 def _contact_spec(c, angle: float):
     if not isinstance(c, LinearContact):
         raise _bad("contact", f"must be a LinearContact, got {type(c).__name__}")
-    return (c.normal_load, c.speed, c.normal_stiffness, c.jacobian.ravel().tolist(), c.steady_force.tolist(), angle)
+    jc = c.constant_friction_jacobian
+    return (c.normal_load, c.speed, c.normal_stiffness, c.jacobian.ravel().tolist(), c.steady_force.tolist(), angle,
+            None if jc is None else jc.ravel().tolist())
 
 
 def _contacts(contact, contact_angle, n_contacts: int):

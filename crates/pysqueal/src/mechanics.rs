@@ -322,7 +322,19 @@ fn lc_tuple(lc: LinearContact) -> (f64, Vec<f64>, Vec<f64>) {
     )
 }
 
-/// Linearise one state: (normal_stiffness, jacobian row-major 9, steady_force 3).
+/// [`lc_tuple`] and the constant-friction Jacobian (row-major 9; the mechanism test).
+type LinearTuple = (f64, Vec<f64>, Vec<f64>, Option<Vec<f64>>);
+
+fn lc_tuple_full(lc: LinearContact) -> LinearTuple {
+    let (k, j, f) = lc_tuple(lc);
+    let c = lc
+        .constant_friction_jacobian
+        .map(|c| c.iter().flatten().copied().collect());
+    (k, j, f, c)
+}
+
+/// Linearise one state: (normal_stiffness, jacobian row-major 9, steady_force 3,
+/// constant-friction jacobian row-major 9).
 #[pyfunction]
 #[allow(clippy::too_many_arguments)]
 fn mech_linearise(
@@ -338,13 +350,13 @@ fn mech_linearise(
     eta: f64,
     phi: f64,
     friction: PyRef<'_, PyFrictionLaw>,
-) -> PyResult<(f64, Vec<f64>, Vec<f64>)> {
+) -> PyResult<LinearTuple> {
     let friction = friction.inner;
     let model = model.inner.clone();
     detached(py, move || {
         let law = friction;
         let patch = Patch::new(normal_force, a, b, shear_modulus, poisson)?;
-        Ok(lc_tuple(m::linearise(
+        Ok(lc_tuple_full(m::linearise(
             &model,
             &patch,
             speed,

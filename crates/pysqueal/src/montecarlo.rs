@@ -83,20 +83,23 @@ fn contact_nominal(d: &Bound<'_, PyDict>, what: &str) -> BindResult<ContactNomin
     })
 }
 
-/// Calls the Python linearisation `f(inputs: dict) -> (N, V, k_N, J[9], f0[3])` with the GIL.
+/// Calls the Python linearisation `f(inputs: dict) -> (N, V, k_N, J[9], f0[3], J_const[9]
+/// or None)` with the GIL.
 fn py_linearise(f: &Py<PyAny>, i: &SampledInputs) -> contact::Result<LinearContact> {
+    type Out = (f64, f64, f64, [f64; 9], [f64; 3], Option<[f64; 9]>);
     Python::attach(|py| {
         let r = inputs_dict(py, i)
             .and_then(|d| f.call1(py, (d,)))
-            .and_then(|out| out.extract::<(f64, f64, f64, [f64; 9], [f64; 3])>(py));
+            .and_then(|out| out.extract::<Out>(py));
+        let m3 = |j: [f64; 9]| std::array::from_fn(|a| std::array::from_fn(|b| j[3 * a + b]));
         match r {
-            Ok((n, v, kn, j, f0)) => LinearContact::new(
-                n,
-                v,
-                kn,
-                std::array::from_fn(|a| std::array::from_fn(|b| j[3 * a + b])),
-                f0,
-            ),
+            Ok((n, v, kn, j, f0, jc)) => {
+                let lc = LinearContact::new(n, v, kn, m3(j), f0)?;
+                match jc {
+                    Some(c) => lc.with_constant_friction_jacobian(m3(c)),
+                    None => Ok(lc),
+                }
+            }
             Err(e) => Err(Error::input("linearise", format!("raised {e}"))),
         }
     })

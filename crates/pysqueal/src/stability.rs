@@ -31,18 +31,23 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     Ok(())
 }
 
-/// Contact spec: `(N, V, k_N, jacobian[9] row-major, steady_force[3], contact_angle)`.
-type ContactSpec = (f64, f64, f64, Vec<f64>, Vec<f64>, f64);
+/// Contact spec: `(N, V, k_N, jacobian[9] row-major, steady_force[3], contact_angle,
+/// constant-friction jacobian[9] or None)`.
+type ContactSpec = (f64, f64, f64, Vec<f64>, Vec<f64>, f64, Option<Vec<f64>>);
 
 fn linear(c: &ContactSpec) -> BindResult<Contact> {
-    let (n, v, kn, j, f0, angle) = c;
-    if j.len() != 9 || f0.len() != 3 {
+    let (n, v, kn, j, f0, angle, jc) = c;
+    if j.len() != 9 || f0.len() != 3 || jc.as_ref().is_some_and(|c| c.len() != 9) {
         return Err(Error::input("contact", "jacobian must be 3x3 and steady_force 3").into());
     }
-    let jac = std::array::from_fn(|a| std::array::from_fn(|b| j[3 * a + b]));
+    let m3 = |j: &[f64]| std::array::from_fn(|a| std::array::from_fn(|b| j[3 * a + b]));
     let f = [f0[0], f0[1], f0[2]];
+    let mut linear = LinearContact::new(*n, *v, *kn, m3(j), f)?;
+    if let Some(c) = jc {
+        linear = linear.with_constant_friction_jacobian(m3(c))?;
+    }
     Ok(Contact {
-        linear: LinearContact::new(*n, *v, *kn, jac, f)?,
+        linear,
         angle: *angle,
     })
 }
