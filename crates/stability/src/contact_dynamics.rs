@@ -12,6 +12,7 @@
 use contact::mechanics::NonsteadyContact;
 use num_complex::Complex64 as C64;
 use std::f64::consts::TAU;
+use std::sync::{Arc, OnceLock};
 
 type H3 = [[C64; 3]; 3];
 
@@ -84,9 +85,13 @@ impl DynamicLaw {
 }
 
 /// One contact's frequency-dependent tangential law.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct ContactDynamics {
     law: DynamicLaw,
+    f_max: f64,
+    /// The constant-friction variant, built on first use and shared by every clone of the
+    /// model (the mechanism test of each instability of a run asks for it).
+    frozen: Arc<OnceLock<Option<Arc<ContactDynamics>>>>,
     df: f64,
     /// `H(i 2π k Δf)` for `k = −1 ..` (index `k + 1`; `k = −1` is the conjugate of `k = 1`).
     table: Vec<H3>,
@@ -113,6 +118,8 @@ impl ContactDynamics {
         let steady = law.transfer(C64::new(0.0, 0.0)).map(|r| r.map(|v| v.re));
         Self {
             law,
+            f_max,
+            frozen: Arc::new(OnceLock::new()),
             df,
             table,
             steady,
@@ -175,14 +182,24 @@ impl ContactDynamics {
         num / den
     }
 
-    /// The same contact with constant friction (μ frozen per cell).
-    pub fn constant_friction(&self, f_max: f64) -> contact::Result<ContactDynamics> {
-        match &self.law {
-            DynamicLaw::Nonsteady(m) => Ok(ContactDynamics::new(m.constant_friction()?, f_max)),
-            DynamicLaw::Rational(_) => Err(contact::Error::input(
-                "contact_dynamics",
-                "a rational law has no friction law to hold constant",
-            )),
-        }
+    /// The same contact with constant friction (μ frozen per cell at its steady value), built
+    /// once; `None` for a law without a friction law to hold constant (a rational law).
+    pub fn constant_friction(&self) -> Option<Arc<ContactDynamics>> {
+        self.frozen
+            .get_or_init(|| match &self.law {
+                DynamicLaw::Nonsteady(m) => m
+                    .constant_friction()
+                    .ok()
+                    .map(|c| Arc::new(ContactDynamics::new(c, self.f_max))),
+                DynamicLaw::Rational(_) => None,
+            })
+            .clone()
+    }
+}
+
+impl PartialEq for ContactDynamics {
+    /// The law and its table (the cached variant is derived from them).
+    fn eq(&self, o: &Self) -> bool {
+        self.law == o.law && self.f_max == o.f_max && self.df == o.df && self.table == o.table
     }
 }
