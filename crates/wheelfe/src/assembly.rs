@@ -28,10 +28,13 @@ impl Boundary {
     }
 }
 
-/// The DOF map of one harmonic: global DOF `3 node + {r, θ, z}` to reduced index.
+/// The DOF map of one harmonic: global DOF `3 node + {r, θ, z}` to reduced index, times
+/// `coef` (1 for a free DOF; a slaved DOF, e.g. a bore node tied to the axle in
+/// [`crate::wheelset`], is `coef ×` the reduced DOF it follows).
 #[derive(Debug, Clone)]
 pub struct DofMap {
     pub reduced: Vec<usize>,
+    pub coef: Vec<f64>,
     pub ndof: usize,
 }
 
@@ -94,7 +97,12 @@ impl DofMap {
         if ndof == 0 {
             return Err(Error::input("fixed_radius", "every DOF is fixed"));
         }
-        Ok(DofMap { reduced, ndof })
+        let coef = vec![1.0; reduced.len()];
+        Ok(DofMap {
+            reduced,
+            coef,
+            ndof,
+        })
     }
 }
 
@@ -106,33 +114,59 @@ pub struct Harmonic {
     pub m: SparseColMat<usize, f64>,
 }
 
+/// Extra entries `(row, col, k, m)` of the reduced matrices (row ≥ col), e.g. the axle's
+/// beam elements in [`crate::wheelset`].
+pub type Extra = Vec<(usize, usize, f64, f64)>;
+
 impl Harmonic {
     pub fn assemble(mesh: &Mesh, mat: &Material, boundary: &Boundary, n: u32) -> Result<Self> {
         let dofs = DofMap::new(mesh, boundary, n)?;
+        Self::assemble_with(mesh, mat, dofs, n, &[])
+    }
+
+    /// Assemble on a given DOF map (slaved DOFs weighted by their `coef`), plus `extra`
+    /// entries on reduced DOFs.
+    pub fn assemble_with(
+        mesh: &Mesh,
+        mat: &Material,
+        dofs: DofMap,
+        n: u32,
+        extra: &[(usize, usize, f64, f64)],
+    ) -> Result<Self> {
         let ne = mesh.elements.len();
-        let mut idx: Vec<Pair<usize, usize>> = Vec::with_capacity(ne * 171);
-        let mut kv: Vec<f64> = Vec::with_capacity(ne * 171);
-        let mut mv: Vec<f64> = Vec::with_capacity(ne * 171);
+        let mut idx: Vec<Pair<usize, usize>> = Vec::with_capacity(ne * 171 + extra.len());
+        let mut kv: Vec<f64> = Vec::with_capacity(ne * 171 + extra.len());
+        let mut mv: Vec<f64> = Vec::with_capacity(ne * 171 + extra.len());
         let (mut ke, mut me) = ([0.0; 324], [0.0; 324]);
         for e in 0..ne {
             let x = mesh.element_coords(e);
             matrices(&x, n, mat, &mut ke, &mut me);
             let nodes = mesh.elements[e];
             for i in 0..18 {
-                let gi = dofs.reduced[3 * nodes[i / 3] + i % 3];
+                let li = 3 * nodes[i / 3] + i % 3;
+                let gi = dofs.reduced[li];
                 if gi == FIXED {
                     continue;
                 }
                 for j in 0..18 {
-                    let gj = dofs.reduced[3 * nodes[j / 3] + j % 3];
+                    let lj = 3 * nodes[j / 3] + j % 3;
+                    let gj = dofs.reduced[lj];
                     if gj == FIXED || gi < gj {
                         continue;
                     }
                     idx.push(Pair::new(gi, gj));
-                    kv.push(ke[i * 18 + j]);
-                    mv.push(me[i * 18 + j]);
+                    // Free DOFs have coef 1: the products are exact, the matrices unchanged.
+                    let c = dofs.coef[li] * dofs.coef[lj];
+                    kv.push(c * ke[i * 18 + j]);
+                    mv.push(c * me[i * 18 + j]);
                 }
             }
+        }
+        for &(i, j, k, m) in extra {
+            debug_assert!(i >= j && i < dofs.ndof);
+            idx.push(Pair::new(i, j));
+            kv.push(k);
+            mv.push(m);
         }
         let err = |e: String| Error::input("mesh", format!("sparse assembly failed: {e}"));
         let (sym, order) = SymbolicSparseColMat::try_new_from_indices(dofs.ndof, dofs.ndof, &idx)

@@ -68,6 +68,25 @@ pub struct Solution {
 /// Solve every harmonic of `options` (in parallel, one rayon task per harmonic).
 pub fn solve(mesh: &Mesh, material: &Material, options: &Options) -> Result<Solution> {
     let material = material.validated()?;
+    check(options)?;
+    let ctx = Context::new(mesh, &material, options)?;
+    let harmonics = options
+        .harmonics
+        .par_iter()
+        .map(|&n| {
+            let h = Harmonic::assemble(mesh, &material, &options.boundary, n)?;
+            Ok(ctx.modes(&h)?.0)
+        })
+        .collect::<Result<Vec<_>>>()?;
+    Ok(Solution {
+        mesh: mesh.clone(),
+        material,
+        harmonics,
+    })
+}
+
+/// Check the options' band and harmonics.
+pub(crate) fn check(options: &Options) -> Result<()> {
     contact::error::positive("f_max", options.f_max)?;
     if options.harmonics.is_empty() {
         return Err(Error::input("harmonics", "is empty"));
@@ -84,45 +103,67 @@ pub fn solve(mesh: &Mesh, material: &Material, options: &Options) -> Result<Solu
     if sorted.len() != options.harmonics.len() {
         return Err(Error::input("harmonics", "contains duplicates"));
     }
-    let (lo, hi) = mesh_bounds(mesh);
-    let rim = match options.rim_radius {
-        Some(r) => contact::error::finite("rim_radius", r)?,
-        None => hi - 0.15 * (hi - lo),
-    };
-    let lambda_max = (2.0 * PI * options.f_max).powi(2);
-    let harmonics = options
-        .harmonics
-        .par_iter()
-        .map(|&n| {
-            let h = Harmonic::assemble(mesh, &material, &options.boundary, n)?;
-            let pairs = eigen::solve(&h, lambda_max, options.method)?;
-            let modes = pairs
-                .lambda
-                .iter()
-                .zip(&pairs.vectors)
-                .map(|(&lam, v)| {
-                    let shape = expand(&h, v);
-                    let (kind, nodal_circles) = identify(mesh, &material, &shape, rim, lo, hi);
-                    HarmonicMode {
-                        frequency: lam.max(0.0).sqrt() / (2.0 * PI),
-                        kind,
-                        nodal_circles,
-                        shape,
-                    }
-                })
-                .collect();
-            Ok(HarmonicModes {
-                n,
+    Ok(())
+}
+
+/// What solving one assembled harmonic needs besides its matrices.
+pub(crate) struct Context<'a> {
+    mesh: &'a Mesh,
+    material: &'a Material,
+    lambda_max: f64,
+    method: Method,
+    rim: f64,
+    lo: f64,
+    hi: f64,
+}
+
+impl<'a> Context<'a> {
+    pub(crate) fn new(mesh: &'a Mesh, material: &'a Material, options: &Options) -> Result<Self> {
+        let (lo, hi) = mesh_bounds(mesh);
+        let rim = match options.rim_radius {
+            Some(r) => contact::error::finite("rim_radius", r)?,
+            None => hi - 0.15 * (hi - lo),
+        };
+        Ok(Context {
+            mesh,
+            material,
+            lambda_max: (2.0 * PI * options.f_max).powi(2),
+            method: options.method,
+            rim,
+            lo,
+            hi,
+        })
+    }
+
+    /// The modes of an assembled harmonic below `f_max`, identified, and their reduced
+    /// eigenvectors (M-normalised).
+    pub(crate) fn modes(&self, h: &Harmonic) -> Result<(HarmonicModes, Vec<Vec<f64>>)> {
+        let pairs = eigen::solve(h, self.lambda_max, self.method)?;
+        let modes = pairs
+            .lambda
+            .iter()
+            .zip(&pairs.vectors)
+            .map(|(&lam, v)| {
+                let shape = expand(h, v);
+                let (kind, nodal_circles) =
+                    identify(self.mesh, self.material, &shape, self.rim, self.lo, self.hi);
+                HarmonicMode {
+                    frequency: lam.max(0.0).sqrt() / (2.0 * PI),
+                    kind,
+                    nodal_circles,
+                    shape,
+                }
+            })
+            .collect();
+        Ok((
+            HarmonicModes {
+                n: h.n,
                 modes,
                 ndof: h.dofs.ndof,
-            })
-        })
-        .collect::<Result<Vec<_>>>()?;
-    Ok(Solution {
-        mesh: mesh.clone(),
-        material,
-        harmonics,
-    })
+            },
+            pairs.vectors,
+        ))
+    }
 }
 
 fn mesh_bounds(mesh: &Mesh) -> (f64, f64) {
@@ -142,7 +183,7 @@ fn expand(h: &Harmonic, v: &[f64]) -> Vec<[f64; 3]> {
             for d in 0..3 {
                 let g = h.dofs.reduced[3 * i + d];
                 if g != FIXED {
-                    u[d] = v[g];
+                    u[d] = h.dofs.coef[3 * i + d] * v[g];
                 }
             }
             u
