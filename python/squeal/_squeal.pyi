@@ -83,6 +83,7 @@ class _FrictionLaw:
 
 CREEP_MODELS: list[str]
 MU_MAX: float
+WHEELFE_VERSION: int
 
 class _CreepModel:
     """A creep model with its options, checked once when built."""
@@ -163,6 +164,7 @@ def wheel_geometry_modes(
     mesh_size: float | None,
     damping: float,
     damping_low_order: float,
+    boundary: str = "wheelset",
 ) -> dict: ...
 def wheel_default_geometry(name: str) -> dict[str, float]: ...
 def sound_surface_modes(
@@ -191,6 +193,7 @@ def wheel_write_table(
     points_r: _np.ndarray,
     shapes: _np.ndarray,
     rotation: list[tuple[int, list[int], list[float], list[float]]] | None = None,
+    other_wheel: list[float] | None = None,
 ) -> None: ...
 
 # --- stability ------------------------------------------------------------------------

@@ -18,6 +18,9 @@ from squeal import _squeal, curving, wheel
 from squeal._validate import DIRECTIONS  # the contact directions, named once in Rust
 from squeal.errors import InputError
 
+#: How a case file's built-in wheel can be held (the free–free wheelset: API only).
+CASE_WHEEL_BOUNDARIES = ("wheelset", "clamped_bore")
+
 #: The rail models a case file can name (the modal and table rails need data: API only).
 CASE_RAILS = tuple(m for m in _squeal.RAIL_MODELS if m in ("rigid", "euler_bernoulli", "timoshenko"))
 
@@ -75,6 +78,10 @@ class Study:
     """Wheel/rail normal contact of the steady curving (``track.contact``): ``"strips"``
     (strip-wise, continuous in the pose) or ``"multi-hertz"`` (a Hertz zone per gap minimum);
     see :func:`squeal.curving.solve`."""
+    wheel_boundary: str = "wheelset"
+    """How the built-in wheel's FE holds it (``wheel.boundary``): ``"wheelset"`` (n = 0, 1 with
+    the axle, the other wheel and the journal restraint) or ``"clamped_bore"``; see
+    :func:`squeal.wheel.wheel_modes`."""
     contact_model: str = "fastsim"
     """Creep model of the per-run linearisation (``squeal.contact_model``): ``"fastsim"`` on
     ``fastsim_grid`` cells per semi-axis, or ``"exact"`` (Kalker's exact theory, 66 × 52)."""
@@ -89,7 +96,7 @@ _SCHEMA: dict[str, dict[str, tuple[type, Any]]] = {
                "fastsim_grid": (int, 40), "f_min": (float, 50.0), "f_max": (float, 10000.0),
                "directions": (list, list(DIRECTIONS)), "rotation": (bool, False),
                "contacts": (str, "all"), "contact_model": (str, "fastsim"), "rotation_model": (str, "gyroscopic")},
-    "wheel": {"builtin": (str, "x60"), "modal_table": (str, "")},
+    "wheel": {"builtin": (str, "x60"), "modal_table": (str, ""), "boundary": (str, "wheelset")},
     "rail": {"model": (str, "timoshenko")},
     "monte_carlo": {"runs": (int, 50), "seed": (int, 0), "normal_load": (float, 0.05), "speed": (float, 0.05),
                     "kappa": (float, 0.05), "contact_angle": (float, math.radians(0.5)),
@@ -229,6 +236,8 @@ def parse(text: str, source: str = "<string>") -> Study:
          "must be \"gyroscopic\" or \"first_order\""),
         (0 < q["f_min"] < q["f_max"], "squeal.f_min", "must satisfy 0 < f_min < f_max"),
         (s["rail"]["model"] in CASE_RAILS, "rail.model", f"must be one of {list(CASE_RAILS)}"),
+        (s["wheel"]["boundary"] in CASE_WHEEL_BOUNDARIES, "wheel.boundary",
+         f"must be one of {list(CASE_WHEEL_BOUNDARIES)}"),
         (mc["runs"] >= 1, "monte_carlo.runs", "must be >= 1"),
         (0 <= mc["seed"] < 2**64, "monte_carlo.seed", f"must be in [0, 2**64), got {mc['seed']}"),
         *((0.0 <= mc[k] < 1.0, f"monte_carlo.{k}", f"must be a relative half-width in [0, 1), got {mc[k]}")
@@ -264,6 +273,7 @@ def parse(text: str, source: str = "<string>") -> Study:
         runs=mc["runs"], seed=mc["seed"], ranges=ranges, cases=cases, source=source,
         directions=tuple(q["directions"]), rotation=q["rotation"], contacts=q["contacts"],
         rotation_model=q["rotation_model"], curving_contact=t["contact"],
+        wheel_boundary=s["wheel"]["boundary"],
     )
 
 

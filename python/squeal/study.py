@@ -63,23 +63,16 @@ def cache_dir() -> Path:
 def modal_table(study: Study, out: Path | None = None) -> Path:
     """The wheel's modal table as a CSV file: the user's, or the built-in wheel's FE modes,
     computed once and cached (``$SQUEAL_CACHE``, default ``~/.cache/squeal``; the file name
-    carries a hash of the cross-section, the band and the native module's build)."""
+    carries :func:`wheel_cache_key`)."""
     if study.modal_table:
         p = Path(study.modal_table)
         if not p.is_file():
             raise InputError(f"`wheel.modal_table`: no file {p}")
         return p
-    from squeal import _squeal, __version__
-
     geometry, f_max = wheel.default_wheel(study.wheel), max(12000.0, study.f_max * 1.2)
-    # The key covers what the modes depend on: the cross-section, the band and the FE code
-    # (the native module's build), so a changed wheel or engine never reuses stale modes.
-    so = os.stat(_squeal.__file__)
-    key = hashlib.sha256(np.ascontiguousarray(geometry.outline(), dtype=float).tobytes()
-                         + f"{f_max!r}|{so.st_size}|{so.st_mtime_ns}".encode()).hexdigest()[:16]
-    cached = cache_dir() / f"wheel-{study.wheel}-{__version__}-{key}.csv"
+    cached = cache_dir() / f"wheel-{study.wheel}-{wheel_cache_key(geometry, f_max, study.wheel_boundary)}.csv"
     if not cached.is_file():
-        table = wheel.wheel_modes(geometry, f_max=f_max)
+        table = wheel.wheel_modes(geometry, f_max=f_max, boundary=study.wheel_boundary)
         # a name of this process's own, so concurrent processes on a cold cache never write
         # into one another's file; the rename is atomic
         tmp = cached.with_suffix(f".{os.getpid()}.{os.urandom(4).hex()}.tmp.csv")
@@ -88,6 +81,24 @@ def modal_table(study: Study, out: Path | None = None) -> Path:
     if out is not None:
         (out / "wheel_modes.csv").write_bytes(cached.read_bytes())
     return cached
+
+
+def wheel_cache_key(geometry: wheel.WheelGeometry, f_max: float, boundary: str) -> str:
+    """Hash of what the cached wheel modes depend on: the FE inputs (the cross-section, the
+    band, the boundary and the material, mesh and damping defaults of
+    :func:`squeal.wheel.wheel_modes`) and the FE code's version (``_squeal.WHEELFE_VERSION``,
+    raised whenever the wheel FE's results change). Not the compiled module's file: a rebuild
+    that leaves the FE alone keeps the cache."""
+    import inspect
+
+    from squeal import _squeal
+
+    defaults = {k: v.default for k, v in inspect.signature(wheel.wheel_modes).parameters.items()
+                if v.default is not inspect.Parameter.empty}
+    defaults.update(f_max=f_max, boundary=boundary)
+    text = repr(sorted(defaults.items())) + f"|fe={_squeal.WHEELFE_VERSION}"
+    h = hashlib.sha256(np.ascontiguousarray(geometry.outline(), dtype=float).tobytes() + text.encode())
+    return h.hexdigest()[:16]
 
 
 def _rail(study: Study):

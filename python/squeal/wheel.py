@@ -42,8 +42,13 @@ __all__ = [
 DAMPING = 1e-4
 """Damping ratio of the modes with n ≥ 2 (the paper's value)."""
 DAMPING_LOW_ORDER = 1e-3
-"""Damping ratio of the modes with n = 0, 1: they couple to the axle (bending, torsion),
-which adds damping the free-wheel FE model does not have; 1e-3 is a conservative guess."""
+"""Damping ratio of the modes with n = 0, 1: the wheelset's (or the clamped wheel's) modes that
+move the axle; the losses there (press fits, bearings, primary dampers) are not modelled, and
+1e-3 is the lower end of the range the Monte Carlo samples (docs/wheelfe.md)."""
+
+BOUNDARIES = ("wheelset", "wheelset_free", "clamped_bore")
+"""How :func:`wheel_modes` holds the wheel: on the built-in axle with the x60 journal
+restraint, on it free–free, or with the hub bore clamped (docs/wheelfe.md)."""
 
 _SHAPE_COLUMNS = ("u_x", "u_y", "u_z", "rot_x", "rot_y", "rot_z")
 
@@ -128,7 +133,9 @@ class ModalTable:
 
     ``frequencies``: one row per mode (``mode, n, family, type, nodal_circles, frequency,
     damping``); ``points``: ``(y, r)`` of the shape points; ``shapes``: array
-    ``[mode, point, 6]`` of ``[u_x, u_y, u_z, rot_x, rot_y, rot_z]``.
+    ``[mode, point, 6]`` of ``[u_x, u_y, u_z, rot_x, rot_y, rot_z]``. ``other_wheel``: for a
+    wheelset's table, each mode's factor at the other wheel of the axle (+1 symmetric, −1
+    antisymmetric, 0 a mode of this wheel alone), else ``None``.
     """
 
     def __init__(self, raw: dict) -> None:
@@ -148,6 +155,8 @@ class ModalTable:
         self.points = pl.DataFrame(
             {"y": np.asarray(raw["points_y"], dtype=float), "r": np.asarray(raw["points_r"], dtype=float)}
         )
+        other = np.asarray(raw.get("other_wheel", []), dtype=float)
+        self.other_wheel: np.ndarray | None = other if other.size else None
         self.mesh_elements: int | None = raw.get("mesh_elements")
         self.mesh_min_angle_deg: float | None = raw.get("mesh_min_angle_deg")
 
@@ -190,6 +199,7 @@ class ModalTable:
             np.asarray(r["points_r"], dtype=float),
             np.ascontiguousarray(self.shapes),
             r.get("rotation") or None,
+            None if self.other_wheel is None else [float(v) for v in self.other_wheel],
         )
         return p
 
@@ -322,12 +332,18 @@ def wheel_modes(
     mesh_size: float | None = None,
     damping: float = DAMPING,
     damping_low_order: float = DAMPING_LOW_ORDER,
+    boundary: str = "wheelset",
 ) -> ModalTable:
-    """Modes of a parametric wheel with the hub bore fixed (axle fit); shapes at
-    y = −40 … +40 mm in 5 mm steps (the nominal contact point y = 0 is point 8).
-    Default mesh 8 mm. The GIL is released."""
+    """Modes of a parametric wheel; shapes at y = −40 … +40 mm in 5 mm steps (the nominal
+    contact point y = 0 is point 8). Default mesh 8 mm. ``boundary`` (:data:`BOUNDARIES`):
+    ``"wheelset"`` — n = 0, 1 on the built-in axle (the x60's, its wheel seat matched to the
+    hub) with the other wheel and the x60 journal restraint, n ≥ 2 with the bore clamped;
+    ``"wheelset_free"`` the same free–free; ``"clamped_bore"`` every harmonic with the hub
+    bore fixed. The GIL is released."""
     if not isinstance(geometry, WheelGeometry):
         raise _bad("geometry", f"must be a WheelGeometry, got {type(geometry).__name__}")
+    if boundary not in BOUNDARIES:
+        raise _bad("boundary", f"must be one of {BOUNDARIES}, got {boundary!r}")
     raw = _squeal.wheel_geometry_modes(
         asdict(geometry),
         _positive("youngs_modulus", youngs_modulus),
@@ -338,6 +354,7 @@ def wheel_modes(
         _optional_positive("mesh_size", mesh_size),
         float(damping),
         float(damping_low_order),
+        boundary,
     )
     return ModalTable(raw)
 

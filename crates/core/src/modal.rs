@@ -92,6 +92,11 @@ pub struct ModalTable {
     pub shapes: Vec<Vec<Shape>>,
     /// Rotating terms per harmonic (empty: a table of the non-rotating wheel only).
     pub rotation: Vec<RotationBlock>,
+    /// Per mode, the factor between its shape at the other wheel of the wheelset (in that
+    /// wheel's own left-wheel frame, i.e. mirrored) and at this wheel: +1 (symmetric
+    /// wheelset mode), −1 (antisymmetric), 0 (a mode of this wheel alone: n ≥ 2, or a
+    /// clamped bore). Empty: not known (a table of one wheel).
+    pub other_wheel: Vec<f64>,
 }
 
 /// Check the table's consistency: dimensions, finiteness, strictly increasing `y`, pairs.
@@ -144,6 +149,23 @@ pub fn validate_table(t: &ModalTable) -> Result<()> {
         n_max = n_max.max(m.nodal_diameters);
     }
     validate_rotation(t)?;
+    if !t.other_wheel.is_empty() {
+        if t.other_wheel.len() != t.modes.len() {
+            return Err(Error::input(
+                "table.other_wheel",
+                format!("{} values for {} modes", t.other_wheel.len(), t.modes.len()),
+            ));
+        }
+        if t.other_wheel
+            .iter()
+            .any(|&v| !matches!(v, -1.0 | 0.0 | 1.0))
+        {
+            return Err(Error::input(
+                "table.other_wheel",
+                "each value must be -1, 0 or 1",
+            ));
+        }
+    }
     for n in 1..=n_max {
         let count = |f: ModeFamily| {
             t.modes

@@ -11,6 +11,9 @@
 //! rows, the header [`ROTATION_HEADER`] and one row per harmonic n and entry (i, j) of its
 //! m × m matrices, `mode_i`, `mode_j` the table indices of the harmonic's modes, rows
 //! i-major. Files without it (older ones) read as before, with no rotating terms.
+//!
+//! Optional last section (a wheelset's table, [`crate::modal::ModalTable::other_wheel`]): the
+//! header [`WHEELSET_HEADER`] and one row per mode, its factor at the other wheel (−1, 0, 1).
 
 use crate::error::{Error, Result};
 use crate::modal::{
@@ -23,6 +26,8 @@ use std::path::Path;
 pub const HEADER: &str = "mode,frequency,damping,nodal_diameters,nodal_circles,family,type,point,y,r,u_x,u_y,u_z,rot_x,rot_y,rot_z";
 
 pub const ROTATION_HEADER: &str = "rotation_n,mode_i,mode_j,gyroscopic,centrifugal";
+
+pub const WHEELSET_HEADER: &str = "wheelset_mode,other_wheel";
 
 /// The table as CSV text.
 pub fn to_csv(t: &ModalTable) -> Result<String> {
@@ -72,6 +77,14 @@ pub fn to_csv(t: &ModalTable) -> Result<String> {
             }
         }
     }
+    if !t.other_wheel.is_empty() {
+        s.push_str("# the other wheel of the wheelset (docs/wheelfe.md)\n");
+        s.push_str(WHEELSET_HEADER);
+        s.push('\n');
+        for (r, v) in t.other_wheel.iter().enumerate() {
+            let _ = writeln!(s, "{r},{v}");
+        }
+    }
     Ok(s)
 }
 
@@ -98,10 +111,30 @@ pub fn parse_csv(text: &str, file: &Path) -> Result<ModalTable> {
     let mut shapes: Vec<Vec<[f64; 6]>> = Vec::new();
     // Rotation rows (line, n, i, j, g, k_c) once the second header is seen.
     let mut rot_rows: Option<Vec<RotationRow>> = None;
+    // Other-wheel factors once the wheelset header is seen (the last section).
+    let mut other: Option<Vec<f64>> = None;
     for (i, raw) in text.lines().enumerate() {
         let ln = i + 1;
         let line = raw.trim();
         if line.is_empty() || line.starts_with('#') {
+            continue;
+        }
+        if header_seen && other.is_none() && line.replace(' ', "") == WHEELSET_HEADER {
+            other = Some(Vec::new());
+            continue;
+        }
+        if let Some(v) = other.as_mut() {
+            let f: Vec<&str> = line.split(',').map(str::trim).collect();
+            let value = (f.len() == 2 && f[0].parse::<usize>().ok() == Some(v.len()))
+                .then(|| f[1].parse::<f64>().ok())
+                .flatten()
+                .ok_or_else(|| {
+                    err(
+                        ln,
+                        format!("expected `{},<-1|0|1>` (mode, other wheel)", v.len()),
+                    )
+                })?;
+            v.push(value);
             continue;
         }
         if header_seen && line.replace(' ', "") == ROTATION_HEADER {
@@ -218,6 +251,7 @@ pub fn parse_csv(text: &str, file: &Path) -> Result<ModalTable> {
         points,
         shapes,
         rotation,
+        other_wheel: other.unwrap_or_default(),
     };
     validate_table(&t).map_err(|e| err(0, e.to_string()))?;
     Ok(t)
@@ -308,6 +342,7 @@ mod tests {
                 vec![[0.0; 6], [1.0; 6]],
             ],
             rotation: Vec::new(),
+            other_wheel: Vec::new(),
         }
     }
 
@@ -339,6 +374,35 @@ mod tests {
         ));
         t.rotation[0].gyroscopic.push(0.0);
         assert!(matches!(validate_table(&t), Err(Error::Input { .. })));
+    }
+
+    /// The other-wheel section (a wheelset's table) round-trips, with or without rotation;
+    /// a value other than -1, 0, 1 or a missing row is an error.
+    #[test]
+    fn other_wheel_section_round_trips() {
+        let mut t = table();
+        t.other_wheel = vec![-1.0; t.modes.len()];
+        let s = to_csv(&t).unwrap();
+        assert!(s.contains(WHEELSET_HEADER));
+        assert_eq!(parse_csv(&s, Path::new("t.csv")).unwrap(), t);
+        t.rotation.push(RotationBlock {
+            n: 3,
+            modes: vec![0],
+            gyroscopic: vec![-0.6],
+            centrifugal: vec![1.0 / 7.0],
+        });
+        let s = to_csv(&t).unwrap();
+        assert_eq!(parse_csv(&s, Path::new("t.csv")).unwrap(), t);
+        let bad = s.replace("\n0,-1\n", "\n0,0.5\n");
+        assert!(matches!(
+            parse_csv(&bad, Path::new("t.csv")),
+            Err(Error::Parse { .. })
+        ));
+        let short = s.trim_end().rsplit_once('\n').unwrap().0.to_string();
+        assert!(matches!(
+            parse_csv(&short, Path::new("t.csv")),
+            Err(Error::Parse { .. })
+        ));
     }
 
     #[test]

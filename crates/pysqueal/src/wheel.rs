@@ -12,14 +12,18 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use squeal_core::Named;
 use squeal_core::modal::{ModalTable, Mode, ModeFamily, ModeType, RotationBlock, TreadPoint};
-use wheelfe::analysis::{Analysis, axisymmetric_modes, campbell_diagram, wheel_modes};
+use wheelfe::analysis::{
+    Analysis, WheelBoundary, axisymmetric_modes, campbell_diagram, wheel_modes_on,
+};
 use wheelfe::assembly::Boundary;
+use wheelfe::axle::Restraint;
 use wheelfe::element::Material;
 use wheelfe::mesh::Mesh;
 use wheelfe::modes::Options;
 use wheelfe::outline::Outline;
 use wheelfe::table::Damping;
 use wheelfe::wheel::WheelGeometry;
+use wheelfe::wheelset::Wheelset;
 
 use crate::error::{BindError, detached};
 
@@ -32,6 +36,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(wheel_mesh, m)?)?;
     m.add_function(wrap_pyfunction!(wheel_read_table, m)?)?;
     m.add_function(wrap_pyfunction!(wheel_write_table, m)?)?;
+    m.add("WHEELFE_VERSION", wheelfe::VERSION)?;
     Ok(())
 }
 
@@ -175,6 +180,7 @@ fn table_to_dict<'py>(py: Python<'py>, t: &ModalTable) -> PyResult<Bound<'py, Py
         })
         .collect();
     d.set_item("rotation", rot)?;
+    d.set_item("other_wheel", PyArray1::from_vec(py, t.other_wheel.clone()))?;
     Ok(d)
 }
 
@@ -321,9 +327,10 @@ fn wheel_campbell<'py>(
     Ok(d)
 }
 
-/// Modes of a parametric wheel (hub bore fixed); see `squeal.wheel.wheel_modes`.
+/// Modes of a parametric wheel held by `boundary` (`"wheelset"`, `"wheelset_free"`,
+/// `"clamped_bore"`); see `squeal.wheel.wheel_modes`.
 #[pyfunction]
-#[pyo3(signature = (geometry, youngs_modulus, poisson, density, harmonics, f_max, mesh_size, damping, damping_low_order))]
+#[pyo3(signature = (geometry, youngs_modulus, poisson, density, harmonics, f_max, mesh_size, damping, damping_low_order, boundary="wheelset"))]
 #[allow(clippy::too_many_arguments)]
 fn wheel_geometry_modes<'py>(
     py: Python<'py>,
@@ -336,15 +343,18 @@ fn wheel_geometry_modes<'py>(
     mesh_size: Option<f64>,
     damping: f64,
     damping_low_order: f64,
+    boundary: &str,
 ) -> PyResult<Bound<'py, PyDict>> {
     let g = geometry_from_dict(geometry)?;
+    let boundary = wheel_boundary(&g, boundary).map_err(BindError::from)?;
     let a = detached(py, move || {
         let damping = Damping {
             low_order: damping_low_order,
             n_ge_2: damping,
         };
-        Ok(wheel_modes(
+        Ok(wheel_modes_on(
             &g,
+            &boundary,
             &material(youngs_modulus, poisson, density),
             harmonics,
             f_max,
@@ -353,6 +363,28 @@ fn wheel_geometry_modes<'py>(
         )?)
     })?;
     analysis_to_dict(py, &a)
+}
+
+/// The wheel's boundary by name: on the built-in axle ([`Wheelset::for_wheel`]) with the x60
+/// journal restraint (`"wheelset"`) or none (`"wheelset_free"`), or the bore clamped.
+fn wheel_boundary(g: &WheelGeometry, name: &str) -> Result<WheelBoundary, contact::Error> {
+    Ok(match name {
+        "clamped_bore" => WheelBoundary::ClampedBore,
+        "wheelset" => WheelBoundary::Wheelset(Wheelset::for_wheel(g)?),
+        "wheelset_free" => {
+            let mut ws = Wheelset::for_wheel(g)?;
+            ws.axle.restraint = Restraint::FREE;
+            WheelBoundary::Wheelset(ws)
+        }
+        other => {
+            return Err(contact::Error::input(
+                "boundary",
+                format!(
+                    "unknown wheel boundary `{other}` (known: wheelset, wheelset_free, clamped_bore)"
+                ),
+            ));
+        }
+    })
 }
 
 /// Dimensions of a built-in wheel, as a dict.
@@ -419,7 +451,7 @@ fn wheel_read_table<'py>(
 
 /// Write a modal table (the arrays of `table_to_dict`) as a CSV cache.
 #[pyfunction]
-#[pyo3(signature = (path, n, family, kind, nodal_circles, frequency, damping, points_y, points_r, shapes, rotation=None))]
+#[pyo3(signature = (path, n, family, kind, nodal_circles, frequency, damping, points_y, points_r, shapes, rotation=None, other_wheel=None))]
 #[allow(clippy::too_many_arguments)]
 fn wheel_write_table(
     py: Python<'_>,
@@ -434,6 +466,7 @@ fn wheel_write_table(
     points_r: PyReadonlyArray1<'_, f64>,
     shapes: PyReadonlyArray3<'_, f64>,
     rotation: Option<Vec<(u32, Vec<usize>, Vec<f64>, Vec<f64>)>>,
+    other_wheel: Option<Vec<f64>>,
 ) -> PyResult<()> {
     let freq = frequency.as_array().to_vec();
     let damp = damping.as_array().to_vec();
@@ -500,6 +533,7 @@ fn wheel_write_table(
                 centrifugal,
             })
             .collect(),
+        other_wheel: other_wheel.unwrap_or_default(),
     };
     detached(py, move || {
         Ok(squeal_core::modal_csv::write_csv(&table, &path)?)

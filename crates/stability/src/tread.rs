@@ -204,6 +204,7 @@ mod tests {
                 pts.iter().map(|_| [0.0; 6]).collect(),
             ],
             rotation: Vec::new(),
+            other_wheel: Vec::new(),
         }
     }
 

@@ -18,6 +18,11 @@ pub mod mesh;
 pub mod outline;
 
 pub use contact::{Error, Result};
+
+/// Version of the FE's results: raised whenever a change of this crate (or of the built-in
+/// wheel or axle) changes any mode or shape, so that caches keyed on it are rebuilt
+/// (`squeal.study.wheel_cache_key`). 2: the wheelset (n = 0, 1 with the axle).
+pub const VERSION: u32 = 2;
 pub mod analysis;
 pub mod assembly;
 pub mod axle;

@@ -116,6 +116,18 @@ pub fn modal_table(
     damping: Damping,
     rotation: Option<&[crate::rotating::HarmonicRotation]>,
 ) -> Result<ModalTable> {
+    modal_table_with(sol, points, damping, rotation, None)
+}
+
+/// [`modal_table`] with each mode's factor at the other wheel of a wheelset,
+/// `other_wheel(harmonic index, mode index)` ([`ModalTable::other_wheel`]).
+pub fn modal_table_with(
+    sol: &Solution,
+    points: &[TreadPoint],
+    damping: Damping,
+    rotation: Option<&[crate::rotating::HarmonicRotation]>,
+    other_wheel: Option<&dyn Fn(usize, usize) -> f64>,
+) -> Result<ModalTable> {
     contact::error::non_negative("damping", damping.low_order)?;
     contact::error::non_negative("damping", damping.n_ge_2)?;
     if points.is_empty() {
@@ -137,7 +149,7 @@ pub fn modal_table(
         })
         .collect::<Result<_>>()?;
     // (mode, shapes, (harmonic index, FE mode index) of a Cos / Axisymmetric row).
-    type Row = (Mode, Vec<Shape>, Option<(usize, usize)>);
+    type Row = (Mode, Vec<Shape>, Option<(usize, usize)>, f64);
     let mut rows: Vec<Row> = Vec::new();
     for (hi, h) in sol.harmonics.iter().enumerate() {
         let zeta = if h.n <= 1 {
@@ -165,7 +177,8 @@ pub fn modal_table(
                     .map(|at| shape_at(sol, at, m, h.n, family))
                     .collect();
                 let origin = (family != ModeFamily::Sin).then_some((hi, mi));
-                rows.push((mode, shapes, origin));
+                let other = other_wheel.map_or(0.0, |f| f(hi, mi));
+                rows.push((mode, shapes, origin, other));
             }
         }
     }
@@ -202,12 +215,17 @@ pub fn modal_table(
             });
         }
     }
-    let (modes, shapes) = rows.into_iter().map(|(m, s, _)| (m, s)).unzip();
+    let other: Vec<f64> = match other_wheel {
+        Some(_) => rows.iter().map(|r| r.3).collect(),
+        None => Vec::new(),
+    };
+    let (modes, shapes) = rows.into_iter().map(|(m, s, _, _)| (m, s)).unzip();
     Ok(ModalTable {
         modes,
         points: points.to_vec(),
         shapes,
         rotation: blocks,
+        other_wheel: other,
     })
 }
 

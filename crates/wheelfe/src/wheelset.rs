@@ -44,6 +44,32 @@ impl Wheelset {
             bore_radius: crate::wheel::WheelGeometry::x60().bore_radius,
         }
     }
+
+    /// A parametric wheel on the x60's axle, its wheel seat matched to the wheel's hub
+    /// (z range, bore radius); the rest of the axle as [`Axle::x60`].
+    pub fn for_wheel(g: &crate::wheel::WheelGeometry) -> Result<Self> {
+        let mut axle = Axle::x60();
+        let [z0, z1] = g.hub_z;
+        let (s0, s2) = (axle.segments[0], axle.segments[2]);
+        if !(z0 > axle.mid_plane && z1 < s2[1]) {
+            return Err(Error::input(
+                "hub_z",
+                format!(
+                    "the hub must lie between the built-in axle's mid-plane ({} m) and its \
+                     dust-guard seat's end ({} m)",
+                    axle.mid_plane, s2[1]
+                ),
+            ));
+        }
+        axle.segments[0] = [s0[0], z0, s0[2]];
+        axle.segments[1] = [z0, z1, g.bore_radius];
+        axle.segments[2] = [z1, s2[1], s2[2]];
+        axle.check()?;
+        Ok(Wheelset {
+            axle,
+            bore_radius: g.bore_radius,
+        })
+    }
 }
 
 /// Family of a wheelset mode about the mid-plane.
