@@ -53,7 +53,8 @@ def test_figure2_receptance_labels_once_including_n0_and_n1(small, tmp_path):
     ax = fig.axes[0]
     assert ax.get_xlabel() == "frequency (Hz)" and ax.get_ylabel() == "point receptance |H| (m/N)"
     assert _legend(ax) == ["axial (u_y)", "radial (u_z)"]
-    assert "x60 wheel" in ax.get_title() and "hub bore fixed" in ax.get_title() and "ζ = " in ax.get_title()
+    # the study's built-in wheel is on its wheelset (wheel.boundary's default)
+    assert "x60 wheel" in ax.get_title() and "on its wheelset" in ax.get_title() and "ζ = " in ax.get_title()
     labels = [c for c in ax.texts]
     names = [c.get_text() for c in labels]
     assert len(names) == len(set(names)), names  # no duplicates

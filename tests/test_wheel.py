@@ -168,3 +168,79 @@ def test_gil_is_released() -> None:
         time.sleep(0.001)
     th.join()
     assert ticks > 20  # the main thread kept running during the solve
+
+
+@pytest.fixture(scope="module")
+def x60_both() -> tuple[wheel.ModalTable, wheel.ModalTable]:
+    g = wheel.default_wheel("x60")
+    return (wheel.wheel_modes(g, harmonics=range(0, 4), f_max=5000.0, boundary="clamped_bore"),
+            wheel.wheel_modes(g, harmonics=range(0, 4), f_max=5000.0))
+
+
+def test_wheelset_is_the_default_and_leaves_n_ge_2_alone(x60_both, tmp_path) -> None:
+    """n >= 2 are the clamped wheel's bit for bit (the same solve); n = 0, 1 come from the
+    wheelset (docs/wheelfe.md): the wheel's first torsion and axial modes with the axle,
+    each mode symmetric (+1) or antisymmetric (-1) at the other wheel; the table round-trips."""
+    clamped, ws = x60_both
+    assert clamped.other_wheel is None
+    for n in (2, 3):
+        a = clamped.frequencies.filter(pl.col("n") == n)
+        b = ws.frequencies.filter(pl.col("n") == n)
+        assert a.drop("mode").equals(b.drop("mode"))
+        assert np.array_equal(clamped.shapes[a["mode"].to_numpy()], ws.shapes[b["mode"].to_numpy()])
+    ow = ws.other_wheel
+    low = (ws.frequencies["n"] <= 1).to_numpy()
+    assert set(ow[low]) == {-1.0, 1.0} and np.all(ow[~low] == 0.0)
+    # twice as many n <= 1 modes below 5 kHz as the clamped wheel, more with the axle's own
+    assert low.sum() > 2 * (clamped.frequencies["n"] <= 1).sum()
+    back = wheel.read_modal_table(ws.write(tmp_path / "ws.csv"))
+    assert np.array_equal(back.other_wheel, ow) and np.array_equal(back.shapes, ws.shapes)
+    with pytest.raises(InputError, match="boundary"):
+        wheel.wheel_modes(wheel.default_wheel("x60"), boundary="pinned")
+
+
+def test_case_key_wheel_boundary() -> None:
+    from squeal import case
+
+    text = case.example_text()
+    assert 'boundary = "wheelset"' in text and case.paper_study().wheel_boundary == "wheelset"
+    s = case.parse(text.replace('boundary = "wheelset"', 'boundary = "clamped_bore"'))
+    assert s.wheel_boundary == "clamped_bore"
+    with pytest.raises(InputError, match="wheel.boundary"):
+        case.parse(text.replace('boundary = "wheelset"', 'boundary = "free"'))
+
+
+def test_mode_cache_survives_a_rebuild_not_an_input_change(tmp_path, monkeypatch) -> None:
+    """The cache key is the FE's inputs and `WHEELFE_VERSION`, not the module's file time:
+    touching the compiled module keeps the cached modes, a changed boundary or band does not."""
+    import functools
+    import os
+    from dataclasses import replace
+
+    from squeal import _squeal, case, study
+
+    monkeypatch.setenv("SQUEAL_CACHE", str(tmp_path))
+    calls = []
+    fe = wheel.wheel_modes
+
+    @functools.wraps(fe)
+    def counted(geometry, **kw):
+        calls.append(kw)
+        return fe(geometry, **{**kw, "harmonics": range(0, 2), "f_max": 1000.0})
+
+    monkeypatch.setattr(wheel, "wheel_modes", counted)
+    s = case.paper_study()
+    first = study.modal_table(s)
+    assert len(calls) == 1
+    st = os.stat(_squeal.__file__)
+    os.utime(_squeal.__file__, ns=(st.st_atime_ns, st.st_mtime_ns + 10**9))
+    try:
+        assert study.modal_table(s) == first and len(calls) == 1
+    finally:
+        os.utime(_squeal.__file__, ns=(st.st_atime_ns, st.st_mtime_ns))
+    other = study.modal_table(replace(s, wheel_boundary="clamped_bore"))
+    assert other != first and len(calls) == 2 and calls[1]["boundary"] == "clamped_bore"
+    g = wheel.default_wheel("x60")
+    key = study.wheel_cache_key(g, 12000.0, "wheelset")
+    assert key != study.wheel_cache_key(g, 12500.0, "wheelset")
+    assert key != study.wheel_cache_key(g.replace(web_thickness_rim=0.033), 12000.0, "wheelset")

@@ -52,15 +52,24 @@ def mode_peaks(table, f: np.ndarray, curves: dict[str, np.ndarray], f_min: float
     return sorted(out)
 
 
+def boundary_text(table) -> str:
+    """How the table's wheel is held, for titles: a wheelset's table records the other wheel."""
+    return "on its wheelset (n = 0, 1)" if table.other_wheel is not None else "hub bore fixed (axle fit)"
+
+
 @_style.styled
 def figure2(table, path: str | Path | None = None, *, kind: str = "receptance", log_frequency: bool = False,
             f_min: float = 10.0, f_max: float | None = None, points: int = 3000, wheel: str = "x60",
-            boundary: str = "hub bore fixed (axle fit)", title: str | None = None, dpi: int | None = None):
+            boundary: str | None = None, title: str | None = None, dpi: int | None = None):
     """Axial and radial point receptance (``kind="receptance"``, m/N, as the paper's Fig. 2)
     or mobility (``"mobility"``, m/(s·N)) of the wheel at the nominal contact point y = 0,
-    frequencies in Hz (log axis with ``log_frequency``). Returns the Figure (written to
-    ``path`` and closed if given)."""
+    frequencies in Hz (log axis with ``log_frequency``). ``boundary``: the title's words for
+    how the wheel is held (default: from the table, a wheelset's or a clamped bore's).
+    Returns the Figure (written to ``path`` and closed if given)."""
     from squeal.wheel import point_mobility
+
+    if boundary is None:
+        boundary = boundary_text(table)
 
     if kind not in KINDS:
         raise ValueError(f"kind must be one of {KINDS}, got {kind!r}")

@@ -236,7 +236,7 @@ def outputs_interval(k: int, n: int) -> tuple[float, float]:
 def all_figures(study, steadies, tables, modal_table: Path, out: Path) -> list[Path]:
     t = wheel.read_modal_table(modal_table)
     wheel_name = "user" if study.modal_table else study.wheel
-    bc = "modal table " + Path(study.modal_table).name if study.modal_table else "hub bore fixed (axle fit)"
+    bc = "modal table " + Path(study.modal_table).name if study.modal_table else None
     paths = [out / "fig2_wheel_mobility.png", out / "fig4_creep_curves.png", out / "fig5_instabilities.png",
              out / "fig6_probability.png"]
     figure2(t, paths[0], f_max=study.f_max, wheel=wheel_name, boundary=bc)
