@@ -219,10 +219,13 @@ def x60():
 def test_x60_surface_areas_by_pappus(x60):
     # The outline is a polygon: each segment sweeps 2 pi r_mid L (Pappus), split between the
     # families by its direction cosines as the FE edges are; the mesh subdivides the segments.
+    # On its wheelset (the default) the bore moves with the axle and is not a radiating surface.
     g, _, surface = x60
     o = g.outline()
     ax = rad = 0.0
     for (r0, z0), (r1, z1) in zip(o[:-1], o[1:]):
+        if max(r0, r1) <= g.bore_radius:
+            continue
         length = math.hypot(r1 - r0, z1 - z0)
         a = 2 * math.pi * 0.5 * (r0 + r1) * length
         ax += a * ((r1 - r0) / length) ** 2  # n_z^2

@@ -24,7 +24,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
 /// Surface integrals of the modes of a closed (r, z) outline; see
 /// `squeal.sound.surface_modes`.
 #[pyfunction]
-#[pyo3(signature = (outline, youngs_modulus, poisson, density, harmonics, f_max, fixed_radius, mesh_size, rim_radius))]
+#[pyo3(signature = (outline, youngs_modulus, poisson, density, harmonics, f_max, fixed_radius, mesh_size, rim_radius, geometry=None, boundary="clamped_bore"))]
 #[allow(clippy::too_many_arguments)]
 fn sound_surface_modes<'py>(
     py: Python<'py>,
@@ -37,14 +37,39 @@ fn sound_surface_modes<'py>(
     fixed_radius: Option<f64>,
     mesh_size: f64,
     rim_radius: Option<f64>,
+    geometry: Option<&Bound<'py, PyDict>>,
+    boundary: &str,
 ) -> PyResult<Bound<'py, PyDict>> {
+    use wheelfe::analysis::{RIGID_BODY_HZ, WheelBoundary};
     let pts = crate::wheel::outline_points(&outline).map_err(BindError::from)?;
+    // A wheelset (n = 0, 1 with the axle, as `squeal.wheel.wheel_modes`) needs the geometry.
+    let held = match (boundary, geometry) {
+        ("clamped_bore", _) => WheelBoundary::ClampedBore,
+        (_, Some(g)) => {
+            let g = crate::wheel::geometry_from_dict(g)?;
+            crate::wheel::wheel_boundary(&g, boundary).map_err(BindError::from)?
+        }
+        (_, None) => {
+            return Err(BindError::from(contact::Error::input(
+                "geometry",
+                "a wheelset boundary needs the wheel geometry",
+            ))
+            .into());
+        }
+    };
     let modes = detached(py, move || {
         let outline = Outline::new(&pts)?;
         let mesh = Mesh::new(&outline, mesh_size)?;
         let options = crate::wheel::fe_options(harmonics, f_max, fixed_radius, rim_radius);
         let material = crate::wheel::material(youngs_modulus, poisson, density);
-        Ok(surface_modes(&solve(&mesh, &material, &options)?))
+        Ok(match held {
+            WheelBoundary::ClampedBore => surface_modes(&solve(&mesh, &material, &options)?),
+            WheelBoundary::Wheelset(ws) => {
+                let (mut sol, mut w) = wheelfe::wheelset::solve(&mesh, &material, &options, &ws)?;
+                wheelfe::wheelset::drop_rigid(&mut sol, &mut w, RIGID_BODY_HZ);
+                wheelfe::surface::surface_modes_except(&sol, Some(ws.bore_radius))
+            }
+        })
     })?;
     let d = PyDict::new(py);
     let col = |f: &dyn Fn(&wheelfe::surface::SurfaceMode) -> f64| -> Vec<f64> {

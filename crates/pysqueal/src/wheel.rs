@@ -77,7 +77,7 @@ fn geometry_to_dict<'py>(py: Python<'py>, g: &WheelGeometry) -> PyResult<Bound<'
     Ok(d)
 }
 
-fn geometry_from_dict(d: &Bound<'_, PyDict>) -> PyResult<WheelGeometry> {
+pub(crate) fn geometry_from_dict(d: &Bound<'_, PyDict>) -> PyResult<WheelGeometry> {
     let mut v = [0.0f64; 12];
     for (k, x) in GEOMETRY_KEYS.iter().zip(v.iter_mut()) {
         *x = match d.get_item(k)? {
@@ -367,7 +367,10 @@ fn wheel_geometry_modes<'py>(
 
 /// The wheel's boundary by name: on the built-in axle ([`Wheelset::for_wheel`]) with the x60
 /// journal restraint (`"wheelset"`) or none (`"wheelset_free"`), or the bore clamped.
-fn wheel_boundary(g: &WheelGeometry, name: &str) -> Result<WheelBoundary, contact::Error> {
+pub(crate) fn wheel_boundary(
+    g: &WheelGeometry,
+    name: &str,
+) -> Result<WheelBoundary, contact::Error> {
     Ok(match name {
         "clamped_bore" => WheelBoundary::ClampedBore,
         "wheelset" => WheelBoundary::Wheelset(Wheelset::for_wheel(g)?),

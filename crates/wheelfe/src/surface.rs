@@ -87,8 +87,19 @@ struct Sample {
 
 /// Surface integrals of every mode of `solution`, harmonic by harmonic.
 pub fn surface_modes(solution: &Solution) -> Vec<SurfaceMode> {
+    surface_modes_except(solution, None)
+}
+
+/// [`surface_modes`] without the bore (edges whose nodes all lie at `r ≤ bore`): a wheel on
+/// its axle ([`crate::wheelset`]) moves its bore with the axle, a surface that does not
+/// radiate.
+pub fn surface_modes_except(solution: &Solution, bore: Option<f64>) -> Vec<SurfaceMode> {
     let mesh = &solution.mesh;
-    let edges = boundary_edges(mesh);
+    let mut edges = boundary_edges(mesh);
+    if let Some(b) = bore {
+        let tol = 1e-9 * mesh.nodes.iter().fold(0.0f64, |s, p| s.max(p[0]));
+        edges.retain(|e| e.iter().any(|&i| mesh.nodes[i][0] > b + tol));
+    }
     let mut samples: Vec<Sample> = Vec::new();
     for e in &edges {
         let x = e.map(|i| mesh.nodes[i]);

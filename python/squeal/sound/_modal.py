@@ -117,11 +117,14 @@ def modal_amplitude(table, mode: int, velocity: float, *, direction: str = "axia
 def wheel_radiator(geometry, table, **fe) -> WheelRadiator:
     """The :class:`WheelRadiator` of ``table`` (from :func:`squeal.wheel.wheel_modes` of the
     same ``geometry``): solves :func:`squeal.sound.surface_modes` with the table's harmonics
-    and frequency range (``fe``: the material and mesh keywords, as given to the table)."""
+    and frequency range (``fe``: the material, mesh and ``boundary`` keywords, as given to the
+    table; ``boundary`` by default ``"wheelset"`` for a wheelset's table, else
+    ``"clamped_bore"``)."""
     from ._radiation import surface_modes
 
     fr = table.frequencies
     harmonics = sorted(set(int(n) for n in fr["n"]))
     f_max = float(fr["frequency"].max()) * 1.001 + 1.0
+    fe.setdefault("boundary", "clamped_bore" if table.other_wheel is None else "wheelset")
     surface = surface_modes(geometry, harmonics=harmonics, f_max=f_max, **fe)
     return radiator_for_table(surface, table, 0.5 * geometry.nominal_diameter)

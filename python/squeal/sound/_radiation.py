@@ -124,12 +124,16 @@ def surface_modes(
     harmonics=range(0, 13),
     f_max: float = 12000.0,
     mesh_size: float = 0.008,
+    boundary: str = "wheelset",
 ) -> pl.DataFrame:
-    """The wheel FE modes (hub bore fixed, as :func:`squeal.wheel.wheel_modes`) integrated
-    over the whole outer surface: one row per mode of each harmonic (``n, index,
-    frequency, type, nodal_circles``, and per family ``*_area`` (m²), ``*_normal_square``
-    = ``∫ u_n² dS`` of the 3-D mass-normalised shape, m⁴/kg). The GIL is released."""
-    from squeal.wheel import WheelGeometry, _harmonics, _positive
+    """The wheel FE modes (held as ``boundary`` of :func:`squeal.wheel.wheel_modes`) integrated
+    over the whole outer surface (on a wheelset, less the bore, which moves with the axle):
+    one row per mode of each harmonic (``n, index, frequency, type, nodal_circles``, and per
+    family ``*_area`` (m²), ``*_normal_square`` = ``∫ u_n² dS`` of the 3-D mass-normalised
+    shape, m⁴/kg). The GIL is released."""
+    from dataclasses import asdict
+
+    from squeal.wheel import BOUNDARIES, WheelGeometry, _harmonics, _positive
 
     if not isinstance(geometry, WheelGeometry):
         raise _bad("geometry", f"must be a WheelGeometry, got {type(geometry).__name__}")
@@ -144,8 +148,16 @@ def surface_modes(
         geometry.bore_radius,
         _positive("mesh_size", mesh_size),
         rim,
+        asdict(geometry),
+        boundary if boundary in BOUNDARIES else _bad_boundary(boundary),
     )
     return pl.DataFrame({k: np.asarray(v) if k != "type" else list(v) for k, v in raw.items()})
+
+
+def _bad_boundary(boundary) -> str:
+    from squeal.wheel import BOUNDARIES
+
+    raise _bad("boundary", f"must be one of {BOUNDARIES}, got {boundary!r}")
 
 
 def radiator_from_surface(surface: pl.DataFrame, radius: float, *, pairs: bool = True) -> WheelRadiator:
