@@ -164,6 +164,69 @@ impl WheelModes {
     }
 }
 
+/// Where the contacts of each wheel of one wheelset sit: `this` is the table's wheel, `other`
+/// the one across the axle; each with its side (the table's wheel is a left wheel mirrored
+/// as needed, [`to_contact_frame`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct WheelsetContacts<'a> {
+    pub this: (&'a [ContactPoint], Side),
+    pub other: (&'a [ContactPoint], Side),
+}
+
+impl WheelModes {
+    /// Both wheels of the axle in one modal model (issue 25, item 2): the contacts of `this`
+    /// wheel first, then the `other`'s. A wheelset mode (n = 0, 1) moves both: at the other
+    /// wheel its shape is the table's times [`ModalTable::other_wheel`] (±1, in that wheel's
+    /// own left-wheel frame, then mirrored by its side). A mode of one wheel alone (factor 0:
+    /// n ≥ 2) appears twice, once per wheel, zero at the other. The result carries no
+    /// rotating blocks (a rolling wheel takes the first-order pair model): the blocks are per
+    /// wheel.
+    pub fn from_table_wheelset(
+        table: &ModalTable,
+        contacts: &WheelsetContacts<'_>,
+        damping: &Damping,
+    ) -> Result<Self> {
+        if table.other_wheel.is_empty() {
+            return Err(Error::input(
+                "table",
+                "has no wheelset (other-wheel) information: use a table of squeal.wheel with \
+                 boundary = \"wheelset\"",
+            ));
+        }
+        let (a, b) = (contacts.this, contacts.other);
+        let one = WheelModes::from_table(table, a.0, a.1, damping)?;
+        let two = WheelModes::from_table(table, b.0, b.1, damping)?;
+        let (na, nb) = (a.0.len(), b.0.len());
+        let zero_a = vec![0.0; na * DOF];
+        let zero_b = vec![0.0; nb * DOF];
+        let (mut freq, mut zeta, mut shapes, mut info) = (vec![], vec![], vec![], vec![]);
+        let mut push = |r: usize, sa: &[f64], sb: &[f64], shapes: &mut Vec<f64>| {
+            freq.push(one.frequency()[r]);
+            zeta.push(one.damping()[r]);
+            info.push(table.modes[r].clone());
+            shapes.extend_from_slice(sa);
+            shapes.extend_from_slice(sb);
+        };
+        let mut alone = Vec::new();
+        for r in 0..table.modes.len() {
+            let f = table.other_wheel[r];
+            if f == 0.0 {
+                push(r, one.stacked_shape(r), &zero_b, &mut shapes);
+                alone.push(r);
+            } else {
+                let sb: Vec<f64> = two.stacked_shape(r).iter().map(|v| f * v).collect();
+                push(r, one.stacked_shape(r), &sb, &mut shapes);
+            }
+        }
+        for &r in &alone {
+            push(r, &zero_a, two.stacked_shape(r), &mut shapes);
+        }
+        WheelModes::new(freq, zeta, na + nb, shapes)?
+            .with_info(info)?
+            .with_rolling_radius(radius_at(table, a.0[0].y))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
