@@ -280,8 +280,8 @@ def _check_study(tmp_path, s, paper_inputs, counts, kappas, runs):
     assert one["runs"].equals(two["runs"]) and one["instabilities"].equals(two["instabilities"])
 
 
-@pytest.mark.parametrize("paper_inputs, counts, kappas", [(True, [34, 0, 0], [0.0113, 0.0193, 0.0090]),
-                                                           (False, [2, 0, 0], [0.0073, 0.0123, 0.0064])])
+@pytest.mark.parametrize("paper_inputs, counts, kappas", [(True, [25, 0, 0], [0.0113, 0.0193, 0.0090]),
+                                                           (False, [1, 0, 0], [0.0073, 0.0123, 0.0064])])
 def test_paper_model_gives_the_readme_counts(tmp_path, monkeypatch, paper_inputs, counts, kappas):
     """The README's "paper model" row (``case.paper_model``: lateral, normal and spin coupled,
     a standing wheel, fixed modes; 50 runs, seed 0): squealing runs per case on both routes,
@@ -292,18 +292,23 @@ def test_paper_model_gives_the_readme_counts(tmp_path, monkeypatch, paper_inputs
     per-branch rule reported it, the net count over all branches (the criterion) is 0.
     15 -> 2 with the strip-wise curving contact (issue 17): the full chain's ξ rose 8 % (the
     load centre of the tread patch sits 0.2 mm from the gap minimum), η/ξ fell from 1.74 to
-    1.60, where the paper model's Case 1 probability vanishes (README, threshold table)."""
+    1.60, where the paper model's Case 1 probability vanishes (README, threshold table).
+    34 -> 25 and 2 -> 1 with the wheel on its wheelset (issue 25, docs/wheelfe.md "The
+    wheelset"; wheel.boundary = "clamped_bore" still gives 34 and 2)."""
     monkeypatch.setenv("SQUEAL_CACHE", str(tmp_path / "cache"))
     _check_study(tmp_path, case.paper_model(case.paper_study()), paper_inputs, counts, kappas, 50)
 
 
-@pytest.mark.parametrize("paper_inputs, counts, kappas", [(True, [10, 0, 5], [0.0113, 0.0193, 0.0090]),
-                                                           (False, [10, 9, 6], [0.0073, 0.0123, 0.0064])])
+@pytest.mark.parametrize("paper_inputs, counts, kappas", [(True, [10, 0, 3], [0.0113, 0.0193, 0.0090]),
+                                                           (False, [10, 10, 8], [0.0073, 0.0123, 0.0064])])
 def test_default_model_gives_the_readme_counts(tmp_path, monkeypatch, paper_inputs, counts, kappas):
     """The faithful default (all four directions, the rolling wheel with its gyroscopic terms,
     the wheel's modal uncertainty): the first 10 runs of the README's 50 (seed 0; run i uses
     ChaCha stream i, so they are the same runs), where the README has 50/0/24 and 50/49/31
-    (50/40/33 and [10, 6, 6] with the multi-Hertzian curving contact, before issue 17)."""
+    (50/40/33 and [10, 6, 6] with the multi-Hertzian curving contact, before issue 17).
+    With the wheel on its wheelset (issue 25) the 50 runs give 50/0/26 and 50/50/43, the first
+    10 [10, 0, 3] and [10, 10, 8] (clamped bore: [10, 0, 5], [10, 9, 6]); the new runs are
+    the (1,0) axle bending near 90 Hz (docs/wheelfe.md "The wheelset")."""
     monkeypatch.setenv("SQUEAL_CACHE", str(tmp_path / "cache"))
     _check_study(tmp_path, case.paper_study(), paper_inputs, counts, kappas, 10)
 
