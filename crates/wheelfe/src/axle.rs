@@ -100,7 +100,11 @@ impl Axle {
         let mut z = self.mid_plane;
         for (i, s) in self.segments.iter().enumerate() {
             let tol = 1e-9 * (1.0 + z.abs());
-            if (s[0] - z).abs() > tol || !(s[1] > s[0]) || !(s[2].is_finite() && s[2] > 0.0) {
+            if (s[0] - z).abs() > tol
+                || s[1] <= s[0]
+                || s[1].is_nan()
+                || !(s[2].is_finite() && s[2] > 0.0)
+            {
                 return Err(Error::input(
                     "axle.segments",
                     format!(
