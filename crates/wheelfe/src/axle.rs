@@ -102,6 +102,7 @@ impl Axle {
             let tol = 1e-9 * (1.0 + z.abs());
             if (s[0] - z).abs() > tol
                 || s[1] <= s[0]
+                || s[0].is_nan()
                 || s[1].is_nan()
                 || !(s[2].is_finite() && s[2] > 0.0)
             {
