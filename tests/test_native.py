@@ -295,7 +295,9 @@ def test_paper_model_gives_the_readme_counts(tmp_path, monkeypatch, paper_inputs
     1.60, where the paper model's Case 1 probability vanishes (README, threshold table).
     Issue 25: 34 -> 41 with paper inputs (the Hertz semi-axes on the curvature sums, 0.79x
     before: κ 0.0113 -> 0.0071), 2 -> 36 on the full chain (the x60's bodies free along the
-    track: η/ξ from 1.60 to 1.88, κ 0.0073 -> 0.0075)."""
+    track: η/ξ from 1.60 to 1.88, κ 0.0073 -> 0.0075).
+    Then (issue 25, the wheelset) 34 -> 25 and 2 -> 1 with the wheel on its wheelset (issue 25, docs/wheelfe.md "The
+    wheelset"; wheel.boundary = "clamped_bore" still gives 34 and 2)."""
     monkeypatch.setenv("SQUEAL_CACHE", str(tmp_path / "cache"))
     _check_study(tmp_path, case.paper_model(case.paper_study()), paper_inputs, counts, kappas, 50)
 

@@ -99,6 +99,7 @@ class _FrictionLaw:
 
 CREEP_MODELS: list[str]
 MU_MAX: float
+WHEELFE_VERSION: int
 
 class _CreepModel:
     """A creep model with its options, checked once when built."""
@@ -185,6 +186,7 @@ def wheel_geometry_modes(
     mesh_size: float | None,
     damping: float,
     damping_low_order: float,
+    boundary: str = "wheelset",
 ) -> dict: ...
 def wheel_default_geometry(name: str) -> dict[str, float]: ...
 def sound_surface_modes(
@@ -197,6 +199,8 @@ def sound_surface_modes(
     fixed_radius: float | None,
     mesh_size: float,
     rim_radius: float | None,
+    geometry: dict[str, float] | None = None,
+    boundary: str = "clamped_bore",
 ) -> dict: ...
 def wheel_geometry_outline(geometry: dict[str, float]) -> _np.ndarray: ...
 def wheel_mesh(outline: _np.ndarray, mesh_size: float | None = None) -> tuple[_np.ndarray, _np.ndarray, float]: ...
@@ -213,6 +217,7 @@ def wheel_write_table(
     points_r: _np.ndarray,
     shapes: _np.ndarray,
     rotation: list[tuple[int, list[int], list[float], list[float]]] | None = None,
+    other_wheel: list[float] | None = None,
 ) -> None: ...
 
 # --- stability ------------------------------------------------------------------------

@@ -18,8 +18,14 @@ pub mod mesh;
 pub mod outline;
 
 pub use contact::{Error, Result};
+
+/// Version of the FE's results: raised whenever a change of this crate (or of the built-in
+/// wheel or axle) changes any mode or shape, so that caches keyed on it are rebuilt
+/// (`squeal.study.wheel_cache_key`). 2: the wheelset (n = 0, 1 with the axle).
+pub const VERSION: u32 = 2;
 pub mod analysis;
 pub mod assembly;
+pub mod axle;
 pub mod campbell;
 pub mod eigen;
 pub mod eulerian;
@@ -28,3 +34,4 @@ pub mod rotating;
 pub mod surface;
 pub mod table;
 pub mod wheel;
+pub mod wheelset;
