@@ -345,27 +345,88 @@ def test_monte_carlo_bad_input():
         st.monte_carlo(mc_wheel(), falling_law, CASE1, runs=-1, progress=False)
 
 
-def test_monte_carlo_ctrl_c_stops_cleanly():
-    """SIGINT during the runs raises KeyboardInterrupt after the current chunk (the GIL is
-    released during each chunk, so the main thread sees the signal between chunks).
+def _cancelling_at(k, study_ref, calls):
+    """A user contact law that records each call's run and cancels the study at run ``k``."""
 
-    The signal is sent from inside run 10 itself, not by a timer: what happens then does not
-    depend on how fast the machine is. Run 10 is in the chunk 8..12 (chunk = 4); that chunk
-    finishes, no later chunk starts, so exactly 12 runs are linearised."""
+    def law(i):
+        calls.append(i.run)  # list.append is atomic under the GIL
+        if i.run == k:
+            study_ref[0].cancel()
+        return falling_law(i)
+
+    return law
+
+
+def test_monte_carlo_cancel_one_thread_stops_at_the_run():
+    """The cancellation token is checked by every run before it starts. On one thread the runs
+    go in index order, so a cancel set inside run 10 leaves exactly runs 0..10 done (chunk 8:
+    the second chunk is cut after its third run, no third chunk starts), and each finished run
+    is the uncancelled study's. No clock, no signal: the same under any load."""
+    calls, ref = [], [None]
+    ref[0] = st.MonteCarloStudy(mc_wheel(), _cancelling_at(10, ref, calls), CASE1, threads=1)
+    res = ref[0].run(400, chunk=8, progress=False)
+    assert sorted(calls) == list(range(11)) and ref[0].python_calls == 11
+    assert ref[0].cancelled and res.runs["run"].to_list() == list(range(11))
+    full = st.monte_carlo(mc_wheel(), falling_law, CASE1, runs=11, threads=1, progress=False)
+    assert res.runs.equals(full.runs) and res.instabilities.equals(full.instabilities)
+    # A new run starts with the token clear.
+    again = ref[0].run(3, start=20, progress=False)
+    assert not ref[0].cancelled and again.runs["run"].to_list() == [20, 21, 22]
+
+
+@pytest.mark.parametrize("chunk", [4, 8, 32])
+def test_monte_carlo_cancel_two_threads_stops_within_the_chunk(chunk):
+    """On two threads the runs under way when the token is set still finish, so which runs of
+    the current chunk are done depends on the scheduler; what does not: run 10 and every run
+    of the earlier chunks are done, nothing past the end of run 10's chunk starts, and each
+    finished run (its inputs and instabilities) is the uncancelled study's."""
+    calls, ref = [], [None]
+    ref[0] = st.MonteCarloStudy(mc_wheel(), _cancelling_at(10, ref, calls), CASE1, threads=2)
+    res = ref[0].run(400, chunk=chunk, progress=False)
+    end = (10 // chunk + 1) * chunk
+    done = res.runs["run"].to_list()
+    assert ref[0].cancelled and sorted(calls) == done
+    assert set(range(10 // chunk * chunk)) | {10} <= set(done) <= set(range(end))
+    full = st.monte_carlo(mc_wheel(), falling_law, CASE1, runs=end, threads=1, progress=False)
+    assert res.runs.equals(full.runs.filter(pl.col("run").is_in(done)))
+    assert res.instabilities.equals(full.instabilities.filter(pl.col("run").is_in(done)))
+
+
+@pytest.mark.parametrize("chunk", [4, 32])
+def test_monte_carlo_ctrl_c_stops_after_the_chunk(chunk):
+    """SIGINT during the runs raises KeyboardInterrupt after the current chunk, with the
+    finished runs kept (the exception's and the study's ``partial``).
+
+    The signal is sent from inside run 10 itself, not by a timer, and the main thread cannot
+    handle it before the chunk returns (the GIL is released during the chunk; the binding
+    handles it then): exactly the runs up to the end of run 10's chunk are done, under any
+    load. The test installs Python's own SIGINT handler: a process started in the background
+    by a non-interactive shell (as CI may be) inherits SIGINT ignored, and then no signal
+    test could see it."""
     import os
     import signal
 
     calls = []
 
     def interrupting(i):
-        calls.append(i.run)  # list.append is atomic under the GIL
+        calls.append(i.run)
         if i.run == 10:
             os.kill(os.getpid(), signal.SIGINT)
         return falling_law(i)
 
-    with pytest.raises(KeyboardInterrupt):
-        st.monte_carlo(mc_wheel(), interrupting, CASE1, runs=400, threads=2, progress=False, chunk=4)
-    assert sorted(calls) == list(range(12))
+    end = (10 // chunk + 1) * chunk
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        study = st.MonteCarloStudy(mc_wheel(), interrupting, CASE1, threads=2)
+        with pytest.raises(KeyboardInterrupt) as info:
+            study.run(400, chunk=chunk, progress=False)
+    finally:
+        signal.signal(signal.SIGINT, previous)
+    assert sorted(calls) == list(range(end))
+    assert info.value.partial is study.partial and study.cancelled
+    assert study.partial.runs["run"].to_list() == list(range(end))
+    full = st.monte_carlo(mc_wheel(), falling_law, CASE1, runs=end, threads=1, progress=False)
+    assert study.partial.runs.equals(full.runs) and study.partial.instabilities.equals(full.instabilities)
 
 
 def test_wheel_modes_from_table_csv(tmp_path):

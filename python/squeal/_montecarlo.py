@@ -243,8 +243,9 @@ def monte_carlo(
     per run and contact (from worker threads, with the GIL): the escape hatch for a user's
     own contact law. An exception fails that run only (recorded in ``runs.error``).
     Run ``i`` uses ChaCha stream ``i`` of ``seed``: results are identical for any ``threads``
-    (0 = all cores; more than the cores are capped at the cores), ``seed`` in [0, 2**64). Runs go in chunks with a tqdm progress bar; Ctrl-C stops after the
-    current chunk and raises KeyboardInterrupt. ``wheel``: fixed modes at the contact point
+    (0 = all cores; more than the cores are capped at the cores), ``seed`` in [0, 2**64). Runs go in
+    chunks with a tqdm progress bar; Ctrl-C stops after the current chunk and raises
+    KeyboardInterrupt (the finished runs in its ``partial``). ``wheel``: fixed modes at the contact point
     (:class:`WheelModes`), or a :class:`TableWheel` whose contact point follows each run.
     ``directions``: the coupled contact directions, as in :func:`analyse`. ``rotation``: the
     wheel turns at each run's speed over the rolling radius (``WheelModes.rolling_radius``;
@@ -307,16 +308,31 @@ class MonteCarloStudy:
     def python_calls(self) -> int:
         return self._native.python_calls
 
+    def cancel(self) -> None:
+        """Stops a :meth:`run` under way, from any thread (e.g. from a user linearisation):
+        every run checks this token before it starts, so the runs not yet started are
+        skipped and those under way finish; :meth:`run` then returns the finished runs (the
+        ``run`` column says which) and :attr:`cancelled` is True."""
+        self._native.cancel()
+
+    @property
+    def cancelled(self) -> bool:
+        """Whether the last :meth:`run` was cancelled (:meth:`cancel`, or Ctrl-C)."""
+        return self._native.cancelled
+
     def run(self, runs: int = 50, *, start: int = 0, progress: bool = True, chunk: int | None = None
             ) -> MonteCarloResult:
-        """Runs ``start .. start + runs``."""
+        """Runs ``start .. start + runs``. Ctrl-C (KeyboardInterrupt) stops after the current
+        chunk; the finished runs are kept in :attr:`partial` and the exception's ``partial``."""
         for name, v in (("runs", runs), ("start", start)):
             if not isinstance(v, int) or isinstance(v, bool) or v < 0:
                 raise _bad(name, f"must be a non-negative integer, got {v!r}")
         # Each chunk is one native call (GIL released, threads joined): large enough to keep
         # the workers busy, small enough for the progress bar and Ctrl-C.
         chunk = chunk or max(32, 16 * (self.threads or os.cpu_count() or 2))
-        parts = []
+        parts: list[dict] = []
+        self.partial: MonteCarloResult | None = None
+        self._native.reset()
         bar = None
         if progress:
             from tqdm.auto import tqdm
@@ -324,10 +340,17 @@ class MonteCarloStudy:
             bar = tqdm(total=runs, desc="squeal Monte Carlo", unit="run")
         try:
             for lo in range(start, start + runs, chunk):
-                hi = min(start + runs, lo + chunk)
-                parts.append(self._native.run(lo, hi))
+                part = self._native.run(lo, min(start + runs, lo + chunk))
+                parts.append(part)
                 if bar is not None:
-                    bar.update(hi - lo)
+                    bar.update(len(part["run"]))
+                if "interrupt" in part:  # a signal during the chunk, handled after it
+                    raise part["interrupt"]
+                if self._native.cancelled:
+                    break
+        except KeyboardInterrupt as e:
+            self.partial = e.partial = _collect(parts, self.wheel, self.n_others)
+            raise
         finally:
             if bar is not None:
                 bar.close()

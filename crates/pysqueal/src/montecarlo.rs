@@ -24,7 +24,7 @@ use stability::montecarlo::{
     WheelSource, thread_pool,
 };
 use stability::nyquist::{GridCache, Instability};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 #[pyclass(name = "_MonteCarlo", module = "squeal._squeal", frozen)]
 pub struct PyMonteCarlo {
@@ -34,6 +34,8 @@ pub struct PyMonteCarlo {
     native: Option<FallingContact>,
     callback: Option<Py<PyAny>>,
     calls: AtomicUsize,
+    /// The cancellation token every run checks before it starts.
+    cancel: AtomicBool,
 }
 
 /// `d[key]` as a number; the error names `what.key`.
@@ -253,6 +255,7 @@ impl PyMonteCarlo {
             native,
             callback: linearise,
             calls: AtomicUsize::new(0),
+            cancel: AtomicBool::new(false),
         })
     }
 
@@ -262,21 +265,43 @@ impl PyMonteCarlo {
         self.calls.load(Ordering::Relaxed)
     }
 
-    /// Runs `[start, stop)`: per-run inputs and errors, and the instabilities.
+    /// Stops the study: the runs not yet started are skipped (those under way finish). Safe
+    /// from any thread, e.g. from a user linearisation; stays set until [`Self::reset`].
+    fn cancel(&self) {
+        self.cancel.store(true, Ordering::Release);
+    }
+
+    #[getter]
+    fn cancelled(&self) -> bool {
+        self.cancel.load(Ordering::Acquire)
+    }
+
+    /// Clears the cancellation token (a new `MonteCarloStudy.run` starts with it clear).
+    fn reset(&self) {
+        self.cancel.store(false, Ordering::Release);
+    }
+
+    /// Runs `[start, stop)` (the runs a cancel left out are missing): per-run inputs and
+    /// errors, and the instabilities. A signal that arrived during the runs (Ctrl-C: the
+    /// main thread cannot handle it while the GIL is released) is handled here, after they
+    /// finish, and its exception returned under `"interrupt"` with the finished runs, so
+    /// that the caller keeps them before raising it.
     fn run<'py>(&self, py: Python<'py>, start: usize, stop: usize) -> PyResult<Bound<'py, PyDict>> {
         if start > stop {
             return Err(BindError::from(Error::input("stop", "must be >= start")).into());
         }
         let res: Vec<RunResult> = detached(py, || {
             let cache = self.cache.as_ref();
+            let cancel = &self.cancel;
             Ok(match (&self.native, &self.callback) {
-                (Some(n), _) => self.mc.run_in(
+                (Some(n), _) => self.mc.run_cancellable(
                     &|i: &SampledInputs| n.linearise(i),
                     start..stop,
                     &self.pool,
                     cache,
+                    cancel,
                 ),
-                (None, Some(f)) => self.mc.run_in(
+                (None, Some(f)) => self.mc.run_cancellable(
                     &|i: &SampledInputs| {
                         self.calls.fetch_add(1, Ordering::Relaxed);
                         py_linearise(f, i)
@@ -284,11 +309,17 @@ impl PyMonteCarlo {
                     start..stop,
                     &self.pool,
                     cache,
+                    cancel,
                 ),
                 (None, None) => unreachable!("one linearisation is always set"),
             })
         })?;
-        results_dict(py, &res, self.mc.others.len())
+        let d = results_dict(py, &res, self.mc.others.len())?;
+        if let Err(e) = py.check_signals() {
+            self.cancel();
+            d.set_item("interrupt", e.into_value(py))?;
+        }
+        Ok(d)
     }
 }
 

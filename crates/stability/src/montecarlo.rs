@@ -21,6 +21,7 @@ use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 use std::ops::Range;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Nominal (steady curving) inputs of the squeal model, the paper's Table 3.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -487,24 +488,48 @@ impl MonteCarlo {
     where
         L: Fn(&SampledInputs) -> Result<LinearContact> + Sync,
     {
-        pool.install(|| {
+        self.run_cancellable(linearise, runs, pool, cache, &AtomicBool::new(false))
+    }
+
+    /// [`MonteCarlo::run_in`] with a cancellation token, checked by every run before it
+    /// starts: once `cancel` is set (from any thread, e.g. a linearisation or a signal
+    /// handler), the runs not yet started are skipped and the ones under way finish. The
+    /// finished runs are returned in run order (each carries its index in `inputs.run`), and
+    /// each is the same as in an uncancelled study. On one thread the runs go in index order,
+    /// so a cancel set during run `k` returns exactly the runs up to `k`.
+    pub fn run_cancellable<L>(
+        &self,
+        linearise: &L,
+        runs: Range<usize>,
+        pool: &rayon::ThreadPool,
+        cache: Option<&GridCache>,
+        cancel: &AtomicBool,
+    ) -> Vec<RunResult>
+    where
+        L: Fn(&SampledInputs) -> Result<LinearContact> + Sync,
+    {
+        let done: Vec<Option<RunResult>> = pool.install(|| {
             runs.into_par_iter()
                 .map_init(
                     || Scratch::new(DOF * (1 + self.others.len())),
                     |s, i| {
+                        if cancel.load(Ordering::Acquire) {
+                            return None;
+                        }
                         let (mut all, mut rng) = self.sample_stream(i);
                         let (wheel, outcome) = self.one(linearise, &all, &mut rng, s, cache);
                         let others = all.split_off(1);
-                        RunResult {
+                        Some(RunResult {
                             inputs: all[0],
                             others,
                             wheel,
                             outcome,
-                        }
+                        })
                     },
                 )
                 .collect()
-        })
+        });
+        done.into_iter().flatten().collect()
     }
 }
 

@@ -135,6 +135,41 @@ fn thread_count_and_chunking_independent() {
     assert_ne!(a[0].inputs, d[0].inputs);
 }
 
+/// The cancellation token, set from inside run 10 (no clock, no signal): on one thread the
+/// runs go in index order, so exactly runs 0..=10 are done; on two, which others finish is
+/// the scheduler's (the runs under way finish), but run 10 does and every finished run is
+/// the uncancelled study's.
+#[test]
+fn cancel_from_a_run_skips_the_runs_not_started() {
+    use std::sync::atomic::{AtomicBool, Ordering};
+    let mc = study(lateral_modes(), 7);
+    mc.validate().unwrap();
+    let full = mc.run(&linearise, 0..40, 1).unwrap();
+    for threads in [1, 2] {
+        let cancel = AtomicBool::new(false);
+        let law = |i: &SampledInputs| {
+            if i.run == 10 {
+                cancel.store(true, Ordering::Release);
+            }
+            linearise(i)
+        };
+        let pool = stability::montecarlo::thread_pool(threads).unwrap();
+        let cache = mc.grid_cache().unwrap();
+        let done = mc.run_cancellable(&law, 0..40, &pool, cache.as_ref(), &cancel);
+        let runs: Vec<usize> = done.iter().map(|r| r.inputs.run).collect();
+        if threads == 1 {
+            assert_eq!(runs, (0..=10).collect::<Vec<_>>());
+        }
+        assert!(
+            runs.contains(&10) && cancel.load(Ordering::Acquire),
+            "{runs:?}"
+        );
+        for r in &done {
+            assert_eq!(*r, full[r.inputs.run]);
+        }
+    }
+}
+
 /// Samples stay within Table 4's ranges, λ is fixed, and the extremes approach the bounds:
 /// for 2000 uniform draws the maximum stays below 98 % of the half-width with probability
 /// 0.99^2000 ≈ 2e-9 (per side), so the check cannot fail by chance.
