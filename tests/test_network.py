@@ -161,12 +161,18 @@ def test_no_oversubscription(workers, cores, curves, split):
 
 
 def test_ray_identical(curves, reference, tmp_path):
-    ray = pytest.importorskip("ray", reason="ray is optional (pip install 'squeal[ray]')")
-    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    """The Ray engine gives the local engine's tables bit for bit. Ray is in the `test` extra,
+    so this runs in CI: on a new local instance (``address="local"``: never a cluster another
+    job started on this machine), 2 CPUs, loopback only, no dashboard, shut down after (≈ 40 s
+    here, most of it Ray's start)."""
+    ray = pytest.importorskip("ray", reason="ray is in the `test` extra (pip install '.[test]')")
+    ray.init(address="local", num_cpus=2, include_dashboard=False, log_to_driver=False,
+             _node_ip_address="127.0.0.1")
     try:
         nw.run_map(curves, _cfg(), tmp_path, engine="ray", progress=False)
     finally:
         ray.shutdown()
+    assert not ray.is_initialized()
     for name, df in _tables(tmp_path).items():
         assert_frame_equal(df, reference[name], check_exact=True)
 

@@ -8,8 +8,9 @@ of crates/wheelfe.
 """
 
 import math
+import sys
 import threading
-import time
+from dataclasses import asdict
 
 import numpy as np
 import polars as pl
@@ -153,18 +154,47 @@ def test_mobility_plot(x60_table: wheel.ModalTable, tmp_path) -> None:
     assert p.stat().st_size > 20_000
 
 
+def _other_thread_ran_during(call) -> bool:
+    """Whether a second Python thread completed a fixed amount of Python work while ``call``
+    ran in another thread, with ``call``'s completion as the only synchronisation (no clock).
+
+    The switch interval is raised to 1000 s for the duration, so that no thread is ever forced
+    off the GIL: the worker, woken when the call is about to start, can run only if ``call``
+    releases the GIL, and otherwise waits until the caller has recorded the outcome."""
+    started, finished, seen = threading.Event(), threading.Event(), []
+
+    def work() -> None:
+        started.wait()
+        total = 0
+        for k in range(20_000):  # a fixed amount of pure-Python work
+            total += k * k
+        finished.set()
+
+    def caller() -> None:
+        started.set()
+        call()
+        seen.append(finished.is_set())
+
+    old = sys.getswitchinterval()
+    sys.setswitchinterval(1000.0)
+    try:
+        threads = [threading.Thread(target=work), threading.Thread(target=caller)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+    finally:
+        sys.setswitchinterval(old)
+    return seen == [True]
+
+
 def test_gil_is_released() -> None:
-    ticks = 0
-    done = threading.Event()
+    """The FE solve (the native call itself, several hundred ms) releases the GIL: another
+    thread's Python work completes while it runs. The harness's own check: a C call that holds
+    the GIL (the builtin ``sum`` over 1e7 integers) lets no Python thread run meanwhile."""
+    from squeal import _squeal
 
-    def solve() -> None:
-        wheel.wheel_modes(wheel.default_wheel("x60"), harmonics=[6, 7], f_max=7000.0)
-        done.set()
-
-    th = threading.Thread(target=solve)
-    th.start()
-    while not done.is_set():
-        ticks += 1
-        time.sleep(0.001)
-    th.join()
-    assert ticks > 20  # the main thread kept running during the solve
+    g = asdict(wheel.default_wheel("x60"))
+    assert _other_thread_ran_during(
+        lambda: _squeal.wheel_geometry_modes(g, 2.1e11, 0.3, 7850.0, [6, 7], 7000.0, None, 1e-4, 1e-3))
+    assert not _other_thread_ran_during(lambda: sum(range(10_000_000)))

@@ -393,7 +393,6 @@ fn creep_coefficients_match_kalker_and_contact() {
     // grid (CONTACT's coarse grids of c33_small_ba), C33 Richardson-extrapolated from nx and
     // 2nx (first order in dx; README of the reference folder). Tolerance 2 % (the issue's);
     // Kalker's table itself is printed to 3 digits (≤ 0.5 %).
-    let t0 = std::time::Instant::now();
     for (ba, nx, ny) in [(0.1, 160, 20), (0.2, 90, 36), (0.5, 70, 50), (1.0, 60, 60)] {
         let k = kalker_coefficients(1.0 / ba, 0.25).unwrap();
         let c1 = exact_creep_coefficients(1.0 / ba, 0.25, nx, ny).unwrap();
@@ -418,7 +417,6 @@ fn creep_coefficients_match_kalker_and_contact() {
             k[3]
         );
     }
-    println!("{:?}", t0.elapsed());
 }
 
 #[test]

@@ -170,7 +170,6 @@ mod tests {
     #[test]
     fn sharp_corners_are_meshed_or_rejected() {
         for deg in [45.0f64, 30.0, 25.0, 22.0, 20.5, 15.0, 3.0] {
-            let t0 = std::time::Instant::now();
             let t = deg.to_radians();
             let o = Outline::new(&[
                 [0.2, 0.0],
@@ -183,7 +182,7 @@ mod tests {
                 Ok(m) => {
                     assert!(deg >= crate::delaunay::MIN_CORNER_DEG);
                     assert!((m.area() - o.area()).abs() < 1e-12);
-                    println!("{deg} ok {:?} {}", t0.elapsed(), m.elements.len());
+                    println!("{deg} ok {}", m.elements.len());
                 }
                 Err(Error::Input { name, reason }) => {
                     assert!(
