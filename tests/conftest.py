@@ -1,4 +1,5 @@
-"""Shared fixtures: where the read-only reference data lives."""
+"""Shared fixtures: where the read-only reference data lives (the same rule as the Rust tests'
+``squeal_core::reference``)."""
 
 import os
 from pathlib import Path
@@ -8,17 +9,27 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def reference_dir() -> Path:
-    """`../shared/reference/contact-benchmarks` beside the repo (or $SQUEAL_REFERENCE).
+def reference_root() -> Path:
+    """The reference root, holding ``contact-benchmarks/``, ``contact-squeal/`` and
+    ``contact-transient/``: ``$SQUEAL_REFERENCE``, or ``../shared/reference`` beside the repo."""
+    return Path(os.environ.get("SQUEAL_REFERENCE", ROOT.parent / "shared" / "reference"))
 
-    A missing directory is an error, not a skip: validation tests must run.
-    """
-    d = Path(os.environ.get("SQUEAL_REFERENCE", ROOT.parent / "shared" / "reference" / "contact-benchmarks"))
+
+def reference_dir(name: str = "contact-benchmarks") -> Path:
+    """One data set of the reference root. A missing directory is an error, not a skip:
+    validation tests must run."""
+    d = reference_root() / name
     if not d.is_dir():
-        raise FileNotFoundError(f"reference data not found at {d}; set SQUEAL_REFERENCE")
+        raise FileNotFoundError(f"reference data not found at {d}; set SQUEAL_REFERENCE to the reference root")
     return d
 
 
 @pytest.fixture(scope="session")
 def refdir() -> Path:
     return reference_dir()
+
+
+@pytest.fixture(scope="session")
+def squeal_refdir() -> Path:
+    """CONTACT's exact solutions for the paper's Case 1 patch (``contact-squeal``)."""
+    return reference_dir("contact-squeal")

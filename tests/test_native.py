@@ -308,17 +308,13 @@ def test_default_model_gives_the_readme_counts(tmp_path, monkeypatch, paper_inpu
     _check_study(tmp_path, case.paper_study(), paper_inputs, counts, kappas, 10)
 
 
-def test_exact_contact_through_the_python_api():
+def test_exact_contact_through_the_python_api(squeal_refdir):
     """``creep_force("exact")`` on the paper's Case 1 patch against CONTACT's exact series S1
     (squeal_c1.csv; forces on the wheel, CONTACT's units mm, N): within 0.01 of μN, the issue's
     criterion (the Rust tests hold every point to 6e-5)."""
     import csv
-    import os
-    from pathlib import Path
 
-    root = Path(os.environ.get("SQUEAL_REFERENCE", Path(__file__).resolve().parents[2] / "shared" / "reference"
-                               / "contact-benchmarks")).parent / "contact-squeal"
-    rows = [r for r in csv.DictReader(open(root / "squeal_c1.csv")) if r["series"] == "S1"][::10]
+    rows = [r for r in csv.DictReader(open(squeal_refdir / "squeal_c1.csv")) if r["series"] == "S1"][::10]
     assert len(rows) >= 4
     for r in rows:
         fx, fy, _ = contact.creep_force("exact", normal_force=69.7e3, a=6.196e-3, b=4.875e-3, xi=float(r["xi"]),

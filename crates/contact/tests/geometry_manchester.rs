@@ -4,17 +4,8 @@ use contact::geometry::{ContactGeometry, Pose, Side, Track, Wheelset};
 use contact::profiles::Profile;
 use std::path::PathBuf;
 
-const REF: &str = concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/../../../shared/reference/contact-benchmarks"
-);
-
 fn reference(name: &str) -> PathBuf {
-    let dir =
-        std::env::var_os("SQUEAL_REFERENCE").map_or_else(|| PathBuf::from(REF), PathBuf::from);
-    let p = dir.join(name);
-    assert!(p.is_file(), "reference file missing: {}", p.display());
-    p
+    squeal_core::reference::file("contact-benchmarks", name)
 }
 
 /// One CONTACT case: the contact reference location (mm, rad) and the prescribed roll.

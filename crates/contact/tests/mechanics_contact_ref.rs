@@ -4,17 +4,10 @@
 use contact::mechanics::*;
 use std::path::PathBuf;
 
-/// `../shared/reference/contact-benchmarks` beside the repo, or `$SQUEAL_REFERENCE` (as the
-/// pytest fixture). Missing data fails the test.
+/// CONTACT's benchmark outputs (`squeal_core::reference`, as the pytest fixture). Missing
+/// data fails the test.
 fn refdir() -> PathBuf {
-    std::env::var_os("SQUEAL_REFERENCE")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| {
-            PathBuf::from(concat!(
-                env!("CARGO_MANIFEST_DIR"),
-                "/../../../shared/reference/contact-benchmarks"
-            ))
-        })
+    squeal_core::reference::dir("contact-benchmarks")
 }
 
 /// The fields of one CONTACT case that these tests use.

@@ -1,5 +1,5 @@
 //! The exact (Kalker/CONTACT) rolling-contact solver against CONTACT's stored outputs
-//! (`../shared/reference/contact-squeal`, or `$SQUEAL_REFERENCE_SQUEAL`) and Hertz.
+//! (`contact-squeal` of the reference root, `squeal_core::reference`) and Hertz.
 //! CONTACT's units (mm, N, N·mm, φ in 1/mm) are converted to SI here.
 
 use contact::mechanics::exact::*;
@@ -7,14 +7,7 @@ use contact::mechanics::*;
 use std::path::PathBuf;
 
 fn refdir() -> PathBuf {
-    std::env::var_os("SQUEAL_REFERENCE_SQUEAL")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| {
-            PathBuf::from(concat!(
-                env!("CARGO_MANIFEST_DIR"),
-                "/../../../shared/reference/contact-squeal"
-            ))
-        })
+    squeal_core::reference::dir("contact-squeal")
 }
 
 /// One row of squeal_c1*.csv.

@@ -4,7 +4,6 @@
 
 use contact::mechanics::exact::*;
 use contact::mechanics::*;
-use std::path::PathBuf;
 
 /// One exact (half-space, Coulomb) case of CONTACT's example outputs.
 #[derive(Debug, Default, Clone)]
@@ -32,15 +31,8 @@ fn nums(line: &str) -> Vec<f64> {
 }
 
 fn parse_ref_out(name: &str) -> Vec<RefCase> {
-    let dir = std::env::var_os("SQUEAL_REFERENCE")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| {
-            PathBuf::from(concat!(
-                env!("CARGO_MANIFEST_DIR"),
-                "/../../../shared/reference/contact-benchmarks"
-            ))
-        });
-    let text = std::fs::read_to_string(dir.join(name)).unwrap();
+    let text =
+        std::fs::read_to_string(squeal_core::reference::file("contact-benchmarks", name)).unwrap();
     let lines: Vec<&str> = text.lines().collect();
     let mut out = Vec::new();
     let mut cur: Option<RefCase> = None;

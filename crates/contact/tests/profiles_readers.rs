@@ -5,19 +5,10 @@ use contact::profiles::readers::{self, Format};
 use contact::profiles::{Kind, Profile};
 use std::path::{Path, PathBuf};
 
-const REF: &str = concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/../../../shared/reference/contact-benchmarks"
-);
-
-/// The reference data beside the repo, or `$SQUEAL_REFERENCE` (as the pytest fixture).
-/// Missing data fails the test: validation must run.
+/// The reference data (`squeal_core::reference`, as the pytest fixture). Missing data fails
+/// the test: validation must run.
 fn reference(name: &str) -> PathBuf {
-    let dir =
-        std::env::var_os("SQUEAL_REFERENCE").map_or_else(|| PathBuf::from(REF), PathBuf::from);
-    let p = dir.join(name);
-    assert!(p.is_file(), "reference file missing: {}", p.display());
-    p
+    squeal_core::reference::file("contact-benchmarks", name)
 }
 
 /// Largest |height difference| over a grid inside `[lo, hi]`.

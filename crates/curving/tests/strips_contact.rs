@@ -15,18 +15,10 @@ use curving::profile_geometry::ProfileGeometry;
 use curving::strips::StripContact;
 use curving::wheelrail::{Kinematics, WheelRailContact, WheelsetContact, WheelsetPose};
 use curving::{Direction, Track};
-use std::path::PathBuf;
 use std::sync::Arc;
 
-const REF: &str = concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/../../../shared/reference/contact-benchmarks"
-);
-
 fn reference(name: &str) -> String {
-    let dir =
-        std::env::var_os("SQUEAL_REFERENCE").map_or_else(|| PathBuf::from(REF), PathBuf::from);
-    let p = dir.join(name);
+    let p = squeal_core::reference::file("contact-benchmarks", name);
     std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
 }
 
