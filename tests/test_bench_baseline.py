@@ -47,8 +47,9 @@ def test_numpy_150_mode_sweep_finds_the_same_crossings(monkeypatch):
     """docs/stability.md: on the 150-mode bench system the NumPy baseline and the Rust sweep
     find the same crossings of the real axis beyond +1, frequencies within 0.001 Hz and real
     parts within 0.7 % (the uniform grid's linear interpolation). Here on 50-800 Hz of the
-    rigid-rail system (15 crossings, 48 273 NumPy frequencies, ~3 s; measured 2.4e-4 Hz and
-    0.07 %; on 50-1500 Hz 30 crossings, 2.5e-4 Hz and 0.65 %)."""
+    rigid-rail system (15 crossings, 48 273 NumPy frequencies, ~3 s; measured 2.39e-4 Hz and
+    7.1e-4 relative; tolerances 7e-4 Hz and 2e-3, 2.9x and 2.8x; on 50-1500 Hz 30 crossings,
+    2.5e-4 Hz and 0.65 %)."""
     monkeypatch.syspath_prepend(str(ROOT / "benches"))
     nb = importlib.import_module("numpy_baseline")
     from squeal import stability as st
@@ -60,5 +61,5 @@ def test_numpy_150_mode_sweep_finds_the_same_crossings(monkeypatch):
     assert len(ours) == rust.height >= 5, (len(ours), rust.height)
     for (f, re, sign, _), r in zip(sorted(ours), rust.iter_rows(named=True)):
         assert (sign > 0) == r["downward"], (f, r)
-        assert abs(f - r["frequency"]) < 1e-3, (f, r["frequency"])
-        assert abs(re / r["real"] - 1) < 7e-3, (re, r["real"])
+        assert abs(f - r["frequency"]) < 7e-4, (f, r["frequency"])
+        assert abs(re / r["real"] - 1) < 2e-3, (re, r["real"])

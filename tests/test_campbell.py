@@ -42,13 +42,14 @@ def test_rest_is_the_stationary_modes(spun_ring: pl.DataFrame) -> None:
 
 def test_bryan_split_of_the_in_plane_pairs(spun_ring: pl.DataFrame) -> None:
     # Bryan (1890): rotating-frame split 4nΩ/(n²+1) rad/s for a thin ring; R/a = 40 so the
-    # inextensional ring holds to ~0.1 %; acceptance tolerance 3 % (Rust test: 0.15 % measured).
+    # inextensional ring holds to ~0.1 %. Measured −4.75e-4 (n = 2) and −1.48e-3 (n = 3), the
+    # ring's finite thickness; tolerances 1.2e-3 and 3.5e-3 (2.5x, 2.4x).
     w = 1.0
-    for n in (2, 3):
+    for n, tol in ((2, 1.2e-3), (3, 3.5e-3)):
         f = spun_ring.filter((pl.col("rotation_speed") == w) & (pl.col("n") == n) & (pl.col("type") == "radial"))
         f = np.sort(f["frequency_rotating"].to_numpy())[:2]
         split = 2 * math.pi * (f[1] - f[0])
-        assert abs(split / (4 * n * w / (n * n + 1)) - 1) < 0.03, (n, split)
+        assert abs(split / (4 * n * w / (n * n + 1)) - 1) < tol, (n, split)
 
 
 def test_ground_frame_convention(spun_ring: pl.DataFrame) -> None:

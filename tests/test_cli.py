@@ -99,8 +99,15 @@ def test_reproduce_paper_inputs_small(tmp_path, monkeypatch):
         assert (tmp_path / "a" / fig).stat().st_size > 10_000
     assert {"case", "run", "frequency", "margin", "mode", "mechanism"} <= set(t1["instabilities"].columns)
     assert t1["runs"].height == 9 and (t1["runs"]["n_unstable"] >= 0).all()
-    t3 = t1["table3"].filter(pl.col("quantity") == "normal_force")
-    assert t3["ours"].to_list() == pytest.approx(t3["paper"].to_list())  # paper inputs pass through
+    # The runs were sampled about the paper's Table 3 (Table 4: load ±5 %, creepage ±10 %), not
+    # about our curving solve's state (which differs by more, e.g. Case 1's η).
+    runs = t1["runs"]
+    assert len(s.cases) == 3
+    for op in s.cases:
+        r = runs.filter(pl.col("case") == op.name)
+        assert r.height == 3
+        assert ((r["normal_load"] / op.paper.normal_force - 1).abs() <= 0.05).all(), op.name
+        assert ((r["eta"] / op.paper.eta - 1).abs() <= 0.1).all(), op.name
     t2 = study.run(s, tmp_path / "b", paper_inputs=True, runs=3, threads=2, progress=False, figures=False,
                    echo=lambda *_: None)
     assert t1["instabilities"].equals(t2["instabilities"])

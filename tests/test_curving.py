@@ -69,12 +69,13 @@ def test_from_dict_and_from_toml_round_trip(tmp_path):
 
 
 def test_balance_speed():
-    # R = 300 m, h = 0.14 m, 1.5 m between rail centres: 59.7 km/h by the engineering
-    # formula V² = gRh/s (rounding 0.05 km/h); the exact in-plane balance V² = gR tan α is
-    # 0.22 % higher (see the Rust test).
+    # R = 300 m, h = 0.14 m, 1.5 m between rail centres: the exact in-plane balance
+    # V² = gR tan(asin(h/s)) to round-off; taken back to the engineering formula V² = gRh/s
+    # (the factor (1 − (h/s)²)^(1/4), 0.22 %) it is the quoted 59.7 km/h (its rounding, 0.05).
     t = curving.Track(300.0, 0.14)
-    assert math.sqrt(9.81 * 300 * 0.14 / 1.5) * 3.6 == pytest.approx(59.7, abs=0.05)
-    assert curving.balance_speed(t) * 3.6 == pytest.approx(59.66 * (1 - (0.14 / 1.5) ** 2) ** -0.25, abs=0.01)
+    v = curving.balance_speed(t)
+    assert v == pytest.approx(math.sqrt(9.81 * 300 * math.tan(math.asin(0.14 / 1.5))), rel=1e-12)
+    assert v * (1 - (0.14 / 1.5) ** 2) ** 0.25 * 3.6 == pytest.approx(59.7, abs=0.05)
 
 
 def test_mirror_symmetry():

@@ -132,8 +132,9 @@ def test_probability_parquet_equals_the_readme_snippet(small):
     assert (written["probability_low"] <= written["probability"]).all()
     assert (written["probability"] <= written["probability_high"]).all()
     # a known Wilson value: 0 of 50 -> [0, 0.0714]; 1 of 4 -> [0.0456, 0.6994]
-    lo, hi = outputs.wilson(pl.lit(1.0), pl.lit(4.0))
-    assert pl.select(lo.alias("lo"), hi.alias("hi")).row(0) == pytest.approx((0.04558, 0.69936), abs=1e-5)
+    for k, n, expect in ((0.0, 50.0, (0.0, 0.07135)), (1.0, 4.0, (0.04558, 0.69936))):
+        lo, hi = outputs.wilson(pl.lit(k), pl.lit(n))
+        assert pl.select(lo.alias("lo"), hi.alias("hi")).row(0) == pytest.approx(expect, abs=1e-5)
 
 
 def test_every_parquet_stores_the_units_of_its_columns(small):

@@ -72,6 +72,7 @@ def test_fastsim_against_contact(refdir):
     # Kalker's unblended flexibilities we agree within 2 % (CONTACT blends them; the Rust
     # tests reproduce CONTACT within 1 % with its own flexibilities).
     refs = [c for c in _contact_cases(refdir / "fastsim.ref_out") if c.get("fastsim")]
+    assert len(refs[2:4]) == 2
     for ref in refs[2:4]:
         bound = "parabolic" if ref.get("parabolic") else "elliptic"
         fx, fy, mz = sc.creep_force("fastsim", normal_force=82e3, a=8e-3, b=4e-3, xi=0.0, eta=-0.000625,

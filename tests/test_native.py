@@ -39,6 +39,9 @@ def _python_linearisation(s, op, steady, calls):
     def lin(x: st.SampledInputs):
         calls.append(x.run)
         k = (x.normal_load / steady.normal_force) ** (1.0 / 3.0)
+        # the sampled semi-axes follow the load as N^(1/3) (a failure here fails the run, and
+        # the runs tables then differ)
+        assert abs(x.a / (steady.a * k) - 1) < 1e-12 and abs(x.b / (steady.b * k) - 1) < 1e-12
         xi, eta, phi = x.creepage
         return contact.linearise("fastsim", normal_force=x.normal_load, speed=x.speed, a=steady.a * k,
                                  b=steady.b * k, xi=xi, eta=eta, phi=phi,
@@ -61,7 +64,7 @@ def test_native_linearisation_is_the_python_one_bit_for_bit(paper_case1):
     assert hatch.python_calls == 6 and sorted(calls) == list(range(6))
     assert a.runs.equals(b.runs) and a.instabilities.equals(b.instabilities)
     assert a.runs["error"].null_count() == 6
-    # the sampled semi-axes follow the load as N^(1/3) (the runs table has the load)
+    # every run's μ0 is the case's friction (Table 4 does not vary μ)
     assert (a.runs["mu"] == op.friction).all()
 
 
@@ -262,7 +265,9 @@ def _check_study(tmp_path, s, paper_inputs, counts, kappas, runs):
     two = study.run(s, tmp_path / "two", threads=2, **kw)
     per_case = one["summary"].filter(pl.col("mode_label") == "")
     assert per_case["squealing_runs"].to_list() == counts
-    assert (per_case["probability"] * runs).round().cast(pl.Int64).to_list() == counts
+    # the runs table says the same, run by run
+    squealing = one["runs"].group_by("case", maintain_order=True).agg((pl.col("n_unstable") > 0).sum())
+    assert squealing["n_unstable"].to_list() == counts
     # Identical runs write identical files, byte for byte (issue 17), on 1 and 2 threads.
     for name in ("summary", "probability", "runs", "instabilities"):
         a, b = (tmp_path / d / f"{name}.parquet" for d in ("one", "two"))
@@ -310,8 +315,9 @@ def test_default_model_gives_the_readme_counts(tmp_path, monkeypatch, paper_inpu
 
 def test_exact_contact_through_the_python_api(squeal_refdir):
     """``creep_force("exact")`` on the paper's Case 1 patch against CONTACT's exact series S1
-    (squeal_c1.csv; forces on the wheel, CONTACT's units mm, N): within 0.01 of μN, the issue's
-    criterion (the Rust tests hold every point to 6e-5)."""
+    (squeal_c1.csv; forces on the wheel, CONTACT's units mm, N): every 10th point, measured
+    within 3.5e-5 of μN (CONTACT prints ≈ 5e-5); tolerance 1e-4 (2.8x; the Rust tests hold
+    every point)."""
     import csv
 
     rows = [r for r in csv.DictReader(open(squeal_refdir / "squeal_c1.csv")) if r["series"] == "S1"][::10]
@@ -320,8 +326,8 @@ def test_exact_contact_through_the_python_api(squeal_refdir):
         fx, fy, _ = contact.creep_force("exact", normal_force=69.7e3, a=6.196e-3, b=4.875e-3, xi=float(r["xi"]),
                                         eta=float(r["eta"]), phi=float(r["phi_per_mm"]) * 1e3, friction=0.35,
                                         shear_modulus=81e9, poisson=0.28)
-        assert abs(fx / (0.35 * 69.7e3) - float(r["Fx_over_muN"])) < 0.01, r
-        assert abs(fy / (0.35 * 69.7e3) - float(r["Fy_over_muN"])) < 0.01, r
+        assert abs(fx / (0.35 * 69.7e3) - float(r["Fx_over_muN"])) < 1e-4, r
+        assert abs(fy / (0.35 * 69.7e3) - float(r["Fy_over_muN"])) < 1e-4, r
     k = contact.saturation_creepage("exact", normal_force=69.7e3, a=6.196e-3, b=4.875e-3, friction=0.35,
                                     shear_modulus=81e9, poisson=0.28)
     assert 0.0060 < k <= 0.0065  # CONTACT: full slip from η = 0.0065, not yet at 0.0060 (S2)

@@ -124,10 +124,12 @@ def test_wav_doppler_and_level(tmp_path):
         f_expected = f0 / (1 - speed * (-xs / r) / c)
         i = int(round((tr - t[0]) * fs))
         seg = x[i - 441 : i + 441]  # 20 ms
-        assert abs(_phase_frequency(seg, fs) - f_expected) < 1.0
+        # measured |Δf| ≤ 0.0135 Hz, |ΔL| ≤ 0.023 dB over the three positions; tolerances 0.038 Hz
+        # and 0.065 dB (2.8x)
+        assert abs(_phase_frequency(seg, fs) - f_expected) < 0.038
         lp_wav = sound.level(np.mean(seg**2))
         lp_model = float(np.interp(tr, lv["time"], lv["L_p"]))
-        assert abs(lp_wav - lp_model) < 0.5, (xs, lp_wav, lp_model)
+        assert abs(lp_wav - lp_model) < 0.065, (xs, lp_wav, lp_model)
 
 
 def test_stationary_lines_match_free_field():

@@ -76,7 +76,8 @@ def test_table_rail_and_contact_angle():
 @pytest.mark.parametrize("factor", [0.95, 1.05])
 def test_single_mode_falling_friction_threshold(factor):
     """Unstable exactly when N·|∂μ/∂γ|·ψ²/V > 2ζω (derivation: crates/stability/tests/
-    nyquist_poles.rs); Nyquist and exact poles agree, crossing at ω_r with margin = ratio."""
+    nyquist_poles.rs); Nyquist and exact poles agree, crossing at ω_r with margin = ratio
+    (measured: frequency 1.25e-11, margin 7.2e-10 relative; tolerances 4e-11 and 2e-9, ≤ 3.2×)."""
     fr, zeta, psi, n, v = 3000.0, 1e-4, 0.15, 7e4, 16.7
     s = factor * 2 * zeta * TAU * fr * v / (n * psi**2)
     w = st.WheelModes([fr], [zeta], [[0.0, psi, 0.0, 0.0]], nodal_diameters=[4], mode_type=["axial"])
@@ -88,10 +89,10 @@ def test_single_mode_falling_friction_threshold(factor):
     if factor > 1:
         assert ny.height == 1 and po.height == 1
         r = ny.row(0, named=True)
-        assert r["frequency"] == pytest.approx(fr, rel=1e-6)
-        assert r["margin"] == pytest.approx(factor, rel=1e-6)
+        assert r["frequency"] == pytest.approx(fr, rel=4e-11)
+        assert r["margin"] == pytest.approx(factor, rel=2e-9)
         assert r["mechanism"] == "falling_friction" and r["nodal_diameters"] == 4 and r["mode_type"] == "axial"
-        assert po["frequency"][0] == pytest.approx(fr, rel=1e-6)
+        assert po["frequency"][0] == pytest.approx(fr, rel=4e-11)
     else:
         assert ny.height == 0 and po.height == 0
 
@@ -99,7 +100,8 @@ def test_single_mode_falling_friction_threshold(factor):
 def test_two_contacts_match_exact_poles():
     """Two contacts on one wheel (8×8 open loop, cross mobilities through the shared modes):
     onset found by bisection on the exact poles, then Nyquist stable at 0.97× and finding the
-    unstable pole (frequency within 2 %) at 1.03× the critical friction slope."""
+    unstable pole at 1.03× the critical friction slope (frequency: measured 3.1e-9 relative,
+    tolerance 9e-9, 2.9×)."""
     rng = np.random.default_rng(3)
     fr = np.array([900.0, 1700.0, 2600.0])
     w = st.WheelModes(fr, [1e-4] * 3, rng.uniform(-0.3, 0.3, (3, 2, 4)))
@@ -120,7 +122,7 @@ def test_two_contacts_match_exact_poles():
     po = st.analyse(w, contacts(1.03 * hi), method="poles")
     assert ny.height == po.height > 0
     for f in ny["frequency"]:
-        assert np.min(np.abs(po["frequency"].to_numpy() - f) / f) < 0.02
+        assert np.min(np.abs(po["frequency"].to_numpy() - f) / f) < 9e-9
     # One contact given for a two-contact wheel is an input error.
     with pytest.raises(squeal.InputError, match="contact"):
         st.analyse(w, contacts(1.0)[0])
@@ -129,8 +131,8 @@ def test_two_contacts_match_exact_poles():
 def test_nyquist_reports_the_exact_closed_loop_pole():
     """Issue 12: both methods return ``frequency``, ``growth_rate`` and ``crossing_frequency``;
     well past the onset (3× the critical slope, two contacts) the Nyquist route's closed-loop
-    frequency and growth rate are the exact poles' within 0.5 % and 5 % (the acceptance; the
-    Rust tests measure ~1e-7 and ~5e-5), the crossing is where the locus crossed."""
+    frequency and growth rate are the exact poles' (measured here 9.2e-9 and 9.8e-8 relative;
+    tolerances 3e-8 and 3e-7, ≈ 3×), the crossing is where the locus crossed."""
     rng = np.random.default_rng(3)
     w = st.WheelModes(np.array([900.0, 1700.0, 2600.0]), [1e-4] * 3, rng.uniform(-0.3, 0.3, (3, 2, 4)))
 
@@ -149,8 +151,8 @@ def test_nyquist_reports_the_exact_closed_loop_pole():
     assert ny.height == po.height > 0
     for row in ny.iter_rows(named=True):
         k = int(np.argmin(np.abs(po["frequency"].to_numpy() - row["frequency"])))
-        assert abs(row["frequency"] / po["frequency"][k] - 1) < 5e-3
-        assert abs(row["growth_rate"] / po["growth_rate"][k] - 1) < 5e-2
+        assert abs(row["frequency"] / po["frequency"][k] - 1) < 3e-8
+        assert abs(row["growth_rate"] / po["growth_rate"][k] - 1) < 3e-7
         assert row["crossing_frequency"] > 0 and row["margin"] > 1
 
 

@@ -47,9 +47,10 @@ def test_small_amplitude_growth_is_the_exact_pole(model):
     r = transient.simulate(_wheel(), _state(), friction=FRICTION, model=model, rail=_rail(), duration=0.3,
                            initial_velocity=1e-9, output_rate=40e3, **opts)
     s = r.summary
-    # acceptance 2 % / 0.5 %; measured 2.5e-4 / 1.5e-6 (Rust test linear.rs)
-    assert s.growth_rate == pytest.approx(pole["growth_rate"], rel=0.02)
-    assert s.onset_frequency == pytest.approx(pole["frequency"], rel=0.005)
+    # measured here 4.9e-4 / 1.35e-6 for every model (fastsim 20x20, she, polach); tolerances
+    # 1.4e-3 / 3.8e-6, 2.8x (the acceptance was 2 % / 0.5 %)
+    assert s.growth_rate == pytest.approx(pole["growth_rate"], rel=1.4e-3)
+    assert s.onset_frequency == pytest.approx(pole["frequency"], rel=3.8e-6)
     assert not s.limit_cycle_reached
 
 

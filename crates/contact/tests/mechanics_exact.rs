@@ -140,10 +140,14 @@ fn arbitrary_gap_is_accepted_and_checked() {
     ));
 }
 
-/// Compare one series with CONTACT. Tolerances (the acceptance): |ΔF/μN| ≤ 0.01 for
-/// Fx and Fy, Mz within 5 % where |Mz| > 200 N·mm; adhesion element counts within 2
+/// Compare one series with CONTACT. Measured over S1, S2, S5 and the falling-friction S1,
+/// S2: |ΔF/μN| ≤ 5.5e-5 (CONTACT prints F/μN to 4 decimals, ±5e-5), Mz ≤ 0.13 % where
+/// |Mz| > 200 N·mm. Tolerances 1.5e-4 and 0.35 % (2.7×); adhesion element counts within 2
 /// (borderline elements; measured: equal in all but one point, 406 vs 407). Returns the
 /// largest deviations (Fx/μN, Fy/μN, Mz relative).
+const F_TOL: f64 = 1.5e-4;
+const MZ_TOL: f64 = 3.5e-3;
+
 fn compare(
     solver: &ExactSolver,
     patch: &Patch,
@@ -153,6 +157,7 @@ fn compare(
     let mut worst = [0.0_f64; 3];
     let mun = MU * N;
     let (mut steps, mut prods) = (0, 0);
+    assert!(!rows.is_empty(), "no reference rows selected");
     for r in rows {
         let s = solver.solve(patch, r.creep, friction).unwrap();
         steps = steps.max(s.tangential.newton_steps);
@@ -161,7 +166,7 @@ fn compare(
         let dfx = (f[0] / mun - r.fx_mu_n).abs();
         let dfy = (f[1] / mun - r.fy_mu_n).abs();
         assert!(
-            dfx <= 0.01,
+            dfx <= F_TOL,
             "{} eta {}: Fx/μN {} vs {}",
             r.series,
             r.creep[1],
@@ -169,7 +174,7 @@ fn compare(
             r.fx_mu_n
         );
         assert!(
-            dfy <= 0.01,
+            dfy <= F_TOL,
             "{} eta {}: Fy/μN {} vs {}",
             r.series,
             r.creep[1],
@@ -181,7 +186,7 @@ fn compare(
         if r.force[2].abs() > 0.2 {
             let dm = (f[2] - r.force[2]).abs() / r.force[2].abs();
             assert!(
-                dm <= 0.05,
+                dm <= MZ_TOL,
                 "{} eta {}: Mz {} vs {}",
                 r.series,
                 r.creep[1],

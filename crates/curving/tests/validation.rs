@@ -276,11 +276,13 @@ fn left_right_mirror_symmetry() {
 #[test]
 fn balance_speed() {
     let track = Track::new(300.0, Direction::Left, 0.14).unwrap();
-    let engineering = (G * 300.0 * 0.14 / 1.5).sqrt() * 3.6;
-    assert!((engineering - 59.7).abs() < 0.05, "{engineering}");
     let exact = track.balance_speed();
+    let closed = (G * 300.0 * (0.14f64 / 1.5).asin().tan()).sqrt();
+    assert!((exact / closed - 1.0).abs() < 1e-12, "{exact} vs {closed}");
+    // back to the engineering formula: the quoted 59.7 km/h
     let ratio = (1.0 - (0.14f64 / 1.5).powi(2)).powf(-0.25);
-    assert!((exact * 3.6 / engineering - ratio).abs() < 1e-12);
+    let engineering = exact * 3.6 / ratio;
+    assert!((engineering - 59.7).abs() < 0.05, "{engineering}");
     let v = builtin::vehicle("bogie").unwrap();
     let s = solve(&v, &track, exact, &SolveOptions::default()).unwrap();
     let alpha = track.cant_angle().abs();

@@ -2,8 +2,8 @@
 //! cycle (Krylov–Bogoliubov: with `q = A cos ωt`, the work of the creep force on the mode per
 //! cycle equals the energy its modal damping dissipates, `2ζω_r·πωA²`). The force curve is
 //! the contact crate's creep model, evaluated here by quadrature, independent of the
-//! integrator. Tolerance 2 % (acceptance); the first-harmonic assumption errs by the
-//! harmonic content of the cycle, measured below ~0.3 % here (docs/transient.md).
+//! integrator. The first-harmonic assumption errs by the harmonic content of the cycle:
+//! measured 1.6–1.7e-4 here (docs/transient.md); tolerance 5e-4 (≤ 3×).
 
 mod common;
 use common::*;
@@ -100,9 +100,11 @@ fn limit_cycle_matches_energy_balance_and_converges_in_step() {
             w / TAU
         );
         assert!(reached, "{name}: no limit cycle");
-        assert!(e.abs() < 0.02, "{name}: energy balance off by {e:.3e}");
+        // measured: energy balance ≤ 1.72e-4, half step ≤ 2.5e-5 (she, fastsim, polach);
+        // tolerances 5e-4 and 7.5e-5 (≤ 3×)
+        assert!(e.abs() < 5e-4, "{name}: energy balance off by {e:.3e}");
         assert!(
-            dh.abs() < 0.01,
+            dh.abs() < 7.5e-5,
             "{name}: halving the step changed A by {dh:.3e}"
         );
     }

@@ -2,9 +2,9 @@
 //! the exact closed-loop pole of the linearised model (`stability::poles`, faer eigenvalues of
 //! the same modal state matrix, a method independent of the time stepping).
 //!
-//! Tolerances are the acceptance criteria (growth 2 %, frequency 0.5 %); measured errors at
-//! the settings used (output 40 kHz = largest step 25 µs, tolerance 1e-3) are printed and
-//! recorded in docs/transient.md (growth ≤ 0.5 %, frequency ≤ 3e-5).
+//! Measured errors at the settings used (output 40 kHz = largest step 25 µs, tolerance 1e-3)
+//! are printed and recorded in docs/transient.md; each test's tolerances (growth, frequency,
+//! relative) are ≤ 3× its own worst measured error, stated where they are set.
 
 mod common;
 use common::*;
@@ -14,11 +14,11 @@ use stability::rail::Rail;
 
 /// From 1e-7 m/s: the contact forces (~1e-3 N) sit well above the error-scale floor
 /// (1e-10 N0 = 6e-6 N) and the creepage changes stay below 1e-2 κ at the end.
-fn check(name: &str, c: &Case, duration: f64) {
-    check_from(name, c, duration, 1e-7);
+fn check(name: &str, c: &Case, duration: f64, tol: [f64; 2]) {
+    check_from(name, c, duration, 1e-7, tol);
 }
 
-fn check_from(name: &str, c: &Case, duration: f64, v0: f64) {
+fn check_from(name: &str, c: &Case, duration: f64, v0: f64, tol: [f64; 2]) {
     let poles = c.poles();
     let lead = poles
         .iter()
@@ -37,8 +37,8 @@ fn check_from(name: &str, c: &Case, duration: f64, v0: f64) {
         "{name}: growth {:.4} vs pole {:.4} ({eg:+.2e}), frequency {:.3} vs {:.3} ({ef:+.2e})",
         s.growth_rate, lead.growth_rate, s.onset_frequency, lead.frequency
     );
-    assert!(eg.abs() < 0.02, "{name}: growth rate off by {eg:.3e}");
-    assert!(ef.abs() < 0.005, "{name}: frequency off by {ef:.3e}");
+    assert!(eg.abs() < tol[0], "{name}: growth rate off by {eg:.3e}");
+    assert!(ef.abs() < tol[1], "{name}: frequency off by {ef:.3e}");
 }
 
 /// One wheel mode (1500 Hz, ζ = 1e-3, lateral and normal at the contact) on the three-mode
@@ -59,7 +59,8 @@ fn single_mode_falling_friction_growth_equals_pole() {
             falling(),
             Directions::ALL,
         );
-        check(name, &c, 0.3);
+        // measured ≤ 5.2e-4 / 1.22e-6 (she, fastsim, polach)
+        check(name, &c, 0.3, [1.5e-3, 3.6e-6]);
     }
 }
 
@@ -77,7 +78,8 @@ fn stable_pole_decays_at_its_rate() {
         Directions::ALL,
     );
     assert!(c.poles().iter().all(|p| p.growth_rate < 0.0));
-    check("linear (stable)", &c, 0.1);
+    // measured 2.4e-4 / 9.3e-6
+    check("linear (stable)", &c, 0.1, [7e-4, 2.7e-5]);
 }
 
 /// Two wheel modes (1000 and 1200 Hz) coupled through the normal load and the steady
@@ -107,7 +109,9 @@ fn coupled_modes_growth_equals_pole() {
                 .map(|p| p.growth_rate)
                 .fold(f64::MIN, f64::max);
             // 8 e-foldings of growth (or decay) keep it linear and dominated by the lead pole.
-            check(&label, &c, (8.0 / lead.abs()).min(0.3));
+            // measured ≤ 8.4e-3 / 9.6e-5 (the decaying linear case on the rigid rail; the
+            // growing ones ≤ 2.2e-3 / 8.2e-5)
+            check(&label, &c, (8.0 / lead.abs()).min(0.3), [2e-2, 2.8e-4]);
         }
     }
 }
@@ -159,5 +163,6 @@ fn rotating_pair_splits_and_grows_at_the_pole() {
         // damped vs undamped frequency: ζ² = 1e-6 relative
         assert!((a / b - 1.0).abs() < 2e-6, "coordinate {a} vs peak {b}");
     }
-    check_from("fastsim, rotating pair", &c, 2.0, 1e-15);
+    // measured 2.1e-3 / 3.7e-6
+    check_from("fastsim, rotating pair", &c, 2.0, 1e-15, [6e-3, 1.1e-5]);
 }
