@@ -9,6 +9,8 @@ import dataclasses
 import importlib
 from pathlib import Path
 
+from pins import within
+
 ROOT = Path(__file__).resolve().parents[1]
 
 
@@ -61,5 +63,5 @@ def test_numpy_150_mode_sweep_finds_the_same_crossings(monkeypatch):
     assert len(ours) == rust.height >= 5, (len(ours), rust.height)
     for (f, re, sign, _), r in zip(sorted(ours), rust.iter_rows(named=True)):
         assert (sign > 0) == r["downward"], (f, r)
-        assert abs(f - r["frequency"]) < 7e-4, (f, r["frequency"])
-        assert abs(re / r["real"] - 1) < 2e-3, (re, r["real"])
+        within("numpy.frequency", f, r["frequency"], tol=7e-4)
+        within("numpy.real", re, r["real"], rel=2e-3)

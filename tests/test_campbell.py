@@ -7,6 +7,7 @@ import math
 import numpy as np
 import polars as pl
 import pytest
+from pins import within
 
 from squeal import InputError, wheel
 
@@ -49,7 +50,7 @@ def test_bryan_split_of_the_in_plane_pairs(spun_ring: pl.DataFrame) -> None:
         f = spun_ring.filter((pl.col("rotation_speed") == w) & (pl.col("n") == n) & (pl.col("type") == "radial"))
         f = np.sort(f["frequency_rotating"].to_numpy())[:2]
         split = 2 * math.pi * (f[1] - f[0])
-        assert abs(split / (4 * n * w / (n * n + 1)) - 1) < tol, (n, split)
+        within(f"bryan.n{n}", split, 4 * n * w / (n * n + 1), rel=tol)
 
 
 def test_ground_frame_convention(spun_ring: pl.DataFrame) -> None:

@@ -8,6 +8,7 @@ import tomllib
 
 import polars as pl
 import pytest
+from pins import check
 
 import squeal
 from squeal import curving
@@ -240,3 +241,39 @@ def test_nadal_limit_per_wheel(x60_case1):
     assert outer["nadal_limit"][0] == pytest.approx((t - 0.35) / (1 + 0.35 * t), abs=0.01)
     assert math.isnan(wh.filter(pl.col("inner"))["nadal_limit"][0])
     assert (x60_case1.wheels["y_over_q"] < x60_case1.wheels["nadal_limit"].fill_nan(math.inf)).all()
+
+
+def test_service_envelope_502_of_504():
+    """The README's and docs/curving.md's service envelope, in full (benches/curving_sweep.py's
+    grid: both vehicles, R 80/150–5000 m, cant 0–0.16 m, μ 0.1–0.6, 4 speeds per chain from the
+    cant-excess to the cant-deficiency limit, each warm-started from the previous point): 502
+    of 504 converge (a regression pin, tests/pins.py), and the two failures are the flange
+    climbing the docs name: Manchester vehicle, R 80 m, μ 0.6, 0.16 m cant, the two lowest
+    speeds. ~25 s with a release build."""
+    import importlib
+    import itertools
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benches"))
+    try:
+        sweep = importlib.import_module("curving_sweep")
+    finally:
+        sys.path.pop(0)
+    total, failed = 0, []
+    for name, radii in sweep.RADII.items():
+        v = curving.Vehicle.builtin(name)
+        for k, (r, h, mu) in enumerate(itertools.product(radii, sweep.CANTS, sweep.FRICTION)):
+            track = curving.Track(r, h, friction=mu, direction="left" if k % 2 == 0 else "right")
+            prev = None
+            for s in sweep.speeds(r, h, 4):
+                total += 1
+                try:
+                    prev = curving.solve(v, track, s, start=prev)
+                except squeal.ConvergenceError as e:
+                    failed.append((name, r, h, mu, round(s * 3.6), e.limit))
+                    prev = None
+    assert total == 504
+    check("envelope.converged", total - len(failed))
+    assert [f[:4] for f in failed] == [("manchester-v1", 80, 0.16, 0.6)] * 2, failed
+    assert all("flange climbing" in f[5] for f in failed), failed

@@ -6,6 +6,7 @@ import os
 import numpy as np
 import polars as pl
 import pytest
+from pins import PINS, check
 
 import squeal
 from squeal import contact, profiles
@@ -74,13 +75,18 @@ def test_manchester_flange_onset(refdir):
     assert first == pytest.approx(6.5e-3) and not flange[shifts < 6.4e-3].any()
 
 
-def test_equivalent_conicity(pair):
+def test_equivalent_conicity_regression_pin(pair):
+    """A regression pin, not a validation: γe of the analytic S1002 on 60E1 1:40 at 1435 mm is
+    our own output (no public reference value for this pair; the EN 15302 annex's reference
+    profiles are others). docs/geometry.md prints 0.356 / 0.177 / 0.294 at ŷ = 1 / 3 / 6 mm:
+    the pins hold the full values (tests/pins.py), and the docs' digits are their rounding."""
     w, r = pair
     g = contact.equivalent_conicity(w, r, 0.003)
-    # docs/geometry.md: S1002 on 60E1 1:40 at 1435 mm, γe = 0.356 / 0.177 / 0.294 at ŷ = 1 / 3 / 6 mm
-    # (tolerance: the rounding of the printed digits)
-    for amplitude, published in ((0.001, 0.356), (0.003, 0.177), (0.006, 0.294)):
-        assert contact.equivalent_conicity(w, r, amplitude) == pytest.approx(published, abs=5e-4)
+    for amplitude, name, printed in ((0.001, "conicity.1mm", 0.356), (0.003, "conicity.3mm", 0.177),
+                                     (0.006, "conicity.6mm", 0.294)):
+        got = contact.equivalent_conicity(w, r, amplitude)
+        check(name, got)
+        assert round(PINS[name].value, 3) == printed
     assert contact.equivalent_conicity(w, r, 0.003, gauge=1.437) != pytest.approx(g, rel=1e-6)
 
 

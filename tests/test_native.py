@@ -7,6 +7,7 @@ import math
 import numpy as np
 import polars as pl
 import pytest
+from pins import within
 
 import squeal
 from squeal import _squeal, case, contact
@@ -302,6 +303,20 @@ def test_paper_model_gives_the_readme_counts(tmp_path, monkeypatch, paper_inputs
     _check_study(tmp_path, case.paper_model(case.paper_study()), paper_inputs, counts, kappas, 50)
 
 
+@pytest.mark.parametrize("paper_inputs, name, kappas", [
+    (True, "default.paper_inputs.squealing", [0.0113, 0.0193, 0.0090]),
+    (False, "default.full_chain.squealing", [0.0073, 0.0123, 0.0064])])
+def test_default_model_50_runs_regression_pin(tmp_path, monkeypatch, paper_inputs, name, kappas):
+    """The README's results table for the faithful default, all 50 runs (seed 0): a regression
+    pin of our own counts, held in tests/pins.py (CONTACT_DEPENDENT; skipped until filled in,
+    as issue 24 changes the default contact). ~10 s per route with a release build."""
+    from pins import contact_dependent
+
+    counts = list(contact_dependent(name))
+    monkeypatch.setenv("SQUEAL_CACHE", str(tmp_path / "cache"))
+    _check_study(tmp_path, case.paper_study(), paper_inputs, counts, kappas, 50)
+
+
 @pytest.mark.parametrize("paper_inputs, counts, kappas", [(True, [10, 0, 5], [0.0113, 0.0193, 0.0090]),
                                                            (False, [10, 9, 6], [0.0073, 0.0123, 0.0064])])
 def test_default_model_gives_the_readme_counts(tmp_path, monkeypatch, paper_inputs, counts, kappas):
@@ -326,8 +341,8 @@ def test_exact_contact_through_the_python_api(squeal_refdir):
         fx, fy, _ = contact.creep_force("exact", normal_force=69.7e3, a=6.196e-3, b=4.875e-3, xi=float(r["xi"]),
                                         eta=float(r["eta"]), phi=float(r["phi_per_mm"]) * 1e3, friction=0.35,
                                         shear_modulus=81e9, poisson=0.28)
-        assert abs(fx / (0.35 * 69.7e3) - float(r["Fx_over_muN"])) < 1e-4, r
-        assert abs(fy / (0.35 * 69.7e3) - float(r["Fy_over_muN"])) < 1e-4, r
+        within("exact.python_fx", fx / (0.35 * 69.7e3), float(r["Fx_over_muN"]), tol=1e-4)
+        within("exact.python_fy", fy / (0.35 * 69.7e3), float(r["Fy_over_muN"]), tol=1e-4)
     k = contact.saturation_creepage("exact", normal_force=69.7e3, a=6.196e-3, b=4.875e-3, friction=0.35,
                                     shear_modulus=81e9, poisson=0.28)
     assert 0.0060 < k <= 0.0065  # CONTACT: full slip from η = 0.0065, not yet at 0.0060 (S2)

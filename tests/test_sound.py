@@ -5,6 +5,7 @@ import math
 import numpy as np
 import polars as pl
 import pytest
+from pins import within
 
 import squeal
 from squeal import sound
@@ -126,10 +127,10 @@ def test_wav_doppler_and_level(tmp_path):
         seg = x[i - 441 : i + 441]  # 20 ms
         # measured |Δf| ≤ 0.0135 Hz, |ΔL| ≤ 0.023 dB over the three positions; tolerances 0.038 Hz
         # and 0.065 dB (2.8x)
-        assert abs(_phase_frequency(seg, fs) - f_expected) < 0.038
+        within("wav.doppler", _phase_frequency(seg, fs), f_expected, tol=0.038)
         lp_wav = sound.level(np.mean(seg**2))
         lp_model = float(np.interp(tr, lv["time"], lv["L_p"]))
-        assert abs(lp_wav - lp_model) < 0.065, (xs, lp_wav, lp_model)
+        within("wav.level", lp_wav, lp_model, tol=0.065)
 
 
 def test_stationary_lines_match_free_field():

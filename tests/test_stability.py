@@ -5,6 +5,7 @@ import math
 import numpy as np
 import polars as pl
 import pytest
+from pins import within
 
 import squeal
 from squeal import stability as st
@@ -89,10 +90,10 @@ def test_single_mode_falling_friction_threshold(factor):
     if factor > 1:
         assert ny.height == 1 and po.height == 1
         r = ny.row(0, named=True)
-        assert r["frequency"] == pytest.approx(fr, rel=4e-11)
-        assert r["margin"] == pytest.approx(factor, rel=2e-9)
+        within("threshold.single_mode_frequency", r["frequency"], fr, rel=4e-11)
+        within("threshold.single_mode_margin", r["margin"], factor, rel=2e-9)
         assert r["mechanism"] == "falling_friction" and r["nodal_diameters"] == 4 and r["mode_type"] == "axial"
-        assert po["frequency"][0] == pytest.approx(fr, rel=4e-11)
+        within("threshold.single_mode_pole", po["frequency"][0], fr, rel=4e-11)
     else:
         assert ny.height == 0 and po.height == 0
 
@@ -122,7 +123,8 @@ def test_two_contacts_match_exact_poles():
     po = st.analyse(w, contacts(1.03 * hi), method="poles")
     assert ny.height == po.height > 0
     for f in ny["frequency"]:
-        assert np.min(np.abs(po["frequency"].to_numpy() - f) / f) < 9e-9
+        k = int(np.argmin(np.abs(po["frequency"].to_numpy() - f)))
+        within("poles.two_contacts_frequency", f, po["frequency"][k], rel=9e-9)
     # One contact given for a two-contact wheel is an input error.
     with pytest.raises(squeal.InputError, match="contact"):
         st.analyse(w, contacts(1.0)[0])
@@ -151,8 +153,8 @@ def test_nyquist_reports_the_exact_closed_loop_pole():
     assert ny.height == po.height > 0
     for row in ny.iter_rows(named=True):
         k = int(np.argmin(np.abs(po["frequency"].to_numpy() - row["frequency"])))
-        assert abs(row["frequency"] / po["frequency"][k] - 1) < 3e-8
-        assert abs(row["growth_rate"] / po["growth_rate"][k] - 1) < 3e-7
+        within("poles.nyquist_frequency", row["frequency"], po["frequency"][k], rel=3e-8)
+        within("poles.nyquist_growth", row["growth_rate"], po["growth_rate"][k], rel=3e-7)
         assert row["crossing_frequency"] > 0 and row["margin"] > 1
 
 

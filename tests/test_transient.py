@@ -8,6 +8,7 @@ method="poles")``); the Rust tests (crates/transient/tests) hold the full accept
 import numpy as np
 import polars as pl
 import pytest
+from pins import within
 
 from squeal import contact, stability, transient
 from squeal.errors import ConvergenceError, InputError
@@ -49,8 +50,8 @@ def test_small_amplitude_growth_is_the_exact_pole(model):
     s = r.summary
     # measured here 4.9e-4 / 1.35e-6 for every model (fastsim 20x20, she, polach); tolerances
     # 1.4e-3 / 3.8e-6, 2.8x (the acceptance was 2 % / 0.5 %)
-    assert s.growth_rate == pytest.approx(pole["growth_rate"], rel=1.4e-3)
-    assert s.onset_frequency == pytest.approx(pole["frequency"], rel=3.8e-6)
+    within("transient.growth", s.growth_rate, pole["growth_rate"], rel=1.4e-3)
+    within("transient.frequency", s.onset_frequency, pole["frequency"], rel=3.8e-6)
     assert not s.limit_cycle_reached
 
 

@@ -164,7 +164,8 @@ fn manchester_a22_positions_and_angles() {
             let (dy, dy_wheel, dd, dx) = if flange {
                 (0.015e-3, 0.035e-3, 3e-3, 0.15e-3)
             } else {
-                (0.30e-3, 0.30e-3, 1.5e-3, 0.05e-3)
+                // lead: measured 0.011 mm, 0.03 mm (2.7×)
+                (0.30e-3, 0.30e-3, 1.5e-3, 0.03e-3)
             };
             let d_track = (ours[i] - theirs[i]).abs();
             assert!(

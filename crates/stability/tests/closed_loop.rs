@@ -17,9 +17,11 @@ use stability::rotation::Pair;
 use stability::wheel::WheelModes;
 use std::f64::consts::TAU;
 
-/// Frequency within 0.5 % and growth rate within 5 % (the acceptance of issue 12).
-const FREQ_TOL: f64 = 5e-3;
-const GROWTH_TOL: f64 = 5e-2;
+/// Measured worst relative errors: frequency 1.15e-7, growth rate 5.08e-5 (60 random systems;
+/// the 150-mode system 5.6e-8, 4.1e-5). Tolerances 3.4e-7 and 1.5e-4 (≈ 3×; the acceptance
+/// of issue 12 was 0.5 % and 5 %).
+const FREQ_TOL: f64 = 3.4e-7;
+const GROWTH_TOL: f64 = 1.5e-4;
 
 /// Same count as the exact poles, and each instability matched one to one to an unstable
 /// pole within the tolerances; returns the worst (frequency, growth) relative errors. A pair

@@ -35,8 +35,9 @@ fn ring() -> Outline {
 }
 
 /// Ring R = 0.4 m, circular section a = 10 mm, Ω = 1 rad/s, centrifugal off. The closed
-/// form assumes an inextensional ring (error O((a/R)²) ≈ 0.1 %); the 3 % of the issue's
-/// acceptance is the tolerance, the measured errors are printed.
+/// form assumes an inextensional ring (error O((a/R)²) ≈ 0.1 %). Measured (printed): in-plane
+/// −0.048 % (n = 2), −0.149 % (n = 3); out-of-plane split 1.4e-3 and 3.1e-3 of Bryan's.
+/// Tolerances ≤ 3× those: 1.4e-3 / 4.4e-3 in-plane, 9e-3 out-of-plane.
 #[test]
 fn spinning_ring_in_plane_pairs_split_as_bryan() {
     let mesh = Mesh::new(&ring(), 0.004).unwrap();
@@ -54,6 +55,7 @@ fn spinning_ring_in_plane_pairs_split_as_bryan() {
     for h in &sol.harmonics {
         let n = h.n as f64;
         let bryan = 4.0 * n * omega / (n * n + 1.0);
+        let tol = if h.n == 2 { 1.4e-3 } else { 4.4e-3 };
         let split = |kind: ModeType| {
             let rows: Vec<_> = pts
                 .iter()
@@ -71,8 +73,8 @@ fn spinning_ring_in_plane_pairs_split_as_bryan() {
             h.n,
             100.0 * (s_in / bryan - 1.0)
         );
-        assert!((s_in / bryan - 1.0).abs() < 0.03, "n = {}", h.n);
-        assert!(s_out < 0.1 * bryan, "n = {}: {s_out}", h.n);
+        assert!((s_in / bryan - 1.0).abs() < tol, "n = {}", h.n);
+        assert!(s_out < 9e-3 * bryan, "n = {}: {s_out}", h.n);
     }
 }
 

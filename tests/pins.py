@@ -1,0 +1,97 @@
+"""The claimed numbers the tests hold, in one place: each with its tolerance, what it is
+(``validation``: against a reference no one here wrote; ``regression``: our own output,
+pinned so that a change shows) and where it is claimed. docs/claims.md lists them all.
+
+Tests compare through :func:`within` (or :func:`check` for a pin held here), never with a
+tolerance of their own, so that the self-check ``tools/perturb_pins.py`` can show each check
+fails when its value moves by 1.01 × its own tolerance: with ``SQUEAL_PERTURB=<name>`` the
+named check's error is moved that far (in the direction of the measured error), and the
+test must fail.
+
+Contact-model dependent pins (issue 24 changes the squeal model's default contact): the
+default study's 50-run counts, the exact-contact table (38/10/3/41), the time-domain
+headline, the sound levels, the network's λ and the 150-mode system's 105 instabilities are
+filled in by the lead after re-measuring — ``CONTACT_DEPENDENT`` below, ``None`` until then.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass
+
+PERTURB = os.environ.get("SQUEAL_PERTURB", "")
+
+
+@dataclass(frozen=True)
+class Pin:
+    value: float
+    tol: float
+    """Absolute tolerance."""
+    kind: str
+    """``"validation"`` or ``"regression"``."""
+    claim: str
+    """Where the number is claimed (doc, section)."""
+
+
+# Regression pins: our own output, no outside reference. Tolerance: far above round-off and
+# platform differences (measured: identical to the last digit on rerun), far below the digits
+# the docs print.
+PINS: dict[str, Pin] = {
+    # EN 15302 integration method on the analytic S1002 / 60E1 1:40, gauge 1435 mm (docs print
+    # 0.356 / 0.177 / 0.294). No public reference value for this pair (the EN 15302 annex's
+    # profiles are its own); the integration itself is validated in crates/contact/tests/
+    # geometry_conicity.rs (Klingel closed form, harmonic balance).
+    "conicity.1mm": Pin(0.3563845530895802, 1e-6, "regression", "docs/geometry.md, conicity"),  # regression pin
+    "conicity.3mm": Pin(0.17713807504423873, 1e-6, "regression", "docs/geometry.md, conicity"),  # regression pin
+    "conicity.6mm": Pin(0.29356956550289864, 1e-6, "regression", "docs/geometry.md, conicity"),  # regression pin
+    # The service envelope (benches/curving_sweep.py grid, 504 points): 502 converge.
+    "envelope.converged": Pin(502, 0.5, "regression", "docs/curving.md, service envelope; README Status"),  # regression pin
+}
+
+#: Filled in by the lead after issue 24 (the squeal model's default contact); ``None``: not
+#: pinned yet, and the test that would hold it skips, saying so. Counts are exact (integers).
+CONTACT_DEPENDENT: dict[str, object | None] = {
+    # squealing runs of 50 per case (seed 0), default model; tests/test_native.py
+    "default.paper_inputs.squealing": None,  # regression pin: README had [50, 0, 24]
+    "default.full_chain.squealing": None,  # regression pin: README had [50, 49, 31]
+    # not yet with a test (the lead adds one beside the number when it is re-measured):
+    "exact_table": None,  # regression pin: README had 38 / 10 / 3 / 41 (exact rolling contact)
+    "time_domain.headline": None,  # regression pin: README had 15.63 1/s at 8301.8 Hz, 0.16 m/s
+    "sound.levels": None,  # regression pin: docs/sound.md levels
+    "network.lambda": None,  # regression pin: docs/network.md λ = 0.508
+    "bench150.instabilities": None,  # regression pin: README had 105 / 84 (150-mode system)
+}
+
+
+def contact_dependent(name: str):
+    """The pin ``name`` of :data:`CONTACT_DEPENDENT`, or a skip saying it is not filled in."""
+    import pytest
+
+    v = CONTACT_DEPENDENT[name]
+    if v is None:
+        pytest.skip(f"regression pin `{name}` not filled in yet (tests/pins.py): issue 24 changes the "
+                    "squeal model's default contact, and the lead re-measures")
+    return v
+
+
+def _perturbed(name: str, err: float, tol: float) -> float:
+    if name != PERTURB:
+        return err
+    return err + math.copysign(1.01 * tol, err if err != 0 else 1.0)
+
+
+def within(name: str, got: float, ref: float, *, tol: float | None = None, rel: float | None = None) -> None:
+    """Asserts |got − ref| < tol (absolute) or < rel·|ref|; ``name`` identifies the check for
+    the perturbation self-check and in the failure message."""
+    if (tol is None) == (rel is None):
+        raise TypeError("give exactly one of tol, rel")
+    bound = tol if tol is not None else rel * abs(ref)
+    err = _perturbed(name, float(got) - float(ref), bound)
+    assert abs(err) < bound, f"{name}: {got!r} vs {ref!r}, error {err:.3e}, tolerance {bound:.3e}"
+
+
+def check(name: str, got: float) -> None:
+    """Asserts the pin ``name`` of :data:`PINS` holds for ``got``."""
+    p = PINS[name]
+    within(name, got, p.value, tol=p.tol)
