@@ -45,6 +45,15 @@ PINS: dict[str, Pin] = {
     "conicity.1mm": Pin(0.3563845530895802, 1e-6, "regression", "docs/geometry.md, conicity"),  # regression pin
     "conicity.3mm": Pin(0.17713807504423873, 1e-6, "regression", "docs/geometry.md, conicity"),  # regression pin
     "conicity.6mm": Pin(0.29356956550289864, 1e-6, "regression", "docs/geometry.md, conicity"),  # regression pin
+    # The built-in x60 wheel's FE modes beside the paper's Table 1 (hub bore fixed, 8 mm mesh;
+    # the README prints them to 1 Hz): a calibration, so a regression pin (Hz; 0.01 Hz leaves
+    # room for platform round-off in the eigensolver, ~1e-10 relative).
+    "x60.5R": Pin(4581.891210650014, 0.01, "regression", "README, the x60 wheel beside Table 1"),  # regression pin
+    "x60.7A": Pin(5097.422447061566, 0.01, "regression", "README, the x60 wheel beside Table 1"),  # regression pin
+    "x60.6R": Pin(5458.380230883181, 0.01, "regression", "README, the x60 wheel beside Table 1"),  # regression pin
+    "x60.8A": Pin(6170.800029530395, 0.01, "regression", "README, the x60 wheel beside Table 1"),  # regression pin
+    "x60.7R": Pin(6384.828859332342, 0.01, "regression", "README, the x60 wheel beside Table 1"),  # regression pin
+    "x60.9A": Pin(7244.493393201017, 0.01, "regression", "README, the x60 wheel beside Table 1"),  # regression pin
     # The service envelope (benches/curving_sweep.py grid, 504 points): 502 converge.
     "envelope.converged": Pin(502, 0.5, "regression", "docs/curving.md, service envelope; README Status"),  # regression pin
 }

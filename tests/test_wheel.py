@@ -15,9 +15,11 @@ from dataclasses import asdict
 import numpy as np
 import polars as pl
 import pytest
+from pins import PINS, check
 
 from squeal import InputError, wheel
 
+README_TABLE1 = {"x60.5R": 4582, "x60.7A": 5097, "x60.6R": 5458, "x60.8A": 6171, "x60.7R": 6385, "x60.9A": 7244}
 TABLE1 = [((5, "radial"), 4708.0), ((7, "axial"), 5013.0), ((6, "radial"), 5468.0),
           ((8, "axial"), 6063.0), ((7, "radial"), 6293.0), ((9, "axial"), 7114.0)]
 
@@ -41,7 +43,10 @@ def test_x60_matches_paper_table_1(x60_table: wheel.ModalTable) -> None:
         if kind == "axial":
             sel = sel.filter(pl.col("nodal_circles") == 0)
         f = sel["frequency"][0]
-        assert abs(f / paper - 1) < 0.05, (n, kind, f, paper)
+        assert abs(f / paper - 1) < 0.05, (n, kind, f, paper)  # calibration: measured ≤ 2.7 %
+        name = f"x60.{n}{kind[0].upper()}"
+        check(name, f)  # regression pin of the README's table (printed to 1 Hz)
+        assert round(PINS[name].value) == README_TABLE1[name]
 
 
 def test_frequencies_frame_and_families(x60_table: wheel.ModalTable) -> None:

@@ -40,6 +40,7 @@ CHECKS = {
     "conicity.1mm": "tests/test_geometry.py::test_equivalent_conicity_regression_pin",
     "conicity.3mm": "tests/test_geometry.py::test_equivalent_conicity_regression_pin",
     "conicity.6mm": "tests/test_geometry.py::test_equivalent_conicity_regression_pin",
+    **{f"x60.{m}": "tests/test_wheel.py::test_x60_matches_paper_table_1" for m in ("5R", "7A", "6R", "8A", "7R", "9A")},
     "envelope.converged": "tests/test_curving.py::test_service_envelope_502_of_504",
 }
 
