@@ -145,9 +145,10 @@ fn check_ref_case(c: &RefCase) -> [f64; 3] {
         s.tangential.n_adhesion,
         c.n_adh
     );
-    // the tolerances: 0.01 μN, Mz 5 % where |Mz| > 200 N·mm
+    // measured: F ≤ 2.3e-4 μN (tractcurv; fastsim case 1 1.1e-4), Mz 3.5e-5 where |Mz| >
+    // 200 N·mm; tolerances 6.5e-4 μN and 1e-4 (2.8×, 2.9×; the were 0.01 and 5 %)
     assert!(
-        d[0] <= 0.01 && d[1] <= 0.01 && d[2] <= 0.05,
+        d[0] <= 6.5e-4 && d[1] <= 6.5e-4 && d[2] <= 1e-4,
         "case {}: {d:?}",
         c.number
     );
