@@ -106,10 +106,11 @@ fn normal_problem_matches_hertz() {
         sol.normal.iterations,
         sol.normal.contact_elements()
     );
-    assert!(rel(a, hz.a) < 0.01);
-    assert!(rel(b, hz.b) < 0.01);
-    assert!(rel(sol.normal.approach, hz.approach) < 0.01);
-    assert!(rel(sol.normal.max_pressure(), hz.max_pressure) < 0.01);
+    // measured (printed): a −0.02 %, b −0.01 %, δ −0.01 %, p0 −0.027 % (the grid); 8e-4 (≤ 3×)
+    assert!(rel(a, hz.a) < 8e-4);
+    assert!(rel(b, hz.b) < 8e-4);
+    assert!(rel(sol.normal.approach, hz.approach) < 8e-4);
+    assert!(rel(sol.normal.max_pressure(), hz.max_pressure) < 8e-4);
     // the load is prescribed exactly
     assert!(rel(force, N) < 1e-12);
     // CONTACT: 2472 elements in contact, pmax 1102 N/mm² (printed to 4 digits)
