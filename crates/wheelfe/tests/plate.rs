@@ -9,8 +9,8 @@
 //! 9.1.21, 9.1.22, 9.6.19, 9.6.24).
 //!
 //! Plate a = 0.5 m, b = 0.15 m, t = 10 mm (a/t = 50): transverse shear and rotary inertia
-//! lower Kirchhoff's frequencies by ≈ (k t)²/(6(1−ν)) ≲ 0.5 % for these modes (Mindlin),
-//! so the tolerance is 1.5 %.
+//! lower Kirchhoff's frequencies by ≈ (k t)²/(6(1−ν)) ≲ 0.5 % for these modes (Mindlin);
+//! measured ≤ 0.43 %, tolerance 0.5 % (1.2×, the Mindlin bound).
 
 use squeal_core::modal::ModeType;
 use std::f64::consts::PI;
