@@ -54,6 +54,16 @@ PINS: dict[str, Pin] = {
     "x60.8A": Pin(6170.800029530395, 0.01, "regression", "README, the x60 wheel beside Table 1"),  # regression pin
     "x60.7R": Pin(6384.828859332342, 0.01, "regression", "README, the x60 wheel beside Table 1"),  # regression pin
     "x60.9A": Pin(7244.493393201017, 0.01, "regression", "README, the x60 wheel beside Table 1"),  # regression pin
+    # The README's convergence and threshold tables (Case 1, the paper model `case.paper_model`,
+    # paper inputs, seed 0; tools/convergence.py --paper-model): squealing runs among the first
+    # n of 1000, and of 60 runs at each nominal η/ξ and κ (the README prints them as
+    # probabilities to 2 digits). Exact counts.
+    **{f"convergence.{n}": Pin(k, 0.5, "regression", "README, How sure is a count?")  # regression pin
+       for n, k in ((50, 34), (100, 58), (200, 102), (500, 264), (1000, 547))},
+    **{f"threshold.eta_xi.{i}": Pin(k, 0.5, "regression", "README, threshold table (η/ξ)")  # regression pin
+       for i, k in enumerate((0, 9, 20, 38, 48, 55, 58))},
+    **{f"threshold.kappa.{i}": Pin(k, 0.5, "regression", "README, threshold table (κ)")  # regression pin
+       for i, k in enumerate((48, 43, 41, 38, 36, 30, 22))},
     # The service envelope (benches/curving_sweep.py grid, 504 points): 502 converge.
     "envelope.converged": Pin(502, 0.5, "regression", "docs/curving.md, service envelope; README Status"),  # regression pin
 }

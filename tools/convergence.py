@@ -2,7 +2,7 @@
 threshold lies in η/ξ and in κ.
 
     PYTHONPATH=python python3 tools/convergence.py [--runs 1000] [--sweep-runs 60] [--full-chain]
-        [--out docs/figures] [--threads 0]
+        [--paper-model] [--out docs/figures] [--threads 0]
 
 Case 1 of the built-in study (``--paper-inputs`` unless ``--full-chain``), the case file's
 model as it is (directions, rotation, rail, wheel uncertainty: nothing is changed but the one
@@ -48,10 +48,14 @@ def main() -> None:
     ap.add_argument("--runs", type=int, default=1000)
     ap.add_argument("--sweep-runs", type=int, default=60)
     ap.add_argument("--full-chain", action="store_true")
+    ap.add_argument("--paper-model", action="store_true",
+                    help="the paper model (case.paper_model), as the README's tables (tests/test_threshold.py)")
     ap.add_argument("--out", default="docs/figures")
     ap.add_argument("--threads", type=int, default=0)
     a = ap.parse_args()
     s = case.paper_study()
+    if a.paper_model:
+        s = case.paper_model(s)
     op = s.cases[0]
     table = study.modal_table(s)
     base = study.with_kappa(s, op, study.steady_state(s, op, paper_inputs=not a.full_chain))

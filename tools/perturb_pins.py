@@ -41,6 +41,10 @@ CHECKS = {
     "conicity.3mm": "tests/test_geometry.py::test_equivalent_conicity_regression_pin",
     "conicity.6mm": "tests/test_geometry.py::test_equivalent_conicity_regression_pin",
     **{f"x60.{m}": "tests/test_wheel.py::test_x60_matches_paper_table_1" for m in ("5R", "7A", "6R", "8A", "7R", "9A")},
+    **{f"convergence.{n}": "tests/test_threshold.py::test_convergence_table_regression_pin"
+       for n in (50, 100, 200, 500, 1000)},
+    **{f"threshold.{w}.{i}": f"tests/test_threshold.py::test_threshold_table_regression_pin[{w}]"
+       for w in ("eta_xi", "kappa") for i in range(7)},
     "envelope.converged": "tests/test_curving.py::test_service_envelope_502_of_504",
 }
 
