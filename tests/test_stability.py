@@ -5,6 +5,7 @@ import math
 import numpy as np
 import polars as pl
 import pytest
+from pins import within
 
 import squeal
 from squeal import stability as st
@@ -76,7 +77,8 @@ def test_table_rail_and_contact_angle():
 @pytest.mark.parametrize("factor", [0.95, 1.05])
 def test_single_mode_falling_friction_threshold(factor):
     """Unstable exactly when N·|∂μ/∂γ|·ψ²/V > 2ζω (derivation: crates/stability/tests/
-    nyquist_poles.rs); Nyquist and exact poles agree, crossing at ω_r with margin = ratio."""
+    nyquist_poles.rs); Nyquist and exact poles agree, crossing at ω_r with margin = ratio
+    (measured: frequency 1.25e-11, margin 7.2e-10 relative; tolerances 4e-11 and 2e-9, ≤ 3.2×)."""
     fr, zeta, psi, n, v = 3000.0, 1e-4, 0.15, 7e4, 16.7
     s = factor * 2 * zeta * TAU * fr * v / (n * psi**2)
     w = st.WheelModes([fr], [zeta], [[0.0, psi, 0.0, 0.0]], nodal_diameters=[4], mode_type=["axial"])
@@ -88,10 +90,10 @@ def test_single_mode_falling_friction_threshold(factor):
     if factor > 1:
         assert ny.height == 1 and po.height == 1
         r = ny.row(0, named=True)
-        assert r["frequency"] == pytest.approx(fr, rel=1e-6)
-        assert r["margin"] == pytest.approx(factor, rel=1e-6)
+        within("threshold.single_mode_frequency", r["frequency"], fr, rel=4e-11)
+        within("threshold.single_mode_margin", r["margin"], factor, rel=2e-9)
         assert r["mechanism"] == "falling_friction" and r["nodal_diameters"] == 4 and r["mode_type"] == "axial"
-        assert po["frequency"][0] == pytest.approx(fr, rel=1e-6)
+        within("threshold.single_mode_pole", po["frequency"][0], fr, rel=4e-11)
     else:
         assert ny.height == 0 and po.height == 0
 
@@ -99,7 +101,8 @@ def test_single_mode_falling_friction_threshold(factor):
 def test_two_contacts_match_exact_poles():
     """Two contacts on one wheel (8×8 open loop, cross mobilities through the shared modes):
     onset found by bisection on the exact poles, then Nyquist stable at 0.97× and finding the
-    unstable pole (frequency within 2 %) at 1.03× the critical friction slope."""
+    unstable pole at 1.03× the critical friction slope (frequency: measured 3.1e-9 relative,
+    tolerance 9e-9, 2.9×)."""
     rng = np.random.default_rng(3)
     fr = np.array([900.0, 1700.0, 2600.0])
     w = st.WheelModes(fr, [1e-4] * 3, rng.uniform(-0.3, 0.3, (3, 2, 4)))
@@ -120,7 +123,8 @@ def test_two_contacts_match_exact_poles():
     po = st.analyse(w, contacts(1.03 * hi), method="poles")
     assert ny.height == po.height > 0
     for f in ny["frequency"]:
-        assert np.min(np.abs(po["frequency"].to_numpy() - f) / f) < 0.02
+        k = int(np.argmin(np.abs(po["frequency"].to_numpy() - f)))
+        within("poles.two_contacts_frequency", f, po["frequency"][k], rel=9e-9)
     # One contact given for a two-contact wheel is an input error.
     with pytest.raises(squeal.InputError, match="contact"):
         st.analyse(w, contacts(1.0)[0])
@@ -129,8 +133,8 @@ def test_two_contacts_match_exact_poles():
 def test_nyquist_reports_the_exact_closed_loop_pole():
     """Issue 12: both methods return ``frequency``, ``growth_rate`` and ``crossing_frequency``;
     well past the onset (3× the critical slope, two contacts) the Nyquist route's closed-loop
-    frequency and growth rate are the exact poles' within 0.5 % and 5 % (the acceptance; the
-    Rust tests measure ~1e-7 and ~5e-5), the crossing is where the locus crossed."""
+    frequency and growth rate are the exact poles' (measured here 9.2e-9 and 9.8e-8 relative;
+    tolerances 3e-8 and 3e-7, ≈ 3×), the crossing is where the locus crossed."""
     rng = np.random.default_rng(3)
     w = st.WheelModes(np.array([900.0, 1700.0, 2600.0]), [1e-4] * 3, rng.uniform(-0.3, 0.3, (3, 2, 4)))
 
@@ -149,8 +153,8 @@ def test_nyquist_reports_the_exact_closed_loop_pole():
     assert ny.height == po.height > 0
     for row in ny.iter_rows(named=True):
         k = int(np.argmin(np.abs(po["frequency"].to_numpy() - row["frequency"])))
-        assert abs(row["frequency"] / po["frequency"][k] - 1) < 5e-3
-        assert abs(row["growth_rate"] / po["growth_rate"][k] - 1) < 5e-2
+        within("poles.nyquist_frequency", row["frequency"], po["frequency"][k], rel=3e-8)
+        within("poles.nyquist_growth", row["growth_rate"], po["growth_rate"][k], rel=3e-7)
         assert row["crossing_frequency"] > 0 and row["margin"] > 1
 
 
@@ -345,27 +349,88 @@ def test_monte_carlo_bad_input():
         st.monte_carlo(mc_wheel(), falling_law, CASE1, runs=-1, progress=False)
 
 
-def test_monte_carlo_ctrl_c_stops_cleanly():
-    """SIGINT during the runs raises KeyboardInterrupt after the current chunk (the GIL is
-    released during each chunk, so the main thread sees the signal between chunks).
+def _cancelling_at(k, study_ref, calls):
+    """A user contact law that records each call's run and cancels the study at run ``k``."""
 
-    The signal is sent from inside run 10 itself, not by a timer: what happens then does not
-    depend on how fast the machine is. Run 10 is in the chunk 8..12 (chunk = 4); that chunk
-    finishes, no later chunk starts, so exactly 12 runs are linearised."""
+    def law(i):
+        calls.append(i.run)  # list.append is atomic under the GIL
+        if i.run == k:
+            study_ref[0].cancel()
+        return falling_law(i)
+
+    return law
+
+
+def test_monte_carlo_cancel_one_thread_stops_at_the_run():
+    """The cancellation token is checked by every run before it starts. On one thread the runs
+    go in index order, so a cancel set inside run 10 leaves exactly runs 0..10 done (chunk 8:
+    the second chunk is cut after its third run, no third chunk starts), and each finished run
+    is the uncancelled study's. No clock, no signal: the same under any load."""
+    calls, ref = [], [None]
+    ref[0] = st.MonteCarloStudy(mc_wheel(), _cancelling_at(10, ref, calls), CASE1, threads=1)
+    res = ref[0].run(400, chunk=8, progress=False)
+    assert sorted(calls) == list(range(11)) and ref[0].python_calls == 11
+    assert ref[0].cancelled and res.runs["run"].to_list() == list(range(11))
+    full = st.monte_carlo(mc_wheel(), falling_law, CASE1, runs=11, threads=1, progress=False)
+    assert res.runs.equals(full.runs) and res.instabilities.equals(full.instabilities)
+    # A new run starts with the token clear.
+    again = ref[0].run(3, start=20, progress=False)
+    assert not ref[0].cancelled and again.runs["run"].to_list() == [20, 21, 22]
+
+
+@pytest.mark.parametrize("chunk", [4, 8, 32])
+def test_monte_carlo_cancel_two_threads_stops_within_the_chunk(chunk):
+    """On two threads the runs under way when the token is set still finish, so which runs of
+    the current chunk are done depends on the scheduler; what does not: run 10 and every run
+    of the earlier chunks are done, nothing past the end of run 10's chunk starts, and each
+    finished run (its inputs and instabilities) is the uncancelled study's."""
+    calls, ref = [], [None]
+    ref[0] = st.MonteCarloStudy(mc_wheel(), _cancelling_at(10, ref, calls), CASE1, threads=2)
+    res = ref[0].run(400, chunk=chunk, progress=False)
+    end = (10 // chunk + 1) * chunk
+    done = res.runs["run"].to_list()
+    assert ref[0].cancelled and sorted(calls) == done
+    assert set(range(10 // chunk * chunk)) | {10} <= set(done) <= set(range(end))
+    full = st.monte_carlo(mc_wheel(), falling_law, CASE1, runs=end, threads=1, progress=False)
+    assert res.runs.equals(full.runs.filter(pl.col("run").is_in(done)))
+    assert res.instabilities.equals(full.instabilities.filter(pl.col("run").is_in(done)))
+
+
+@pytest.mark.parametrize("chunk", [4, 32])
+def test_monte_carlo_ctrl_c_stops_after_the_chunk(chunk):
+    """SIGINT during the runs raises KeyboardInterrupt after the current chunk, with the
+    finished runs kept (the exception's and the study's ``partial``).
+
+    The signal is sent from inside run 10 itself, not by a timer, and the main thread cannot
+    handle it before the chunk returns (the GIL is released during the chunk; the binding
+    handles it then): exactly the runs up to the end of run 10's chunk are done, under any
+    load. The test installs Python's own SIGINT handler: a process started in the background
+    by a non-interactive shell (as CI may be) inherits SIGINT ignored, and then no signal
+    test could see it."""
     import os
     import signal
 
     calls = []
 
     def interrupting(i):
-        calls.append(i.run)  # list.append is atomic under the GIL
+        calls.append(i.run)
         if i.run == 10:
             os.kill(os.getpid(), signal.SIGINT)
         return falling_law(i)
 
-    with pytest.raises(KeyboardInterrupt):
-        st.monte_carlo(mc_wheel(), interrupting, CASE1, runs=400, threads=2, progress=False, chunk=4)
-    assert sorted(calls) == list(range(12))
+    end = (10 // chunk + 1) * chunk
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        study = st.MonteCarloStudy(mc_wheel(), interrupting, CASE1, threads=2)
+        with pytest.raises(KeyboardInterrupt) as info:
+            study.run(400, chunk=chunk, progress=False)
+    finally:
+        signal.signal(signal.SIGINT, previous)
+    assert sorted(calls) == list(range(end))
+    assert info.value.partial is study.partial and study.cancelled
+    assert study.partial.runs["run"].to_list() == list(range(end))
+    full = st.monte_carlo(mc_wheel(), falling_law, CASE1, runs=end, threads=1, progress=False)
+    assert study.partial.runs.equals(full.runs) and study.partial.instabilities.equals(full.instabilities)
 
 
 def test_wheel_modes_from_table_csv(tmp_path):

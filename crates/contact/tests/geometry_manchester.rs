@@ -4,17 +4,8 @@ use contact::geometry::{ContactGeometry, Pose, Side, Track, Wheelset};
 use contact::profiles::Profile;
 use std::path::PathBuf;
 
-const REF: &str = concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/../../../shared/reference/contact-benchmarks"
-);
-
 fn reference(name: &str) -> PathBuf {
-    let dir =
-        std::env::var_os("SQUEAL_REFERENCE").map_or_else(|| PathBuf::from(REF), PathBuf::from);
-    let p = dir.join(name);
-    assert!(p.is_file(), "reference file missing: {}", p.display());
-    p
+    squeal_core::reference::file("contact-benchmarks", name)
 }
 
 /// One CONTACT case: the contact reference location (mm, rad) and the prescribed roll.
@@ -173,7 +164,8 @@ fn manchester_a22_positions_and_angles() {
             let (dy, dy_wheel, dd, dx) = if flange {
                 (0.015e-3, 0.035e-3, 3e-3, 0.15e-3)
             } else {
-                (0.30e-3, 0.30e-3, 1.5e-3, 0.05e-3)
+                // lead: measured 0.011 mm, 0.03 mm (2.7×)
+                (0.30e-3, 0.30e-3, 1.5e-3, 0.03e-3)
             };
             let d_track = (ours[i] - theirs[i]).abs();
             assert!(

@@ -1,5 +1,5 @@
 //! The exact (Kalker/CONTACT) rolling-contact solver against CONTACT's stored outputs
-//! (`../shared/reference/contact-squeal`, or `$SQUEAL_REFERENCE_SQUEAL`) and Hertz.
+//! (`contact-squeal` of the reference root, `squeal_core::reference`) and Hertz.
 //! CONTACT's units (mm, N, N·mm, φ in 1/mm) are converted to SI here.
 
 use contact::mechanics::exact::*;
@@ -7,14 +7,7 @@ use contact::mechanics::*;
 use std::path::PathBuf;
 
 fn refdir() -> PathBuf {
-    std::env::var_os("SQUEAL_REFERENCE_SQUEAL")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| {
-            PathBuf::from(concat!(
-                env!("CARGO_MANIFEST_DIR"),
-                "/../../../shared/reference/contact-squeal"
-            ))
-        })
+    squeal_core::reference::dir("contact-squeal")
 }
 
 /// One row of squeal_c1*.csv.
@@ -113,10 +106,11 @@ fn normal_problem_matches_hertz() {
         sol.normal.iterations,
         sol.normal.contact_elements()
     );
-    assert!(rel(a, hz.a) < 0.01);
-    assert!(rel(b, hz.b) < 0.01);
-    assert!(rel(sol.normal.approach, hz.approach) < 0.01);
-    assert!(rel(sol.normal.max_pressure(), hz.max_pressure) < 0.01);
+    // measured (printed): a −0.02 %, b −0.01 %, δ −0.01 %, p0 −0.027 % (the grid); 8e-4 (≤ 3×)
+    assert!(rel(a, hz.a) < 8e-4);
+    assert!(rel(b, hz.b) < 8e-4);
+    assert!(rel(sol.normal.approach, hz.approach) < 8e-4);
+    assert!(rel(sol.normal.max_pressure(), hz.max_pressure) < 8e-4);
     // the load is prescribed exactly
     assert!(rel(force, N) < 1e-12);
     // CONTACT: 2472 elements in contact, pmax 1102 N/mm² (printed to 4 digits)
@@ -147,10 +141,14 @@ fn arbitrary_gap_is_accepted_and_checked() {
     ));
 }
 
-/// Compare one series with CONTACT. Tolerances (the acceptance): |ΔF/μN| ≤ 0.01 for
-/// Fx and Fy, Mz within 5 % where |Mz| > 200 N·mm; adhesion element counts within 2
+/// Compare one series with CONTACT. Measured over S1, S2, S5 and the falling-friction S1,
+/// S2: |ΔF/μN| ≤ 5.5e-5 (CONTACT prints F/μN to 4 decimals, ±5e-5), Mz ≤ 0.13 % where
+/// |Mz| > 200 N·mm. Tolerances 1.5e-4 and 0.35 % (2.7×); adhesion element counts within 2
 /// (borderline elements; measured: equal in all but one point, 406 vs 407). Returns the
 /// largest deviations (Fx/μN, Fy/μN, Mz relative).
+const F_TOL: f64 = 1.5e-4;
+const MZ_TOL: f64 = 3.5e-3;
+
 fn compare(
     solver: &ExactSolver,
     patch: &Patch,
@@ -160,6 +158,7 @@ fn compare(
     let mut worst = [0.0_f64; 3];
     let mun = MU * N;
     let (mut steps, mut prods) = (0, 0);
+    assert!(!rows.is_empty(), "no reference rows selected");
     for r in rows {
         let s = solver.solve(patch, r.creep, friction).unwrap();
         steps = steps.max(s.tangential.newton_steps);
@@ -168,7 +167,7 @@ fn compare(
         let dfx = (f[0] / mun - r.fx_mu_n).abs();
         let dfy = (f[1] / mun - r.fy_mu_n).abs();
         assert!(
-            dfx <= 0.01,
+            dfx <= F_TOL,
             "{} eta {}: Fx/μN {} vs {}",
             r.series,
             r.creep[1],
@@ -176,7 +175,7 @@ fn compare(
             r.fx_mu_n
         );
         assert!(
-            dfy <= 0.01,
+            dfy <= F_TOL,
             "{} eta {}: Fy/μN {} vs {}",
             r.series,
             r.creep[1],
@@ -188,7 +187,7 @@ fn compare(
         if r.force[2].abs() > 0.2 {
             let dm = (f[2] - r.force[2]).abs() / r.force[2].abs();
             assert!(
-                dm <= 0.05,
+                dm <= MZ_TOL,
                 "{} eta {}: Mz {} vs {}",
                 r.series,
                 r.creep[1],
@@ -393,7 +392,6 @@ fn creep_coefficients_match_kalker_and_contact() {
     // grid (CONTACT's coarse grids of c33_small_ba), C33 Richardson-extrapolated from nx and
     // 2nx (first order in dx; README of the reference folder). Tolerance 2 % (the issue's);
     // Kalker's table itself is printed to 3 digits (≤ 0.5 %).
-    let t0 = std::time::Instant::now();
     for (ba, nx, ny) in [(0.1, 160, 20), (0.2, 90, 36), (0.5, 70, 50), (1.0, 60, 60)] {
         let k = kalker_coefficients(1.0 / ba, 0.25).unwrap();
         let c1 = exact_creep_coefficients(1.0 / ba, 0.25, nx, ny).unwrap();
@@ -418,7 +416,6 @@ fn creep_coefficients_match_kalker_and_contact() {
             k[3]
         );
     }
-    println!("{:?}", t0.elapsed());
 }
 
 #[test]
