@@ -1,6 +1,6 @@
 """Figures and outputs of the study: each figure is produced with its axes labels and legend
 entries (checked on the matplotlib Figure objects, not on pixels), probability.parquet equals
-the README's polars snippet, units are stored, and --no-figures writes the tables only."""
+docs/results.md's polars snippet, units are stored, and --no-figures writes the tables only."""
 
 import re
 from pathlib import Path
@@ -116,7 +116,7 @@ def test_figure6_probability_bars(small):
 
 
 def _readme_snippet() -> str:
-    text = (ROOT / "README.md").read_text()
+    text = (ROOT / "docs" / "results.md").read_text()
     m = re.search(r"### Post-processing with polars.*?```python\n(.*?)```", text, re.S)
     return m.group(1)
 
@@ -199,7 +199,7 @@ def test_run_edited_case_prints_paper_values_only_for_the_papers_points(tmp_path
 
 def test_readme_has_a_working_polars_example_per_table(small):
     *_, out = small
-    text = (ROOT / "README.md").read_text()
+    text = (ROOT / "docs" / "results.md").read_text()
     sec = text[text.index("### Post-processing with polars"):]
     code = re.findall(r"```python\n(.*?)```", sec, re.S)[1]
     for name in ("runs", "instabilities", "probability", "summary", "table3", "wheel_modes"):

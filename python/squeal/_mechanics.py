@@ -23,6 +23,7 @@ import polars as pl
 
 from squeal import _squeal
 from squeal._linear import LinearContact
+from squeal._validate import _has_none
 from squeal.errors import InputError
 
 __all__ = [
@@ -235,6 +236,8 @@ def _creep_model(key: tuple) -> "_squeal._CreepModel":
 
 
 def _num(name: str, v: Any) -> float:
+    if v is None:
+        raise InputError(f"invalid argument `{name}`: is missing (None); give a number")
     if isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating)):
         raise InputError(f"invalid argument `{name}`: a number, got {type(v).__name__}")
     return float(v)
@@ -247,6 +250,8 @@ def _speed(speed: Any) -> float:
 def _creep_arrays(xi: Any, eta: Any, phi: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray, tuple, bool]:
     arrays = []
     for name, v in (("xi", xi), ("eta", eta), ("phi", phi)):
+        if _has_none(v):
+            raise InputError(f"invalid argument `{name}`: is missing (None); give a number")
         try:
             arrays.append(np.asarray(v, dtype=float))
         except (TypeError, ValueError):
@@ -260,10 +265,20 @@ def _creep_arrays(xi: Any, eta: Any, phi: Any) -> tuple[np.ndarray, np.ndarray, 
     return (*(np.ascontiguousarray(a.ravel()) for a in b), shape, scalar)
 
 
+def _semi_axis(name: str, v: Any) -> float:
+    from squeal._validate import SEMI_AXIS_MAX
+
+    x = _num(name, v)
+    if x > SEMI_AXIS_MAX:
+        raise InputError(f"invalid argument `{name}`: a contact semi-axis of at most {SEMI_AXIS_MAX} m "
+                         f"(wheel/rail patches are a few mm), got {v!r}")
+    return x
+
+
 def _forces(model: str, normal_force, a, b, xi, eta, phi, friction, shear_modulus, poisson, speed, options):
     opts = _options(model, options)
     x, e, p, shape, scalar = _creep_arrays(xi, eta, phi)
-    out = _squeal.mech_creep_forces(opts, _num("normal_force", normal_force), _num("a", a), _num("b", b),
+    out = _squeal.mech_creep_forces(opts, _num("normal_force", normal_force), _semi_axis("a", a), _semi_axis("b", b),
                                     _num("shear_modulus", shear_modulus), _num("poisson", poisson),
                                     x, e, p, _friction(friction), _speed(speed))
     return np.asarray(out).reshape(-1, 4), shape, scalar

@@ -6,7 +6,7 @@ import numpy as np
 import polars as pl
 
 from squeal import _squeal
-from squeal._validate import _bad, _finite_array, _scalar
+from squeal._validate import MODES_MAX, _bad, _finite_array, _scalar
 
 MODE_TYPES = ("axial", "radial", "circumferential")
 
@@ -33,6 +33,8 @@ class WheelModes:
         f = _finite_array("frequency", frequency, 1)
         z = _finite_array("damping", damping, 1)
         s = _finite_array("shapes", shapes, (2, 3))
+        if f.size > MODES_MAX:  # each sweep point costs a pass over every mode
+            raise _bad("frequency", f"{f.size} modes: at most {MODES_MAX} (a wheel has ~350 below 12 kHz)")
         if s.ndim == 2:
             s = s[:, None, :]
         if s.shape[0] != f.size or s.shape[2] != 4:

@@ -253,6 +253,9 @@ def monte_carlo(
     at each run's sampled positions); their sampled inputs are the runs table's columns with
     suffix ``_1``, ``_2``, ….
     """
+    from squeal._validate import RUNS_MAX, _count
+
+    _count("runs", runs, high=RUNS_MAX)  # 0 runs is no study; 10**6 is the stated top
     study = MonteCarloStudy(wheel, linearise, nominal, rail=rail, seed=seed, threads=threads, ranges=ranges,
                             f_min=f_min, f_max=f_max, base_points=base_points, directions=directions,
                             rotation=rotation, others=others)

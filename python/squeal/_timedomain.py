@@ -28,16 +28,17 @@ INITIAL_VELOCITY = 1e-4
 
 COLUMNS = ("case", "state", "run", "duration", "winning_mode", "winning_label", "winning_structure",
            "dominant_frequency", "growth_rate", "limit_cycle_amplitude", "limit_cycle_reached",
-           "fd_unstable_modes", "fd_growth_rate")
+           "fd_unstable_modes", "fd_growth_rate", "winner_in_band", "fd_band")
 
 
-def _simulate(study, wheel_modes, state, friction, duration: float, seed: int):
+def _simulate(study, wheel_modes, state, friction, duration: float, seed: int, progress=False):
     opts = {"nx": study.fastsim_grid, "ny": study.fastsim_grid} if study.contact_model == "fastsim" else {}
     from squeal import study as st
 
     return transient.simulate(wheel_modes, state, friction=friction, model=study.contact_model,
                               rail=st._rail(study), directions=list(study.directions), rotation=study.rotation,
-                              duration=duration, initial_velocity=INITIAL_VELOCITY, seed=seed, **opts)
+                              duration=duration, initial_velocity=INITIAL_VELOCITY, seed=seed, progress=progress,
+                              **opts)
 
 
 def _rotation_model(study):
@@ -74,7 +75,9 @@ def _of_run(study, s, table: Path, r: dict):
     return w, state, contact.FallingFriction(mu0=r["mu"], kappa=r["kappa"], lambda_=r["lambda"])
 
 
-def _row(case: str, state: str, run, duration: float, res, labels, inst: pl.DataFrame) -> dict:
+def _row(study, case: str, state: str, run, duration: float, res, labels, inst: pl.DataFrame) -> dict:
+    """Both domains use the same modes (the case's modal table); the frequency domain looks for
+    instabilities in [f_min, f_max] only, so the row says whether the winner lies in it."""
     m = res.summary
     label = labels.label(m.winning_mode) if m.winning_structure == "wheel" else f"rail {m.winning_mode}"
     fd = inst.sort("growth_rate", descending=True) if inst.height else inst
@@ -83,11 +86,13 @@ def _row(case: str, state: str, run, duration: float, res, labels, inst: pl.Data
             "dominant_frequency": m.dominant_frequency, "growth_rate": m.growth_rate,
             "limit_cycle_amplitude": m.limit_cycle_amplitude, "limit_cycle_reached": m.limit_cycle_reached,
             "fd_unstable_modes": ", ".join(fd["mode_label"].to_list()) if fd.height else "",
-            "fd_growth_rate": float(fd["growth_rate"].max()) if fd.height else math.nan}
+            "fd_growth_rate": float(fd["growth_rate"].max()) if fd.height else math.nan,
+            "winner_in_band": bool(study.f_min <= m.dominant_frequency <= study.f_max),
+            "fd_band": f"{study.f_min:g}-{study.f_max:g} Hz"}
 
 
 def time_domain(study, op, s, table: Path, runs: pl.DataFrame, inst: pl.DataFrame, *, duration: float,
-                seed: int) -> tuple[pl.DataFrame, object | None]:
+                seed: int, progress=False) -> tuple[pl.DataFrame, object | None]:
     """Rows for the nominal state and the fastest-growing unstable run (if any), and the result
     the sound is made from: the fastest run's if its winner grows in the time domain, else the
     nominal state's if its winner grows (``None`` without either). A winner that decays (the
@@ -102,8 +107,8 @@ def time_domain(study, op, s, table: Path, runs: pl.DataFrame, inst: pl.DataFram
     nominal_fd = stability.analyse(w, _linear(study, state, fr), rail=st._rail(study), f_min=study.f_min,
                                    f_max=study.f_max, contact_angle=state.contact_angle,
                                    directions=list(study.directions), rotation=omega)
-    res = _simulate(study, w, state, fr, duration, seed)
-    rows.append(_row(op.name, "nominal", None, duration, res, labels,
+    res = _simulate(study, w, state, fr, duration, seed, progress)
+    rows.append(_row(study, op.name, "nominal", None, duration, res, labels,
                      nominal_fd.with_columns(pl.Series("mode_label", [labels.label(int(k)) for k in
                                                                       nominal_fd["mode"]], dtype=pl.Utf8))))
     ok = inst.filter(pl.col("growth_rate").is_finite())
@@ -111,8 +116,8 @@ def time_domain(study, op, s, table: Path, runs: pl.DataFrame, inst: pl.DataFram
         run = int(ok.sort(["growth_rate", "run"], descending=[True, False])["run"][0])
         r = runs.filter(pl.col("run") == run).row(0, named=True)
         w, state, fr = _of_run(study, s, table, r)
-        fastest = _simulate(study, w, state, fr, duration, seed)
-        rows.append(_row(op.name, "fastest run", run, duration, fastest, labels, inst.filter(pl.col("run") == run)))
+        fastest = _simulate(study, w, state, fr, duration, seed, progress)
+        rows.append(_row(study, op.name, "fastest run", run, duration, fastest, labels, inst.filter(pl.col("run") == run)))
     return pl.DataFrame(rows, schema={c: _SCHEMA[c] for c in COLUMNS}, orient="row"), sound_source(fastest, res)
 
 
@@ -128,7 +133,8 @@ def sound_source(fastest, nominal):
 _SCHEMA = {"case": pl.Utf8, "state": pl.Utf8, "run": pl.Int64, "duration": pl.Float64, "winning_mode": pl.Int64,
            "winning_label": pl.Utf8, "winning_structure": pl.Utf8, "dominant_frequency": pl.Float64,
            "growth_rate": pl.Float64, "limit_cycle_amplitude": pl.Float64, "limit_cycle_reached": pl.Boolean,
-           "fd_unstable_modes": pl.Utf8, "fd_growth_rate": pl.Float64}
+           "fd_unstable_modes": pl.Utf8, "fd_growth_rate": pl.Float64, "winner_in_band": pl.Boolean,
+           "fd_band": pl.Utf8}
 
 
 def _linear(study, state, friction):
@@ -138,7 +144,7 @@ def _linear(study, state, friction):
                              b=state.b, xi=state.xi, eta=state.eta, phi=state.phi, friction=friction, **opts)
 
 
-def case_sound(study, op, table: Path, result, out: Path, y: float, *, figure: bool = True) -> dict:
+def case_sound(study, op, table: Path, result, out: Path, y: float, *, figure: bool = True, progress=False) -> dict:
     """Spectrum at 7.5 m, ``<case>_spectrum.parquet``/``_7m5.png`` and ``<case>_passby.wav``
     (and the squeal-free pass-by) of the time domain's winner: the winning wheel mode as a
     tone at its simulated amplitude at the contact (``final_amplitude`` of the run's modes
@@ -160,6 +166,6 @@ def case_sound(study, op, table: Path, result, out: Path, y: float, *, figure: b
     if not phi > 0.0:
         return {}
     qdot = v / phi
-    rad = sound.wheel_radiator(wheel.default_wheel(study.wheel), t)
+    rad = sound.wheel_radiator(wheel.default_wheel(study.wheel), t, progress=progress)
     return sound.case_sound(op.name.replace(" ", "_").lower(), out, rad, tone_mode=m.winning_mode,
                             tone_amplitude=qdot, speed=op.speed, figure=figure)

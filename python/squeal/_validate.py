@@ -19,7 +19,18 @@ def _bad(name: str, reason: str) -> InputError:
     return InputError(f"invalid argument `{name}`: {reason}")
 
 
+def _has_none(value) -> bool:
+    """``None`` anywhere in a (nested) Python sequence: numpy would make it NaN."""
+    if value is None:
+        return True
+    if isinstance(value, (list, tuple)):
+        return any(_has_none(v) for v in value)
+    return False
+
+
 def _finite_array(name: str, value, ndim: int | tuple[int, ...]) -> np.ndarray:
+    if _has_none(value):
+        raise _bad(name, "is missing (None); give numbers")
     try:
         a = np.array(value, dtype=float)
     except (TypeError, ValueError) as e:
@@ -32,18 +43,74 @@ def _finite_array(name: str, value, ndim: int | tuple[int, ...]) -> np.ndarray:
     return a
 
 
-def _scalar(name: str, value, *, positive: bool = False) -> float:
+def _scalar(name: str, value, *, positive: bool = False, low: float | None = None,
+            high: float | None = None) -> float:
+    """A finite number (``None`` is "missing", not NaN), optionally > 0 and within [low, high]."""
+    if value is None:
+        raise _bad(name, "is missing (None); give a number")
     try:
         v = float(value)
     except (TypeError, ValueError):
         raise _bad(name, f"must be a number, got {value!r}") from None
     if not math.isfinite(v) or (positive and v <= 0):
         raise _bad(name, f"must be finite{' and > 0' if positive else ''}, got {value!r}")
+    if (low is not None and v < low) or (high is not None and v > high):
+        raise _bad(name, f"must be in [{low:g}, {high:g}], got {value!r}")
     return v
 
 
+def _count(name: str, value, *, low: int = 1, high: int) -> int:
+    """An integer in [low, high] (no bool, no float)."""
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+        raise _bad(name, f"must be an integer, got {value!r}")
+    if not low <= int(value) <= high:
+        raise _bad(name, f"must be in {low}..={high:g}, got {value!r}")
+    return int(value)
+
+
+# Stated ranges of the models' inputs (docs/outputs.md, "Ranges"): beyond them a request is
+# refused, not run for hours or answered out of the models' validity.
+F_MAX = 12_000.0
+"""Hz: the top of every band (FE modes, Nyquist sweep, time domain). The creep models are
+quasi-static, valid while the patch's transit time is short against a period (the non-steady
+contact, issue 24); the paper's own band ends at 10 kHz."""
+SPEED_MAX = 150.0
+"""m/s (540 km/h): above every rail vehicle in service."""
+SEMI_AXIS_MAX = 0.05
+"""m: a wheel/rail contact patch is a few mm to ~20 mm across; 50 mm is a generous bound."""
+RUNS_MAX = 1_000_000
+"""Monte Carlo runs per case or point."""
+CURVES_MAX = 1_000_000
+"""Curves of a network."""
+DURATION_MAX = 10.0
+"""s of simulated time in the time domain (a limit cycle settles within ~0.5 s)."""
+MODES_MAX = 5_000
+"""Modes of a modal wheel (the built-in wheel has ~350 below 12 kHz)."""
+
+
+def available_memory() -> int:
+    """Bytes the machine can give now (Linux MemAvailable; otherwise 4 GiB)."""
+    try:
+        with open("/proc/meminfo") as f:
+            for line in f:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    return 4 << 30
+
+
+def check_memory(what: str, name: str, estimate: float) -> None:
+    """Refuse up front a request whose estimated memory exceeds half of what is available."""
+    budget = available_memory() / 2
+    if estimate > budget:
+        raise _bad(name, f"{what} would need about {estimate / 2**30:.1f} GiB, more than half of the "
+                         f"{2 * budget / 2**30:.1f} GiB available; ask for less")
+
+
 def _band(f_min, f_max):
-    a, b = _scalar("f_min", f_min, positive=True), _scalar("f_max", f_max, positive=True)
+    a = _scalar("f_min", f_min, positive=True)
+    b = _scalar("f_max", f_max, positive=True, low=0.0, high=F_MAX)
     if a >= b:
         raise _bad("f_min", f"must be < f_max, got {a} >= {b}")
     return a, b

@@ -16,6 +16,7 @@ from typing import Any
 
 from squeal import _squeal, curving, wheel
 from squeal._validate import DIRECTIONS  # the contact directions, named once in Rust
+from squeal._validate import F_MAX, RUNS_MAX, SPEED_MAX
 from squeal.errors import InputError
 
 #: The rail models a case file can name (the modal and table rails need data: API only).
@@ -157,8 +158,8 @@ def _case(raw: Any, i: int, src: str) -> OperatingPoint:
     name = _value(raw["name"], str, f"{where}.name", src)
     speed = _value(raw["speed"], float, f"{where}.speed", src)
     friction = _value(raw["friction"], float, f"{where}.friction", src)
-    if speed <= 0:
-        raise InputError(f"{src}: `{where}.speed` must be > 0 m/s, got {speed}")
+    if not 0 < speed <= SPEED_MAX:
+        raise InputError(f"{src}: `{where}.speed` must be in (0, {SPEED_MAX:g}] m/s, got {speed}")
     if not 0 < friction <= _squeal.MU_MAX:
         raise InputError(f"{src}: `{where}.friction` must be in (0, {_squeal.MU_MAX}] (a wheel/rail friction "
                          f"coefficient), got {friction}")
@@ -174,6 +175,9 @@ def _case(raw: Any, i: int, src: str) -> OperatingPoint:
         paper = PaperInputs(**{k: _value(p[k], float, f"{where}.paper.{k}", src) for k in _PAPER_KEYS})
     return OperatingPoint(name, speed, friction, paper)
 
+
+RADIUS_RANGE = (50.0, 100_000.0)
+"""Curve radii a case file accepts (m): from the tightest tram-train curves to near-tangent."""
 
 MAX_CANT = 0.2
 """Largest cant a case file accepts (m): above EN 13803's 0.18 m limit (0.2 m exceptionally)."""
@@ -207,9 +211,17 @@ def parse(text: str, source: str = "<string>") -> Study:
     if not isinstance(cases_raw, list) or not cases_raw:
         raise InputError(f"{source}: `cases` must be a non-empty array of tables ([[cases]])")
     cases = [_case(c, i, source) for i, c in enumerate(cases_raw)]
+    names = [c.name for c in cases]
+    for i, n in enumerate(names):
+        if n in names[:i]:
+            raise InputError(f"{source}: `cases[{i}].name` = {n!r} repeats `cases[{names.index(n)}].name` "
+                             "(case names key every output table)")
+        if not n.strip():
+            raise InputError(f"{source}: `cases[{i}].name` is empty")
     t, q, mc = s["track"], s["squeal"], s["monte_carlo"]
     checks = [
-        (t["radius"] > 0, "track.radius", "must be > 0 m"),
+        (RADIUS_RANGE[0] <= t["radius"] <= RADIUS_RANGE[1], "track.radius",
+         f"must be in [{RADIUS_RANGE[0]:g}, {RADIUS_RANGE[1]:g}] m (a curve's radius), got {t['radius']}"),
         (0.0 <= t["cant"] <= MAX_CANT, "track.cant",
          f"must be in [0, {MAX_CANT}] m (EN 13803 allows at most 0.18 m, 0.2 m exceptionally), got {t['cant']}"),
         (abs(t["inclination"]) <= 0.2, "track.inclination",
@@ -228,8 +240,11 @@ def parse(text: str, source: str = "<string>") -> Study:
         (q["rotation_model"] in ("gyroscopic", "first_order"), "squeal.rotation_model",
          "must be \"gyroscopic\" or \"first_order\""),
         (0 < q["f_min"] < q["f_max"], "squeal.f_min", "must satisfy 0 < f_min < f_max"),
+        (q["f_max"] <= F_MAX, "squeal.f_max",
+         f"must be at most {F_MAX:g} Hz (the creep models are quasi-static; the modal table ends at 12 kHz), "
+         f"got {q['f_max']}"),
         (s["rail"]["model"] in CASE_RAILS, "rail.model", f"must be one of {list(CASE_RAILS)}"),
-        (mc["runs"] >= 1, "monte_carlo.runs", "must be >= 1"),
+        (1 <= mc["runs"] <= RUNS_MAX, "monte_carlo.runs", f"must be in 1..={RUNS_MAX}, got {mc['runs']}"),
         (0 <= mc["seed"] < 2**64, "monte_carlo.seed", f"must be in [0, 2**64), got {mc['seed']}"),
         *((0.0 <= mc[k] < 1.0, f"monte_carlo.{k}", f"must be a relative half-width in [0, 1), got {mc[k]}")
           for k in ("normal_load", "speed", "kappa")),

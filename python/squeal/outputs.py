@@ -34,7 +34,17 @@ UNITS: dict[str, str] = {
     # time_domain.parquet (squeal._timedomain)
     "state": "", "duration": "s", "winning_mode": "", "winning_label": "", "winning_structure": "",
     "dominant_frequency": "Hz", "limit_cycle_amplitude": "m/s", "limit_cycle_reached": "",
-    "fd_unstable_modes": "", "fd_growth_rate": "1/s",
+    "fd_unstable_modes": "", "fd_growth_rate": "1/s", "winner_in_band": "", "fd_band": "",
+    # <case>_spectrum.parquet (squeal.sound.case_sound)
+    "kind": "", "level": "dB re 20 µPa", "level_a": "dB(A) re 20 µPa",
+    # transient_{history,modes,summary}.parquet (squeal.transient.write)
+    "time": "s", "vx": "m/s", "vy": "m/s", "vz": "m/s", "fx": "N", "fy": "N", "fz": "N", "mz": "N·m",
+    "coordinate": "", "structure": "", "onset_frequency": "Hz", "final_frequency": "Hz",
+    "initial_amplitude": "m/s", "peak_amplitude": "m/s", "final_amplitude": "m/s", "winner": "",
+    # squeal geometry --out (squeal.contact.geometry_table)
+    "lateral_shift": "m", "side": "", "contact": "", "wheel_y": "m", "rail_y": "m", "rolling_radius": "m",
+    "roll": "rad", "gap": "m", "yaw": "rad", "vertical": "m", "delta_r": "m", "normal_gap": "m",
+    "wheel_curvature": "1/m", "rail_curvature": "1/m", "x": "m", "y": "m", "z": "m", "regime": "",
 }
 # the second and further contact patches of a wheel: `normal_load_1`, `kappa_1`, ...
 _INDEXED = re.compile(r"^(.*)_(\d+)$")

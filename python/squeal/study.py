@@ -60,7 +60,7 @@ def cache_dir() -> Path:
     return p
 
 
-def modal_table(study: Study, out: Path | None = None) -> Path:
+def modal_table(study: Study, out: Path | None = None, *, progress=False) -> Path:
     """The wheel's modal table as a CSV file: the user's, or the built-in wheel's FE modes,
     computed once and cached (``$SQUEAL_CACHE``, default ``~/.cache/squeal``; the file name
     carries a hash of the cross-section, the band and the native module's build)."""
@@ -79,7 +79,7 @@ def modal_table(study: Study, out: Path | None = None) -> Path:
                          + f"{f_max!r}|{so.st_size}|{so.st_mtime_ns}".encode()).hexdigest()[:16]
     cached = cache_dir() / f"wheel-{study.wheel}-{__version__}-{key}.csv"
     if not cached.is_file():
-        table = wheel.wheel_modes(geometry, f_max=f_max)
+        table = wheel.wheel_modes(geometry, f_max=f_max, progress=progress)
         # a name of this process's own, so concurrent processes on a cold cache never write
         # into one another's file; the rename is atomic
         tmp = cached.with_suffix(f".{os.getpid()}.{os.urandom(4).hex()}.tmp.csv")
@@ -246,41 +246,61 @@ def run(study: Study, out: str | Path, *, paper_inputs: bool = False, threads: i
 
     ``time_domain`` (s, 0 = off): simulate each case's nominal state and its fastest-growing
     unstable run for that long (``time_domain.parquet``), and write the sound of each squealing
-    case (``<case>_passby.wav``, ``<case>_spectrum.parquet``, built-in wheel only)."""
+    case (``<case>_passby.wav``, ``<case>_spectrum.parquet``, built-in wheel only).
+
+    ``echo`` gets a few short lines per case (:func:`case_lines`); ``progress``: bars on the
+    long steps when on a terminal. On Ctrl-C (KeyboardInterrupt) the tables of the cases that
+    finished are written before the interrupt goes on."""
+    from squeal import _progress
+
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    echo(f"wheel modes: {study.modal_table or 'built-in ' + study.wheel + ' wheel (axisymmetric FE, cached)'}")
-    echo(f"coupled contact directions: {', '.join(study.directions)}; wheel rotation: "
-         f"{'on' if study.rotation else 'off'}")
-    table = modal_table(study, out)
+    n_runs = study.runs if runs is None else runs
+    check_runs(study, n_runs)
+    echo(f"{len(study.cases)} case(s), {n_runs} runs each; wheel "
+         f"{study.modal_table or study.wheel + ' (FE, cached)'}; rail {study.rail}; directions "
+         f"{','.join(study.directions)}; rotation {'on' if study.rotation else 'off'}")
+    table = modal_table(study, out, progress=progress)
+    bars = _progress.enabled(progress)
     steadies: dict[str, Steady] = {}
     all_runs, all_inst, td_rows = [], [], []
-    for op in study.cases:
-        s = with_kappa(study, op, steady_state(study, op, paper_inputs=paper_inputs))
-        steadies[op.name] = s
-        echo(f"{op.name}: V = {op.speed * KMH:.0f} km/h, mu = {op.friction}, N = {s.normal_force / 1e3:.1f} kN, "
-             f"xi = {s.xi:.4f}, eta = {s.eta:.4f}, phi = {s.phi:.4f} 1/m, kappa = {s.kappa:.4f} ({s.source})"
-             + (f"; {len(s.others)} more contact(s) on this wheel: "
-                + ", ".join(f"N = {o.normal_force / 1e3:.1f} kN at {math.degrees(o.contact_angle):.0f}°"
-                            for o in s.others) if s.others else ""))
-        r, i = squeal_case(study, op, s, table, threads=threads, runs=runs, seed=seed, progress=progress)
-        all_runs.append(r)
-        all_inst.append(i)
-        if time_domain > 0:
-            td_rows.append(_time_domain(study, op, s, table, r, i, time_domain, out, echo,
-                                        study.seed if seed is None else seed, figures))
-    tables = {
-        "table3": table3(steadies, study),
-        "runs": pl.concat(all_runs, how="vertical_relaxed"),
-        "instabilities": pl.concat(all_inst, how="vertical_relaxed"),
-        "wheel_modes": wheel.read_modal_table(table).frequencies,
-    }
-    if td_rows:
-        tables["time_domain"] = pl.concat(td_rows, how="vertical_relaxed")
-    tables["summary"] = summary(tables["runs"], tables["instabilities"])
-    tables["probability"] = outputs.probability(tables["runs"], tables["instabilities"])
-    for name, df in tables.items():
-        outputs.write(df, out / f"{name}.parquet")  # units in the file metadata (docs/outputs.md)
+
+    def tables_so_far() -> dict[str, pl.DataFrame]:
+        done = [op for op in study.cases if op.name in steadies][: len(all_runs)]
+        t = {
+            "table3": table3(steadies, replace(study, cases=done)),
+            "runs": pl.concat(all_runs, how="vertical_relaxed"),
+            "instabilities": pl.concat(all_inst, how="vertical_relaxed"),
+            "wheel_modes": wheel.read_modal_table(table).frequencies,
+        }
+        if td_rows:
+            t["time_domain"] = pl.concat(td_rows, how="vertical_relaxed")
+        t["summary"] = summary(t["runs"], t["instabilities"])
+        t["probability"] = outputs.probability(t["runs"], t["instabilities"])
+        for name, df in t.items():
+            outputs.write(df, out / f"{name}.parquet")  # units in the file metadata (docs/outputs.md)
+        return t
+
+    try:
+        for op in study.cases:
+            s = with_kappa(study, op, steady_state(study, op, paper_inputs=paper_inputs))
+            steadies[op.name] = s
+            r, i = squeal_case(study, op, s, table, threads=threads, runs=runs, seed=seed, progress=bars)
+            td, levels = None, {}
+            if time_domain > 0:
+                td, levels = _time_domain(study, op, s, table, r, i, time_domain, out, echo,
+                                          study.seed if seed is None else seed, figures, progress)
+                td_rows.append(td)
+            all_runs.append(r)
+            all_inst.append(i)
+            for line in case_lines(study, op, s, r, i, td, levels):
+                echo(line)
+    except KeyboardInterrupt:
+        if all_runs:
+            tables_so_far()
+            echo(f"interrupted: the {len(all_runs)} finished case(s) are in {out}/")
+        raise
+    tables = tables_so_far()
     if figures:
         from squeal import figures as fig
 
@@ -288,24 +308,74 @@ def run(study: Study, out: str | Path, *, paper_inputs: bool = False, threads: i
     return tables
 
 
+def check_runs(study: Study, runs: int) -> None:
+    """Refuse up front a Monte Carlo whose tables would not fit in memory (with the estimate)."""
+    from squeal._validate import RUNS_MAX, _bad, check_memory
+
+    if isinstance(runs, bool) or not isinstance(runs, int) or not 1 <= runs <= RUNS_MAX:
+        raise _bad("runs", f"must be an integer in 1..={RUNS_MAX}, got {runs!r}")
+    sampled_wheel = study.ranges.get("frequency_scatter") or study.ranges.get("damping") \
+        or study.ranges.get("low_order_damping")
+    # a run's row (~20 numbers), its few instabilities, and with a sampled wheel two numbers
+    # per mode (~350 modes below 12 kHz), each held about twice (engine, polars)
+    per_run = 8 * (20 + 3 * 10 + (2 * 400 if sampled_wheel else 0)) * 2
+    check_memory(f"{runs} Monte Carlo runs of {len(study.cases)} case(s)", "runs",
+                 per_run * runs * len(study.cases))
+
+
+def top_modes(inst: pl.DataFrame, k: int = 3) -> pl.DataFrame:
+    """The ``k`` modes unstable in the most runs: label, median frequency, commonest mechanism."""
+    if inst.is_empty():
+        return pl.DataFrame(schema={"mode_label": pl.Utf8, "runs": pl.UInt32, "frequency": pl.Float64,
+                                    "mechanism": pl.Utf8})
+    mech = (inst.group_by("mode_label", "mechanism").agg(pl.col("run").n_unique().alias("n"))
+            .sort("n", "mechanism", descending=[True, False]).group_by("mode_label", maintain_order=True)
+            .first().select("mode_label", "mechanism"))
+    return (inst.group_by("mode_label").agg(pl.col("run").n_unique().alias("runs"),
+                                            pl.col("frequency").median().alias("frequency"))
+            .join(mech, on="mode_label").sort(["runs", "frequency"], descending=[True, False]).head(k))
+
+
+def case_lines(study: Study, op: OperatingPoint, s: Steady, runs: pl.DataFrame, inst: pl.DataFrame,
+               td: pl.DataFrame | None, levels: dict) -> list[str]:
+    """What a reader needs of one case, in at most four lines under 100 characters: the
+    state, the verdict with its probability and Wilson interval, the top three modes, the
+    time-domain winner and the sound level. The rest is in the files."""
+    done = runs.filter(pl.col("n_unstable") >= 0)
+    k, n = int((done["n_unstable"] > 0).sum()), done.height
+    low, high = outputs.wilson(pl.lit(k), pl.lit(n)) if n else (pl.lit(math.nan), pl.lit(math.nan))
+    lo, hi = pl.select(low, high).row(0) if n else (math.nan, math.nan)
+    failed = runs.height - n
+    verdict = "squeals" if k else "stable"
+    lines = [f"{op.name}: {op.speed * KMH:.0f} km/h, mu {op.friction:g}, N {s.normal_force / 1e3:.1f} kN, "
+             f"kappa {s.kappa:.4f} -> {verdict}: P = {k}/{n} = {k / max(n, 1):.2f} [{lo:.2f}, {hi:.2f}]"
+             + (f", {failed} failed" if failed else "")]
+    top = top_modes(inst)
+    if top.height:
+        lines.append("  modes: " + "; ".join(f"{r['mode_label']} {r['frequency']:.0f} Hz {r['mechanism']} x{r['runs']}"
+                                            for r in top.iter_rows(named=True)))
+    if td is not None and td.height:
+        row = td.filter(pl.col("state") == "fastest run").row(0, named=True) if (td["state"] == "fastest run").any() \
+            else td.row(0, named=True)
+        band = "" if row["winner_in_band"] else f" (outside the frequency domain's {row['fd_band']})"
+        grows = "grows" if row["growth_rate"] > 0 else "decays"
+        lines.append(f"  time domain ({row['state']}): {row['winning_label']} at {row['dominant_frequency']:.0f} Hz "
+                     f"{grows} {row['growth_rate']:.1f} 1/s{band}"
+                     + (f"; L_pA,max {levels['L_pA_max']:.1f} dB(A)" if "L_pA_max" in levels else ""))
+    return lines
+
+
 def _time_domain(study: Study, op: OperatingPoint, s: Steady, table: Path, runs: pl.DataFrame,
-                 inst: pl.DataFrame, duration: float, out: Path, echo, seed: int, figures: bool) -> pl.DataFrame:
-    """Time-domain rows of one case and, if it squeals, its sound (see squeal._timedomain)."""
+                 inst: pl.DataFrame, duration: float, out: Path, echo, seed: int, figures: bool,
+                 progress=False) -> tuple[pl.DataFrame, dict]:
+    """Time-domain rows of one case and, if it squeals, its sound levels (see squeal._timedomain)."""
     from squeal import _timedomain as td
 
     if s.others:
-        echo(f"{op.name}: time domain skipped (the wheel has {1 + len(s.others)} patches; the study simulates "
-             "single-patch wheels — use squeal.transient.simulate with a list of states)")
-        return pl.DataFrame(schema=td._SCHEMA)
-    rows, fastest = td.time_domain(study, op, s, table, runs, inst, duration=duration, seed=seed)
-    for row in rows.iter_rows(named=True):
-        echo(f"{op.name}, {row['state']}{'' if row['run'] is None else ' ' + str(row['run'])}: time domain "
-             f"winner {row['winning_label']} at {row['dominant_frequency']:.0f} Hz, growth "
-             f"{row['growth_rate']:.1f} 1/s, amplitude {row['limit_cycle_amplitude']:.2e} m/s "
-             f"(limit cycle {'reached' if row['limit_cycle_reached'] else 'not reached'}); frequency domain: "
-             f"{row['fd_unstable_modes'] or 'stable'}")
+        echo(f"  time domain skipped: {1 + len(s.others)} patches on the wheel (the study simulates one)")
+        return pl.DataFrame(schema=td._SCHEMA), {}
+    rows, fastest = td.time_domain(study, op, s, table, runs, inst, duration=duration, seed=seed, progress=progress)
+    levels = {}
     if fastest is not None and not study.modal_table:
-        levels = td.case_sound(study, op, table, fastest, out, s.wheel_y, figure=figures)
-        echo(f"{op.name}: sound at 7.5 m: " + ", ".join(f"{k} {v:.1f}" for k, v in levels.items()
-                                                        if isinstance(v, float) and k.startswith("L")))
-    return rows
+        levels = td.case_sound(study, op, table, fastest, out, s.wheel_y, figure=figures, progress=progress)
+    return rows, levels

@@ -25,7 +25,8 @@ from squeal import _squeal
 from squeal._mechanics import STEEL_G, STEEL_NU, _friction, _options
 from squeal._modes import WheelModes
 from squeal._rails import _rail
-from squeal._validate import _bad, _directions, _finite_array, _scalar
+from squeal._validate import (DURATION_MAX, SEMI_AXIS_MAX, SPEED_MAX, _bad, _directions, _finite_array, _scalar,
+                              check_memory)
 
 __all__ = ["ContactState", "Summary", "TransientResult", "simulate"]
 
@@ -47,6 +48,11 @@ class ContactState:
     def __post_init__(self) -> None:
         for name in ("normal_force", "speed", "a", "b"):
             object.__setattr__(self, name, _scalar(name, getattr(self, name), positive=True))
+        if self.speed > SPEED_MAX:
+            raise _bad("speed", f"must be at most {SPEED_MAX:g} m/s (540 km/h), got {self.speed!r}")
+        for name in ("a", "b"):
+            if getattr(self, name) > SEMI_AXIS_MAX:
+                raise _bad(name, f"a contact semi-axis of at most {SEMI_AXIS_MAX} m, got {getattr(self, name)!r}")
         for name in ("xi", "eta", "phi", "contact_angle"):
             object.__setattr__(self, name, _scalar(name, getattr(self, name)))
 
@@ -102,7 +108,7 @@ def simulate(wheel: WheelModes, state: ContactState | Sequence[ContactState], *,
              max_step: float | None = None, tolerance: float = 1e-3, fixed_step: bool = False,
              envelope_interval: float = 2e-4, max_velocity_ratio: float = 1.0,
              initial_modal_velocity=None, shear_modulus: float = STEEL_G, poisson: float = STEEL_NU,
-             **options: Any) -> TransientResult:
+             progress=False, **options: Any) -> TransientResult:
     """Simulate the vibration from a small seeded start about the steady ``state``.
 
     ``friction``: a friction law (or a number, constant μ); ``model``: a creep model of
@@ -116,6 +122,12 @@ def simulate(wheel: WheelModes, state: ContactState | Sequence[ContactState], *,
     history; the step is at most ``max_step`` (default the output interval), controlled to
     ``tolerance`` (relative local force error) unless ``fixed_step``. A relative slip velocity
     above ``max_velocity_ratio`` × V stops the run (``ConvergenceError``, a blow-up).
+
+    ``duration``: 20 envelope intervals (the summary's windows need them) to
+    ``DURATION_MAX`` = 10 s; a run whose history and envelopes would not fit in memory is
+    refused before it starts. Ctrl-C stops the run within 50 ms of work (KeyboardInterrupt).
+    ``progress``: ``True`` for a bar over the simulated time, or a callable ``f(t)`` called
+    at every 1 % of it (what it raises stops the run and is raised here).
     """
     if not isinstance(wheel, WheelModes):
         raise _bad("wheel", f"must be WheelModes, got {type(wheel).__name__}")
@@ -133,17 +145,57 @@ def simulate(wheel: WheelModes, state: ContactState | Sequence[ContactState], *,
         output_rate = float(np.clip(2.5 * float(np.max(wheel.frequency)), 20e3, 100e3))
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
         raise _bad("seed", f"must be a non-negative integer, got {seed!r}")
-    settings = (_scalar("duration", duration), _scalar("output_rate", output_rate),
+    env = _scalar("envelope_interval", envelope_interval, positive=True)
+    dur = _scalar("duration", duration, positive=True, high=DURATION_MAX)
+    if dur < 20 * env:
+        raise _bad("duration", f"must be at least 20 envelope intervals ({20 * env:g} s) for the summary's "
+                               f"onset and final windows, got {duration!r}")
+    rate = _scalar("output_rate", output_rate, positive=True)
+    # history (8 columns per contact) and complex envelopes, each held about three times
+    # (engine, numpy, polars)
+    n_coords = 2 * wheel.n_modes + 200  # waves of the wheel, and a fitted rail's modes
+    check_memory("the time-domain history", "duration",
+                 3 * 8 * (dur * rate * (1 + 8 * len(states)) + 2 * n_coords * dur / env))
+    settings = (dur, rate,
                 None if max_step is None else _scalar("max_step", max_step), _scalar("tolerance", tolerance),
                 bool(fixed_step), _scalar("initial_velocity", initial_velocity), int(seed),
-                _scalar("envelope_interval", envelope_interval), _scalar("max_velocity_ratio", max_velocity_ratio))
+                env, _scalar("max_velocity_ratio", max_velocity_ratio))
     init = None
     if initial_modal_velocity is not None:
         init = _finite_array("initial_modal_velocity", initial_modal_velocity, 1).tolist()
-    d = _squeal._transient_simulate(wheel._native, omega, [s._spec() for s in states], _options(model, options),
-                                    _friction(friction), rail._native, dirs, _scalar("shear_modulus", shear_modulus),
-                                    _scalar("poisson", poisson), settings, init)
+    args = (wheel._native, omega, [s._spec() for s in states], _options(model, options), _friction(friction),
+            rail._native, dirs, _scalar("shear_modulus", shear_modulus), _scalar("poisson", poisson), settings, init)
+    from squeal._progress import bar
+
+    progress = _sigint_hook(progress, dur)
+    with bar(progress, total=dur, desc="squeal time domain", unit="s") as hook:
+        d = _squeal._transient_simulate(*args, progress=hook)
     return _result(d)
+
+
+SIGINT_HOOK = "SQUEAL_TEST_SIGINT_AT"
+"""Test hook: a fraction of the duration at which the run sends itself a real SIGINT (the
+CLI's Ctrl-C test triggers it from inside the work, at a known point, never by a timer)."""
+
+
+def _sigint_hook(progress, duration: float):
+    import os
+
+    at = os.environ.get(SIGINT_HOOK)
+    if not at:
+        return progress
+    import signal
+
+    sent = []
+
+    def hook(t):
+        if not sent and t >= float(at) * duration:
+            sent.append(t)
+            os.kill(os.getpid(), signal.SIGINT)
+        if callable(progress):
+            progress(t)
+
+    return hook
 
 
 _V = ("vx", "vy", "vz")
@@ -166,6 +218,13 @@ def _result(d: dict) -> TransientResult:
     modes = pl.DataFrame({k: d[k] for k in ("mode", "structure", "frequency", "onset_frequency", "final_frequency",
                                             "initial_amplitude", "peak_amplitude", "final_amplitude",
                                             "growth_rate")})
+    # One row per modal coordinate: a turning wheel's cos/sin pair is two waves, so `mode`
+    # repeats; `coordinate` is the row's own id. A frequency read off the phase of a
+    # coordinate that has decayed into round-off can come out negative: it is missing.
+    modes = modes.with_row_index("coordinate").with_columns(
+        pl.col("coordinate").cast(pl.Int64),
+        *(pl.when(pl.col(c) >= 0).then(pl.col(c)).otherwise(None).alias(c)
+          for c in ("onset_frequency", "final_frequency")))
     w = d["winner"]
     summary = Summary(winner=w, winning_mode=int(modes["mode"][w]), winning_structure=modes["structure"][w],
                       dominant_frequency=d["dominant_frequency"], onset_frequency=d["onset_frequency_winner"],
@@ -180,7 +239,7 @@ def _result(d: dict) -> TransientResult:
 # --- figures --------------------------------------------------------------------------
 
 
-def figures(result: TransientResult, out, *, top: int = 6) -> list:
+def figures(result: TransientResult, out, *, top: int = 6, table=None) -> list:
     """Time history with its envelope, spectrogram, and per-mode amplitude build-up (PNG)."""
     from pathlib import Path
 
@@ -225,7 +284,7 @@ def figures(result: TransientResult, out, *, top: int = 6) -> list:
     for k in order:
         row = result.modes.row(int(k), named=True)
         ax.semilogy(result.envelope_time, np.maximum(result.amplitude[:, k], 1e-30),
-                    label=f"{row['structure']} mode {row['mode']} ({row['frequency']:.0f} Hz)")
+                    label=f"{mode_label(row['structure'], row['mode'], table)} ({row['frequency']:.0f} Hz)")
     ax.set_xlabel("time (s)")
     ax.set_ylabel("amplitude at the contact (m/s)")
     ax.legend(loc="lower right")
@@ -235,14 +294,31 @@ def figures(result: TransientResult, out, *, top: int = 6) -> list:
     return paths
 
 
-def write(result: TransientResult, out) -> list:
-    """History, modes and summary as parquet in ``out``."""
+def mode_label(structure: str, mode: int, table=None) -> str:
+    """``(n,m)``/``(n,R)``/``(n,C)`` of a wheel mode of ``table`` (a ModalTable; ``wheel k``
+    without one), ``rail k`` for a rail mode."""
+    if structure != "wheel":
+        return f"rail {mode}"
+    return f"wheel {mode}" if table is None else table.label(int(mode))
+
+
+def write(result: TransientResult, out, table=None) -> list:
+    """History, modes and summary as parquet in ``out``, with the units in the metadata
+    (docs/outputs.md); with the wheel's ModalTable ``table``, each mode's label."""
     from dataclasses import asdict
     from pathlib import Path
 
+    from squeal import outputs
+
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    result.history.write_parquet(out / "transient_history.parquet")
-    result.modes.write_parquet(out / "transient_modes.parquet")
-    pl.DataFrame([asdict(result.summary)]).write_parquet(out / "transient_summary.parquet")
+    modes = result.modes.with_columns(pl.Series(
+        "mode_label", [mode_label(s, m, table) for s, m in zip(result.modes["structure"], result.modes["mode"])],
+        dtype=pl.Utf8))
+    m = result.summary
+    summary = pl.DataFrame([asdict(m)]).with_columns(
+        pl.lit(mode_label(m.winning_structure, m.winning_mode, table)).alias("winning_label"))
+    outputs.write(result.history, out / "transient_history.parquet")
+    outputs.write(modes, out / "transient_modes.parquet")
+    outputs.write(summary, out / "transient_summary.parquet")
     return [out / f"transient_{n}.parquet" for n in ("history", "modes", "summary")]

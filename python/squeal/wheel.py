@@ -58,6 +58,20 @@ def _positive(name: str, v: object) -> float:
     return float(v)
 
 
+FE_F_MAX = 20_000.0
+"""Hz: the highest ``f_max`` of the FE (the squeal band ends at 12 kHz; modes a little above
+it still shape the receptance below). The cost grows with the number of modes."""
+ROTATION_SPEED_MAX = 1000.0
+"""rad/s: 150 m/s on a 0.15 m radius; a wheel in service turns slower."""
+
+
+def _f_max(v: object) -> float:
+    f = _positive("f_max", v)
+    if f > FE_F_MAX:
+        raise _bad("f_max", f"must be at most {FE_F_MAX:g} Hz (the FE's band; squeal is below 12 kHz), got {v!r}")
+    return f
+
+
 def _optional_positive(name: str, v: object) -> float | None:
     return None if v is None else _positive(name, v)
 
@@ -72,6 +86,12 @@ def _harmonics(h: Iterable[int]) -> list[int]:
     if any(n < 0 or n > 1000 for n in out):
         raise _bad("harmonics", f"must be in 0..1000, got {out}")
     return out
+
+
+def _bar(progress, harmonics: int):
+    from squeal._progress import bar
+
+    return bar(progress, total=harmonics, desc="squeal wheel FE", unit="harmonic")
 
 
 def _outline(outline: object) -> np.ndarray:
@@ -213,6 +233,7 @@ def axisymmetric_modes(
     damping: float = DAMPING,
     damping_low_order: float = DAMPING_LOW_ORDER,
     rim_radius: float | None = None,
+    progress=False,
 ) -> ModalTable:
     """All modes below ``f_max`` (Hz) of the solid of revolution of ``outline``.
 
@@ -221,22 +242,27 @@ def axisymmetric_modes(
     rigid-body modes at 0 Hz). ``mesh_size``: element edge (m), default √(area/400).
     ``points``: profile positions ``y`` (= ``z``) on the outer surface for the shapes
     (default: the vertex of largest radius). ``rim_radius``: material outside it names the
-    mode type (default: the outer 15 % of the radial extent). The GIL is released.
+    mode type (default: the outer 15 % of the radial extent). The GIL is released; Ctrl-C
+    stops the solve after the harmonics in progress (``progress``: True for a bar, or a
+    hook ``f(harmonics_done)``; what it raises stops the solve and is raised here).
     """
     a = _outline(outline)
-    raw = _squeal.wheel_axisymmetric_modes(
+    hs = _harmonics(harmonics)
+    with _bar(progress, len(hs)) as hook:
+        raw = _squeal.wheel_axisymmetric_modes(
         a,
         _positive("youngs_modulus", youngs_modulus),
         float(poisson),
         _positive("density", density),
-        _harmonics(harmonics),
-        _positive("f_max", f_max),
+        hs,
+        _f_max(f_max),
         None if fixed_radius is None else float(fixed_radius),
         _optional_positive("mesh_size", mesh_size),
         None if points is None else [float(y) for y in points],
         float(damping),
         float(damping_low_order),
         None if rim_radius is None else float(rim_radius),
+        progress=hook,
     )
     return ModalTable(raw)
 
@@ -254,6 +280,7 @@ def campbell(
     mesh_size: float | None = None,
     centrifugal: bool = True,
     rim_radius: float | None = None,
+    progress=False,
 ) -> pl.DataFrame:
     """Campbell diagram of the solid of revolution of ``outline`` spinning about its axis.
 
@@ -274,21 +301,27 @@ def campbell(
         raise _bad("rotation_speeds", f"must be a sequence of rad/s ({e})") from None
     if not speeds or any(not math.isfinite(w) or w < 0 for w in speeds):
         raise _bad("rotation_speeds", f"must be a non-empty sequence of finite values >= 0, got {speeds}")
+    if max(speeds) > ROTATION_SPEED_MAX or len(speeds) > 10_000:
+        raise _bad("rotation_speeds", f"at most 10000 speeds of at most {ROTATION_SPEED_MAX:g} rad/s "
+                                      f"(150 m/s on a 0.15 m radius), got {len(speeds)} up to {max(speeds):g}")
     if not isinstance(centrifugal, bool):
         raise _bad("centrifugal", f"must be a bool, got {centrifugal!r}")
-    raw = _squeal.wheel_campbell(
-        _outline(outline),
-        speeds,
-        _positive("youngs_modulus", youngs_modulus),
-        float(poisson),
-        _positive("density", density),
-        _harmonics(harmonics),
-        _positive("f_max", f_max),
-        None if fixed_radius is None else float(fixed_radius),
-        _optional_positive("mesh_size", mesh_size),
-        centrifugal,
-        None if rim_radius is None else float(rim_radius),
-    )
+    hs = _harmonics(harmonics)
+    with _bar(progress, len(hs)) as hook:
+        raw = _squeal.wheel_campbell(
+            _outline(outline),
+            speeds,
+            _positive("youngs_modulus", youngs_modulus),
+            float(poisson),
+            _positive("density", density),
+            hs,
+            _f_max(f_max),
+            None if fixed_radius is None else float(fixed_radius),
+            _optional_positive("mesh_size", mesh_size),
+            centrifugal,
+            None if rim_radius is None else float(rim_radius),
+            progress=hook,
+        )
     return pl.DataFrame(
         {
             "rotation_speed": np.asarray(raw["rotation_speed"], dtype=float),
@@ -322,23 +355,28 @@ def wheel_modes(
     mesh_size: float | None = None,
     damping: float = DAMPING,
     damping_low_order: float = DAMPING_LOW_ORDER,
+    progress=False,
 ) -> ModalTable:
     """Modes of a parametric wheel with the hub bore fixed (axle fit); shapes at
     y = −40 … +40 mm in 5 mm steps (the nominal contact point y = 0 is point 8).
-    Default mesh 8 mm. The GIL is released."""
+    Default mesh 8 mm. The GIL is released; Ctrl-C and ``progress`` as in
+    :func:`axisymmetric_modes`."""
     if not isinstance(geometry, WheelGeometry):
         raise _bad("geometry", f"must be a WheelGeometry, got {type(geometry).__name__}")
-    raw = _squeal.wheel_geometry_modes(
-        asdict(geometry),
-        _positive("youngs_modulus", youngs_modulus),
-        float(poisson),
-        _positive("density", density),
-        _harmonics(harmonics),
-        _positive("f_max", f_max),
-        _optional_positive("mesh_size", mesh_size),
-        float(damping),
-        float(damping_low_order),
-    )
+    hs = _harmonics(harmonics)
+    with _bar(progress, len(hs)) as hook:
+        raw = _squeal.wheel_geometry_modes(
+            asdict(geometry),
+            _positive("youngs_modulus", youngs_modulus),
+            float(poisson),
+            _positive("density", density),
+            hs,
+            _f_max(f_max),
+            _optional_positive("mesh_size", mesh_size),
+            float(damping),
+            float(damping_low_order),
+            progress=hook,
+        )
     return ModalTable(raw)
 
 

@@ -2,6 +2,7 @@
 //!
 //! * [`error`]: the one error type ([`Error`], [`Result`]) and, from [`validate`], the
 //!   argument validators whose errors name the argument;
+//! * [`interrupt`]: the cancellation token long computations poll;
 //! * [`frames`]: units, frames and sign conventions, defined once for every crate;
 //! * [`modal`] and [`modal_csv`]: the wheel modal table (the interface between the wheel FE
 //!   and the squeal model) and its CSV file format;
@@ -10,10 +11,12 @@
 
 pub mod error;
 pub mod frames;
+pub mod interrupt;
 pub mod modal;
 pub mod modal_csv;
 pub mod names;
 pub mod validate;
 
 pub use error::{Error, Result};
+pub use interrupt::Interrupt;
 pub use names::Named;

@@ -7,6 +7,7 @@
 mod curving;
 mod error;
 mod geometry;
+mod interrupt;
 mod mechanics;
 mod modes;
 mod montecarlo;

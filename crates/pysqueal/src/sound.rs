@@ -14,7 +14,9 @@ use wheelfe::modes::solve;
 use wheelfe::outline::Outline;
 use wheelfe::surface::surface_modes;
 
-use crate::error::{BindError, detached};
+use crate::error::BindError;
+use crate::interrupt::watched;
+use squeal_core::Interrupt;
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sound_surface_modes, m)?)?;
@@ -24,7 +26,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
 /// Surface integrals of the modes of a closed (r, z) outline; see
 /// `squeal.sound.surface_modes`.
 #[pyfunction]
-#[pyo3(signature = (outline, youngs_modulus, poisson, density, harmonics, f_max, fixed_radius, mesh_size, rim_radius))]
+#[pyo3(signature = (outline, youngs_modulus, poisson, density, harmonics, f_max, fixed_radius, mesh_size, rim_radius, progress=None))]
 #[allow(clippy::too_many_arguments)]
 fn sound_surface_modes<'py>(
     py: Python<'py>,
@@ -37,12 +39,15 @@ fn sound_surface_modes<'py>(
     fixed_radius: Option<f64>,
     mesh_size: f64,
     rim_radius: Option<f64>,
+    progress: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let pts = crate::wheel::outline_points(&outline).map_err(BindError::from)?;
-    let modes = detached(py, move || {
+    let token = Interrupt::default();
+    let t = token.clone();
+    let modes = watched(py, &token, progress.as_ref(), move || {
         let outline = Outline::new(&pts)?;
         let mesh = Mesh::new(&outline, mesh_size)?;
-        let options = crate::wheel::fe_options(harmonics, f_max, fixed_radius, rim_radius);
+        let options = crate::wheel::fe_options(harmonics, f_max, fixed_radius, rim_radius, t);
         let material = crate::wheel::material(youngs_modulus, poisson, density);
         Ok(surface_modes(&solve(&mesh, &material, &options)?))
     })?;

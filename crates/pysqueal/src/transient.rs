@@ -2,6 +2,7 @@
 //! tables and the summary object are built in `squeal.transient`.
 
 use crate::error::{BindResult, detached};
+use crate::interrupt::Inline;
 use crate::mechanics::{PyCreepModel, PyFrictionLaw};
 use crate::modes::PyWheelModes;
 use crate::rail::PyRail;
@@ -10,7 +11,7 @@ use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use stability::coupling::Directions;
-use transient::{NonlinearContact, Options, Output, System, simulate};
+use transient::{NonlinearContact, Options, Output, System, simulate_monitored};
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(_transient_simulate, m)?)?;
@@ -35,6 +36,7 @@ fn run(
     material: (f64, f64),
     s: Settings,
     initial: Option<Vec<f64>>,
+    monitor: &mut dyn FnMut(f64) -> bool,
 ) -> BindResult<(Output, Option<[f64; 2]>)> {
     let dirs = Directions::from_names(directions)?;
     let contacts = states
@@ -62,13 +64,16 @@ fn run(
     o.envelope_interval = s.7;
     o.max_velocity_ratio = s.8;
     o.initial_modal_velocity = initial;
-    Ok((simulate(&sys, &o)?, sys.rail_fit_error))
+    Ok((simulate_monitored(&sys, &o, monitor)?, sys.rail_fit_error))
 }
 
 /// Run one simulation; a dict of flat arrays (history, envelopes, per-coordinate summary,
-/// summary numbers, integrator statistics).
+/// summary numbers, integrator statistics). Ctrl-C stops it within [`crate::interrupt::POLL`]
+/// of work; `progress(t)` is called at every 1 % of the simulated time (a bar, or a test's
+/// hook: what it raises stops the run and is raised here).
 #[allow(clippy::too_many_arguments)]
 #[pyfunction]
+#[pyo3(signature = (wheel, rotation, states, model, friction, rail, directions, shear_modulus, poisson, settings, initial_modal_velocity, progress=None))]
 fn _transient_simulate<'py>(
     py: Python<'py>,
     wheel: PyRef<'_, PyWheelModes>,
@@ -82,11 +87,14 @@ fn _transient_simulate<'py>(
     poisson: f64,
     settings: Settings,
     initial_modal_velocity: Option<Vec<f64>>,
+    progress: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let (w, rail) = (wheel.turning(rotation)?, rail.inner.clone());
     let (model, friction) = (model.inner.clone(), friction.inner);
-    let out = detached(py, move || {
-        let (out, fit) = run(
+    let mut failure = None;
+    let out = detached(py, || {
+        let mut mon = Inline::new(progress.as_ref(), settings.0, 100);
+        let r = run(
             w,
             &rail,
             &states,
@@ -96,11 +104,18 @@ fn _transient_simulate<'py>(
             (shear_modulus, poisson),
             settings,
             initial_modal_velocity,
-        )?;
+            &mut |t| mon.check(t),
+        );
+        failure = mon.failure.take();
+        let (out, fit) = r?;
         let modes = out.modes();
         let summary = out.summary();
         Ok((out, modes, summary, fit))
-    })?;
+    });
+    if let Some(e) = failure {
+        return Err(e);
+    }
+    let out = out?;
     let (out, modes, s, fit) = out;
     let d = PyDict::new(py);
     let arr = |v: &[f64]| PyArray1::from_slice(py, v);

@@ -12,7 +12,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use squeal_core::Named;
 use squeal_core::modal::{ModalTable, Mode, ModeFamily, ModeType, RotationBlock, TreadPoint};
-use wheelfe::analysis::{Analysis, axisymmetric_modes, campbell_diagram, wheel_modes};
+use wheelfe::analysis::{Analysis, axisymmetric_modes, campbell_diagram, wheel_modes_interruptible};
 use wheelfe::assembly::Boundary;
 use wheelfe::element::Material;
 use wheelfe::mesh::Mesh;
@@ -22,6 +22,8 @@ use wheelfe::table::Damping;
 use wheelfe::wheel::WheelGeometry;
 
 use crate::error::{BindError, detached};
+use crate::interrupt::watched;
+use squeal_core::Interrupt;
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(wheel_axisymmetric_modes, m)?)?;
@@ -194,6 +196,7 @@ pub(crate) fn fe_options(
     f_max: f64,
     fixed_radius: Option<f64>,
     rim_radius: Option<f64>,
+    interrupt: Interrupt,
 ) -> Options {
     Options {
         harmonics,
@@ -203,6 +206,7 @@ pub(crate) fn fe_options(
             fixed_nodes: Vec::new(),
         },
         rim_radius,
+        interrupt,
         ..Options::default()
     }
 }
@@ -217,7 +221,7 @@ pub(crate) fn material(youngs_modulus: f64, poisson: f64, density: f64) -> Mater
 
 /// Modes of a closed (r, z) outline; see `squeal.wheel.axisymmetric_modes`.
 #[pyfunction]
-#[pyo3(signature = (outline, youngs_modulus, poisson, density, harmonics, f_max, fixed_radius, mesh_size, points, damping, damping_low_order, rim_radius))]
+#[pyo3(signature = (outline, youngs_modulus, poisson, density, harmonics, f_max, fixed_radius, mesh_size, points, damping, damping_low_order, rim_radius, progress=None))]
 #[allow(clippy::too_many_arguments)]
 fn wheel_axisymmetric_modes<'py>(
     py: Python<'py>,
@@ -233,11 +237,14 @@ fn wheel_axisymmetric_modes<'py>(
     damping: f64,
     damping_low_order: f64,
     rim_radius: Option<f64>,
+    progress: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let pts = outline_points(&outline).map_err(BindError::from)?;
-    let a = detached(py, move || {
+    let token = Interrupt::default();
+    let t = token.clone();
+    let a = watched(py, &token, progress.as_ref(), move || {
         let outline = Outline::new(&pts)?;
-        let options = fe_options(harmonics, f_max, fixed_radius, rim_radius);
+        let options = fe_options(harmonics, f_max, fixed_radius, rim_radius, t);
         let damping = Damping {
             low_order: damping_low_order,
             n_ge_2: damping,
@@ -257,7 +264,7 @@ fn wheel_axisymmetric_modes<'py>(
 /// Campbell diagram of a closed (r, z) outline; see `squeal.wheel.campbell`. Columns as
 /// numpy arrays / lists, one entry per speed and wave.
 #[pyfunction]
-#[pyo3(signature = (outline, rotation_speeds, youngs_modulus, poisson, density, harmonics, f_max, fixed_radius, mesh_size, centrifugal, rim_radius))]
+#[pyo3(signature = (outline, rotation_speeds, youngs_modulus, poisson, density, harmonics, f_max, fixed_radius, mesh_size, centrifugal, rim_radius, progress=None))]
 #[allow(clippy::too_many_arguments)]
 fn wheel_campbell<'py>(
     py: Python<'py>,
@@ -272,11 +279,14 @@ fn wheel_campbell<'py>(
     mesh_size: Option<f64>,
     centrifugal: bool,
     rim_radius: Option<f64>,
+    progress: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let pts = outline_points(&outline).map_err(BindError::from)?;
-    let rows = detached(py, move || {
+    let token = Interrupt::default();
+    let t = token.clone();
+    let rows = watched(py, &token, progress.as_ref(), move || {
         let outline = Outline::new(&pts)?;
-        let options = fe_options(harmonics, f_max, fixed_radius, rim_radius);
+        let options = fe_options(harmonics, f_max, fixed_radius, rim_radius, t);
         Ok(campbell_diagram(
             &outline,
             &material(youngs_modulus, poisson, density),
@@ -323,7 +333,7 @@ fn wheel_campbell<'py>(
 
 /// Modes of a parametric wheel (hub bore fixed); see `squeal.wheel.wheel_modes`.
 #[pyfunction]
-#[pyo3(signature = (geometry, youngs_modulus, poisson, density, harmonics, f_max, mesh_size, damping, damping_low_order))]
+#[pyo3(signature = (geometry, youngs_modulus, poisson, density, harmonics, f_max, mesh_size, damping, damping_low_order, progress=None))]
 #[allow(clippy::too_many_arguments)]
 fn wheel_geometry_modes<'py>(
     py: Python<'py>,
@@ -336,20 +346,24 @@ fn wheel_geometry_modes<'py>(
     mesh_size: Option<f64>,
     damping: f64,
     damping_low_order: f64,
+    progress: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let g = geometry_from_dict(geometry)?;
-    let a = detached(py, move || {
+    let token = Interrupt::default();
+    let t = token.clone();
+    let a = watched(py, &token, progress.as_ref(), move || {
         let damping = Damping {
             low_order: damping_low_order,
             n_ge_2: damping,
         };
-        Ok(wheel_modes(
+        Ok(wheel_modes_interruptible(
             &g,
             &material(youngs_modulus, poisson, density),
             harmonics,
             f_max,
             mesh_size,
             damping,
+            t,
         )?)
     })?;
     analysis_to_dict(py, &a)

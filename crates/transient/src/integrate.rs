@@ -279,6 +279,17 @@ impl<'a> Solver<'a> {
 
 /// Run the simulation.
 pub fn simulate(sys: &System, opt: &Options) -> Result<Output> {
+    simulate_monitored(sys, opt, &mut |_| true)
+}
+
+/// [`simulate`], calling `monitor(t)` after every output sample (so at a bounded interval of
+/// simulated time and of work: at most `2^LEVELS` steps apart); `false` stops the run with
+/// [`squeal_core::Interrupt::error`] (Ctrl-C from the binding).
+pub fn simulate_monitored(
+    sys: &System,
+    opt: &Options,
+    monitor: &mut dyn FnMut(f64) -> bool,
+) -> Result<Output> {
     opt.validate()?;
     if sys.contacts.is_empty() {
         return Err(Error::input("state", "at least one contact"));
@@ -538,6 +549,9 @@ pub fn simulate(sys: &System, opt: &Options) -> Result<Output> {
             out.record(t, &sv_wheel_velocity(&sv, &z), &f, &sv.steady);
             if s % env_every == 0 {
                 out.envelope(t, &z, &sv.lambda);
+            }
+            if !monitor(t) {
+                return Err(squeal_core::Interrupt::error("transient simulation"));
             }
         }
         // Step growth: doubling must stay aligned to the coarser grid.

@@ -17,7 +17,7 @@ pub mod propagator;
 pub mod result;
 
 pub use crate::contact::NonlinearContact;
-pub use crate::integrate::{Options, System, simulate};
+pub use crate::integrate::{Options, System, simulate, simulate_monitored};
 pub use crate::result::{Output, Summary};
 
 use ::contact::Result;

@@ -70,12 +70,34 @@ pub fn wheel_modes(
     mesh_size: Option<f64>,
     damping: Damping,
 ) -> Result<Analysis> {
+    wheel_modes_interruptible(
+        geometry,
+        material,
+        harmonics,
+        f_max,
+        mesh_size,
+        damping,
+        squeal_core::Interrupt::default(),
+    )
+}
+
+/// [`wheel_modes`] that stops between harmonics once `interrupt` is set.
+pub fn wheel_modes_interruptible(
+    geometry: &WheelGeometry,
+    material: &Material,
+    harmonics: Vec<u32>,
+    f_max: f64,
+    mesh_size: Option<f64>,
+    damping: Damping,
+    interrupt: squeal_core::Interrupt,
+) -> Result<Analysis> {
     let outline = geometry.outline()?;
     let options = Options {
         harmonics,
         f_max,
         boundary: Boundary::fixed_radius(geometry.bore_radius),
         rim_radius: Some(geometry.rim_inner_radius()),
+        interrupt,
         ..Options::default()
     };
     axisymmetric_modes(
@@ -102,5 +124,6 @@ pub fn campbell_diagram(
     let mesh = Mesh::new(outline, h)?;
     let solution = solve(&mesh, material, options)?;
     let rotation = crate::rotating::project(&solution, &options.boundary)?;
+    options.interrupt.check("Campbell diagram")?;
     crate::campbell::campbell(&solution, &rotation, speeds, centrifugal)
 }

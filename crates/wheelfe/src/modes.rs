@@ -21,6 +21,9 @@ pub struct Options {
     /// Nodes with `r ≥ rim_radius` form the rim whose motion names the mode type;
     /// `None`: the outer 15 % of the radial extent.
     pub rim_radius: Option<f64>,
+    /// Checked before and after every harmonic's eigen-solve (Ctrl-C from the binding);
+    /// ticked once per finished harmonic.
+    pub interrupt: squeal_core::Interrupt,
 }
 
 impl Default for Options {
@@ -31,6 +34,7 @@ impl Default for Options {
             boundary: Boundary::free(),
             method: Method::Auto,
             rim_radius: None,
+            interrupt: squeal_core::Interrupt::default(),
         }
     }
 }
@@ -94,8 +98,10 @@ pub fn solve(mesh: &Mesh, material: &Material, options: &Options) -> Result<Solu
         .harmonics
         .par_iter()
         .map(|&n| {
+            options.interrupt.check("wheel FE")?;
             let h = Harmonic::assemble(mesh, &material, &options.boundary, n)?;
             let pairs = eigen::solve(&h, lambda_max, options.method)?;
+            options.interrupt.check("wheel FE")?;
             let modes = pairs
                 .lambda
                 .iter()
@@ -111,6 +117,7 @@ pub fn solve(mesh: &Mesh, material: &Material, options: &Options) -> Result<Solu
                     }
                 })
                 .collect();
+            options.interrupt.tick();
             Ok(HarmonicModes {
                 n,
                 modes,

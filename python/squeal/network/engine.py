@@ -11,9 +11,12 @@ number of workers, the order of completion or an interruption.
 
 from __future__ import annotations
 
+import ctypes
 import json
 import os
 import shutil
+import signal
+import sys
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import asdict, replace
@@ -104,20 +107,57 @@ def _local_task(curve: Curve, cfg: NetworkConfig, out: str) -> str:
     return curve.curve_id
 
 
-def _run_local(todo, cfg, out, workers, bar) -> None:
-    # spawn: a forked child would inherit the parent's native thread pool in an unknown state
-    with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn")) as ex:
-        futures = [ex.submit(_local_task, c, cfg, str(out)) for c in todo]
+PR_SET_PDEATHSIG = 1  # <linux/prctl.h>
+
+
+def tie_to_parent(parent: int) -> None:
+    """Make this process die with ``parent`` (its driver), however the driver ends.
+
+    Linux: ``prctl(PR_SET_PDEATHSIG, SIGKILL)``, so the kernel kills the worker when the driver
+    dies, even by SIGKILL; if the driver died before the call, exit now. Elsewhere (no prctl)
+    the driver's SIGINT/SIGTERM path still terminates its workers. SIGINT is ignored here: a
+    terminal's Ctrl-C reaches the whole process group, and the driver alone decides (it keeps
+    the finished curves and ends the workers)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if sys.platform.startswith("linux"):
         try:
-            for f in as_completed(futures):
-                f.result()
-                bar.update(1)
-        except KeyboardInterrupt:  # finished curves are on disk; do not wait for the others
-            ex.shutdown(wait=False, cancel_futures=True)
-            raise
-        except BrokenProcessPool as e:
+            libc = ctypes.CDLL(None, use_errno=True)
+            libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+        except (OSError, AttributeError):  # no libc prctl: the driver's clean-up still applies
+            pass
+    if os.getppid() != parent:
+        os._exit(1)
+
+
+def _end_workers(ex: ProcessPoolExecutor) -> None:
+    """Cancel what has not started and kill the workers now (their curves are not finished,
+    so nothing is lost; the finished ones are on disk)."""
+    procs = list((getattr(ex, "_processes", None) or {}).values())
+    ex.shutdown(wait=False, cancel_futures=True)
+    for p in procs:
+        if p.is_alive():
+            p.kill()
+    for p in procs:
+        p.join(timeout=5)
+
+
+def _run_local(todo, cfg, out, workers, bar) -> None:
+    # spawn: a forked child would inherit the parent's native thread pool in an unknown state.
+    # Not a `with` block: its exit waits for every submitted curve, even on Ctrl-C.
+    ex = ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn"), initializer=tie_to_parent,
+                             initargs=(os.getpid(),))
+    try:
+        futures = [ex.submit(_local_task, c, cfg, str(out)) for c in todo]
+        for f in as_completed(futures):
+            f.result()
+            bar.update(1)
+    except BaseException as e:  # Ctrl-C, SIGTERM (as an interrupt), a worker's death, an error
+        _end_workers(ex)
+        if isinstance(e, BrokenProcessPool):
             raise NetworkInterrupted(f"a worker process died ({e}); the finished curves are in {out}: "
                                      "rerun with --resume") from None
+        raise
+    ex.shutdown(wait=True)
 
 
 def _run_ray(todo, cfg, out, address, bar) -> None:
@@ -126,6 +166,7 @@ def _run_ray(todo, cfg, out, address, bar) -> None:
     except ImportError:
         raise InputError("--engine ray: ray is not installed (pip install 'squeal[ray]')") from None
     if not ray.is_initialized():
+        check_ray_address(address)
         ray.init(address=address, log_to_driver=False)
     task = ray.remote(num_cpus=cfg.settings.threads)(curve_task)
     cfg_ref = ray.put(cfg)  # one copy in the object store for every task
@@ -133,15 +174,43 @@ def _run_ray(todo, cfg, out, address, bar) -> None:
     # at most that many results, and each wait looks at a short list
     window = max(4, 2 * int(ray.cluster_resources().get("CPU", 1)))
     queue, pending = list(reversed(todo)), {}
-    while queue or pending:
-        while queue and len(pending) < window:
-            c = queue.pop()
-            pending[task.remote(c, cfg_ref)] = c
-        done, _ = ray.wait(list(pending), num_returns=1)
-        for ref in done:
-            c = pending.pop(ref)
-            write_curve(out, c.curve_id, ray.get(ref))  # the tables come through the object store
-            bar.update(1)
+    try:
+        while queue or pending:
+            while queue and len(pending) < window:
+                c = queue.pop()
+                pending[task.remote(c, cfg_ref)] = c
+            # a bounded wait, so Ctrl-C is seen within a second even while every task runs
+            done, _ = ray.wait(list(pending), num_returns=1, timeout=0.5)
+            for ref in done:
+                c = pending.pop(ref)
+                write_curve(out, c.curve_id, ray.get(ref))  # the tables come through the object store
+                bar.update(1)
+    except BaseException:  # Ctrl-C, SIGTERM: stop the running tasks, keep the finished curves
+        for ref in pending:
+            ray.cancel(ref, force=True)
+        raise
+
+
+def check_ray_address(address: str | None) -> None:
+    """Fail at once, naming the address given, when no Ray cluster answers there (``ray.init``
+    would retry for minutes and name another address)."""
+    if address is None:
+        return  # a new local instance
+    if address == "auto":
+        if os.environ.get("RAY_ADDRESS") or Path("/tmp/ray/ray_current_cluster").is_file():
+            return
+        raise InputError("--address auto: no running Ray cluster found (start one with `ray start --head`, "
+                         "or leave --address out for a local instance)")
+    import socket
+
+    hostport = address.split("://", 1)[-1]
+    host, _, port = hostport.rpartition(":")
+    if not host or not port.isdigit():
+        raise InputError(f"--address {address!r}: expected HOST:PORT, ray://HOST:PORT or auto")
+    try:
+        socket.create_connection((host, int(port)), timeout=3).close()
+    except OSError as e:
+        raise InputError(f"--address {address}: no Ray cluster answers there ({e.strerror or e})") from None
 
 
 def local_split(workers: int | None, cores: int, curves: int) -> tuple[int, int]:
@@ -193,7 +262,10 @@ def collect(out: Path, ids: list[str]) -> dict[str, pl.DataFrame]:
     for name in ("risk", "mitigation"):
         parts = [pl.read_parquet(part(out, name, i)) for i in ids if part(out, name, i).is_file()]
         df = pl.concat(parts, how="diagonal_relaxed") if parts else pl.DataFrame()
-        write(df, out / f"{name}.parquet")
+        if df.width:
+            write(df, out / f"{name}.parquet")
+        else:  # no table (no --mitigate, or nothing squealed): no file of 0 columns
+            (out / f"{name}.parquet").unlink(missing_ok=True)
         tables[name] = df
     return tables
 

@@ -22,10 +22,12 @@ LINE_SPEEDS = (80.0, 100.0, 120.0, 160.0)  # km/h
 
 def example_network(curves: int, seed: int = 0) -> pl.DataFrame:
     """``curves`` curves as a table in the network input format (SI units)."""
-    if not isinstance(curves, int) or curves < 1:
+    from squeal._validate import CURVES_MAX
+
+    if isinstance(curves, bool) or not isinstance(curves, int) or not 1 <= curves <= CURVES_MAX:
         from squeal.errors import InputError
 
-        raise InputError(f"--curves must be a positive integer, got {curves!r}")
+        raise InputError(f"--curves must be an integer in 1..={CURVES_MAX}, got {curves!r}")
     rng = np.random.default_rng(seed)
     tight = rng.random(curves) < 1 / 3
     radius = np.where(tight, np.exp(rng.uniform(np.log(150), np.log(400), curves)),

@@ -18,6 +18,7 @@ from pathlib import Path
 import polars as pl
 
 from squeal import _squeal, curving
+from squeal._validate import CURVES_MAX
 from squeal.case import MAX_CANT
 from squeal.errors import InputError
 
@@ -126,6 +127,8 @@ def curves_from_frame(df: pl.DataFrame, src: str = "<table>") -> list[Curve]:
             raise InputError(f"{src}: missing column `{c}`")
     if df.is_empty():
         raise InputError(f"{src}: no curves")
+    if df.height > CURVES_MAX:
+        raise InputError(f"{src}: {df.height} curves, at most {CURVES_MAX} (split the network)")
     curves, seen = [], set()
     for row in df.iter_rows(named=True):
         cid = row["curve_id"]

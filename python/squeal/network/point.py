@@ -16,6 +16,7 @@ from pathlib import Path
 import polars as pl
 
 from squeal import curving, outputs, stability, study as st, wheel
+from squeal.errors import InputError
 from squeal.case import OperatingPoint, Study, paper_study
 from squeal.network.inputs import Curve, Scenario
 
@@ -50,6 +51,13 @@ class Settings:
     wheels: tuple[tuple[int, str], ...] = ((1, "inner"),)
     threads: int = 1
     base: Study | None = None
+
+    def __post_init__(self) -> None:
+        from squeal._validate import RUNS_MAX, _count
+
+        _count("runs", self.runs, high=RUNS_MAX)
+        if not self.wheels:
+            raise InputError("--wheels: at least one wheel")
 
     def study(self) -> Study:
         return self.base or paper_study()

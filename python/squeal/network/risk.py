@@ -20,6 +20,9 @@ from squeal.network import inputs, mitigation
 from squeal.network.point import Levers, PointResult, Settings, evaluate, point_seed, probability
 
 KILL_HOOK = "SQUEAL_NETWORK_TEST_KILL"
+DRIVER_HOOK = "SQUEAL_NETWORK_TEST_SIGNAL_DRIVER"
+"""Test hook ``CURVE:SIGNAL`` (e.g. ``b:SIGKILL``): the worker that starts that curve sends the
+signal to its driver, at a known point of the work."""
 """Test hook: a worker starting the curve of this curve_id kills its own process (SIGKILL)."""
 
 RISK_SCHEMA = {
@@ -97,6 +100,9 @@ def curve_task(curve: inputs.Curve, cfg: NetworkConfig) -> dict[str, pl.DataFram
     with its error; the curve's other points go on."""
     if os.environ.get(KILL_HOOK) == curve.curve_id:
         os.kill(os.getpid(), signal.SIGKILL)
+    hook = os.environ.get(DRIVER_HOOK, "")
+    if hook.partition(":")[0] == curve.curve_id:  # a test: the driver gets a real signal from here
+        os.kill(os.getppid(), getattr(signal, hook.partition(":")[2]))
     settings = cfg.settings
     table = st.modal_table(settings.study())
     risk, runs, inst, mitig = [], [], [], []

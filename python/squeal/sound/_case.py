@@ -93,7 +93,9 @@ def case_sound(
     lv = passby_levels(radiator, rms, speed=v, trackside=trackside, half_length=half_length)
     lines = stationary_lines(radiator, rms, trackside)
     spec = spectrum(p, sample_rate)
-    _table(spec, radiator.frequency, lines).write_parquet(out / f"{case}_spectrum.parquet")
+    from squeal import outputs
+
+    outputs.write(_table(spec, radiator.frequency, lines), out / f"{case}_spectrum.parquet")
     wav = write_wav(out / f"{case}_passby.wav", p, sample_rate)
     # Squeal-free: broadband moving monopole scaled to the stated L_pA abreast.
     _, noise = broadband_source((tt[-1] - tt[0]) or 1.0, 1.0 / (tt[1] - tt[0]), seed=seed)

@@ -20,7 +20,7 @@ import math
 import numpy as np
 import polars as pl
 
-from squeal._validate import _bad, _finite_array
+from squeal._validate import _bad, _finite_array, _scalar
 
 from ._radiation import WheelRadiator
 
@@ -108,13 +108,19 @@ def modal_amplitude(table, mode: int, velocity: float, *, direction: str = "axia
     col = {"axial": 1, "radial": 2}.get(direction)
     if col is None:
         raise _bad("direction", f"must be 'axial' or 'radial', got {direction!r}")
-    phi = float(np.asarray(table.shapes)[mode, point, col])
+    shapes = np.asarray(table.shapes)
+    if isinstance(mode, bool) or not isinstance(mode, (int, np.integer)) or not 0 <= mode < shapes.shape[0]:
+        raise _bad("mode", f"must be a mode index in 0..{shapes.shape[0] - 1}, got {mode!r}")
+    if isinstance(point, bool) or not isinstance(point, (int, np.integer)) or not 0 <= point < shapes.shape[1]:
+        raise _bad("point", f"must be a tread point index in 0..{shapes.shape[1] - 1}, got {point!r}")
+    velocity = _scalar("velocity", velocity)
+    phi = float(shapes[mode, point, col])
     if phi == 0.0:
         raise _bad("direction", f"mode {mode} does not move the contact point {direction}ly")
     return abs(float(velocity) / phi)
 
 
-def wheel_radiator(geometry, table, **fe) -> WheelRadiator:
+def wheel_radiator(geometry, table, *, progress=False, **fe) -> WheelRadiator:
     """The :class:`WheelRadiator` of ``table`` (from :func:`squeal.wheel.wheel_modes` of the
     same ``geometry``): solves :func:`squeal.sound.surface_modes` with the table's harmonics
     and frequency range (``fe``: the material and mesh keywords, as given to the table)."""
@@ -123,5 +129,5 @@ def wheel_radiator(geometry, table, **fe) -> WheelRadiator:
     fr = table.frequencies
     harmonics = sorted(set(int(n) for n in fr["n"]))
     f_max = float(fr["frequency"].max()) * 1.001 + 1.0
-    surface = surface_modes(geometry, harmonics=harmonics, f_max=f_max, **fe)
+    surface = surface_modes(geometry, harmonics=harmonics, f_max=f_max, progress=progress, **fe)
     return radiator_for_table(surface, table, 0.5 * geometry.nominal_diameter)

@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from squeal._validate import _bad, _finite_array, _scalar
+from squeal._validate import _bad, _finite_array, _scalar, check_memory
 
 from ._levels import AIR, RHO_C_REF, Air, a_weighting, fast_weighting, level
 from ._radiation import WheelRadiator
@@ -220,7 +220,10 @@ def tone_history(frequency: float, amplitude, duration: float, sample_rate: floa
     velocity ``amplitude`` — the stand-in when no time-domain result exists."""
     f = _scalar("frequency", frequency, positive=True)
     a = _scalar("amplitude", amplitude)
-    t = np.arange(0.0, _scalar("duration", duration, positive=True), 1.0 / sample_rate)
+    fs = _scalar("sample_rate", sample_rate, positive=True, high=1e7)
+    d = _scalar("duration", duration, positive=True)
+    check_memory("the tone history", "duration", 3 * 8 * d * fs)
+    t = np.arange(0.0, d, 1.0 / fs)
     return t, (a * np.sin(2 * math.pi * f * t))[None, :]
 
 
@@ -230,7 +233,9 @@ def broadband_source(duration: float, sample_rate: float, *, band=(400.0, 4000.0
     squeal-free pass-by. Same seed, same samples."""
     from scipy.signal import butter, sosfilt
 
-    n = int(_scalar("duration", duration, positive=True) * sample_rate)
+    fs = _scalar("sample_rate", sample_rate, positive=True, high=1e7)
+    n = int(_scalar("duration", duration, positive=True) * fs)
+    check_memory("the noise history", "duration", 4 * 8 * n)
     x = np.random.Generator(np.random.PCG64(seed)).standard_normal(n)
     sos = butter(4, band, btype="bandpass", fs=sample_rate, output="sos")
     y = sosfilt(sos, x)

@@ -124,27 +124,32 @@ def surface_modes(
     harmonics=range(0, 13),
     f_max: float = 12000.0,
     mesh_size: float = 0.008,
+    progress=False,
 ) -> pl.DataFrame:
     """The wheel FE modes (hub bore fixed, as :func:`squeal.wheel.wheel_modes`) integrated
     over the whole outer surface: one row per mode of each harmonic (``n, index,
     frequency, type, nodal_circles``, and per family ``*_area`` (m²), ``*_normal_square``
-    = ``∫ u_n² dS`` of the 3-D mass-normalised shape, m⁴/kg). The GIL is released."""
-    from squeal.wheel import WheelGeometry, _harmonics, _positive
+    = ``∫ u_n² dS`` of the 3-D mass-normalised shape, m⁴/kg). The GIL is released; Ctrl-C
+    and ``progress`` as in :func:`squeal.wheel.axisymmetric_modes`."""
+    from squeal.wheel import WheelGeometry, _bar, _f_max, _harmonics, _positive
 
     if not isinstance(geometry, WheelGeometry):
         raise _bad("geometry", f"must be a WheelGeometry, got {type(geometry).__name__}")
     rim = 0.5 * geometry.nominal_diameter - geometry.rim_thickness
-    raw = _squeal.sound_surface_modes(
-        geometry.outline(),
-        _positive("youngs_modulus", youngs_modulus),
-        float(poisson),
-        _positive("density", density),
-        _harmonics(harmonics),
-        _positive("f_max", f_max),
-        geometry.bore_radius,
-        _positive("mesh_size", mesh_size),
-        rim,
-    )
+    hs = _harmonics(harmonics)
+    with _bar(progress, len(hs)) as hook:
+        raw = _squeal.sound_surface_modes(
+            geometry.outline(),
+            _positive("youngs_modulus", youngs_modulus),
+            float(poisson),
+            _positive("density", density),
+            hs,
+            _f_max(f_max),
+            geometry.bore_radius,
+            _positive("mesh_size", mesh_size),
+            rim,
+            progress=hook,
+        )
     return pl.DataFrame({k: np.asarray(v) if k != "type" else list(v) for k, v in raw.items()})
 
 

@@ -50,9 +50,19 @@ def write_wav(path, pressure, sample_rate: int = 44100, *, subtype: str = "PCM_2
     p = _finite_array("pressure", pressure, 1)
     if subtype not in ("PCM_16", "PCM_24"):
         raise _bad("subtype", f"must be 'PCM_16' or 'PCM_24', got {subtype!r}")
+    if isinstance(sample_rate, bool) or not isinstance(sample_rate, (int, np.integer)) \
+            or not 1000 <= sample_rate <= 384_000:
+        raise _bad("sample_rate", f"must be an integer in 1000..=384000 Hz, got {sample_rate!r}")
+    headroom = _scalar("headroom_db", headroom_db, low=0.0, high=60.0)
+    target = Path(path)
+    if not target.parent.is_dir():
+        raise _bad("path", f"{target}: the folder {target.parent} does not exist")
     peak = float(np.max(np.abs(p))) if p.size else 0.0
-    full_scale = peak * 10 ** (headroom_db / 20.0) if peak > 0 else 1.0
-    sf.write(str(Path(path)), p / full_scale, int(sample_rate), subtype=subtype)
+    full_scale = peak * 10 ** (headroom / 20.0) if peak > 0 else 1.0
+    try:
+        sf.write(str(target), p / full_scale, int(sample_rate), subtype=subtype)
+    except (RuntimeError, OSError, sf.LibsndfileError) as e:  # type: ignore[attr-defined]
+        raise _bad("path", f"cannot write {target} as WAV ({e})") from None
     return full_scale
 
 
