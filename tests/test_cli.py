@@ -179,10 +179,14 @@ def test_cli_geometry_command(monkeypatch, capsys):
     assert code == 2 and "--step" in err and err.count("\n") == 1
 
 
-def test_cli_reproduce_prints_table3_and_the_summary(tmp_path, monkeypatch):
+def test_cli_reproduce_prints_a_verdict_per_case(tmp_path, monkeypatch):
+    """The console has one verdict line per case (probability with its interval); Table 3 and
+    the summary are in the files, named once (issue 28)."""
     monkeypatch.setenv("SQUEAL_CACHE", str(tmp_path / "cache"))
     r = CliRunner().invoke(cli, ["reproduce", "--paper-inputs", "--runs", "2", "--no-progress", "--no-figures",
                                  "--time-domain", "0", "--out", str(tmp_path / "o")])
     assert r.exit_code == 0, r.output
-    assert "Table 3" in r.output and "squealing_runs" in r.output and "Case 3" in r.output
+    for c in ("Case 1", "Case 2", "Case 3"):
+        assert any(ln.startswith(f"{c}:") and "P = " in ln for ln in r.output.splitlines()), r.output
+    assert "table3.parquet" in r.output
     assert (tmp_path / "o" / "summary.parquet").is_file() and not list((tmp_path / "o").glob("*.png"))

@@ -185,15 +185,16 @@ def test_no_figures_writes_tables_only(tmp_path, monkeypatch):
         assert (tmp_path / "o" / f"{c.replace(' ', '_').lower()}_passby.wav").stat().st_size > 100_000
 
 
-def test_run_edited_case_prints_paper_values_only_for_the_papers_points(tmp_path, monkeypatch):
+def test_run_edited_case_has_paper_values_only_for_the_papers_points(tmp_path, monkeypatch):
     monkeypatch.setenv("SQUEAL_CACHE", str(tmp_path / "cache"))
     edited = tmp_path / "case.toml"
     edited.write_text(case.example_text().replace("friction = 0.35\n", "friction = 0.5\n", 1))
     r = CliRunner().invoke(cli, ["run", str(edited), "--paper-inputs", "--runs", "2", "--threads", "1",
                                  "--no-progress", "--no-figures", "--time-domain", "0", "--out", str(tmp_path / "o")])
     assert r.exit_code == 0, r.output
-    assert "paper_Case 1" not in r.output and "paper_Case 2" in r.output and "paper_Case 3" in r.output
-    assert "no paper values for Case 1" in r.output
+    t3 = pl.read_parquet(tmp_path / "o" / "table3.parquet")
+    has_paper = t3.filter(pl.col("quantity") == "normal_force").select("case", pl.col("paper").is_not_null())
+    assert dict(has_paper.iter_rows()) == {"Case 1": False, "Case 2": True, "Case 3": True}
     assert (tmp_path / "o" / "probability.parquet").is_file() and not list((tmp_path / "o").glob("*.png"))
 
 

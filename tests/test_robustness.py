@@ -302,9 +302,9 @@ def test_cli_bounds(argv, says, monkeypatch, capsys, tmp_path):
 
 
 @pytest.mark.parametrize("edit, key", [
-    (("friction = 0.4", "friction = 0.4\n\n[[cases]]\nname = \"Case 1\"\nspeed = 10.0\nfriction = 0.3"),
-     "cases[3].name"),
-    (("[squeal]", "[squeal]\nf_max = 1e9"), "squeal.f_max"),
+    (("low_order_damping = [1e-3, 1e-2]", "low_order_damping = [1e-3, 1e-2]\n\n[[cases]]\nname = \"Case 3\"\n"
+      "speed = 10.0\nfriction = 0.3"), "cases[0].name"),
+    (("f_max = 10000.0", "f_max = 1e9"), "squeal.f_max"),
     (("radius = 300.0", "radius = 1.0"), "track.radius"),
     (("runs = 50", "runs = 1000000000"), "monte_carlo.runs"),
 ])

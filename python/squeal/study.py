@@ -257,9 +257,9 @@ def run(study: Study, out: str | Path, *, paper_inputs: bool = False, threads: i
     out.mkdir(parents=True, exist_ok=True)
     n_runs = study.runs if runs is None else runs
     check_runs(study, n_runs)
-    echo(f"{len(study.cases)} case(s), {n_runs} runs each; wheel "
-         f"{study.modal_table or study.wheel + ' (FE, cached)'}; rail {study.rail}; directions "
-         f"{','.join(study.directions)}; rotation {'on' if study.rotation else 'off'}")
+    echo(f"{len(study.cases)} case(s) x {n_runs} runs; wheel {study.modal_table or study.wheel + ' (FE, cached)'}; "
+         f"rail {study.rail}; {len(study.directions)} contact directions; "
+         f"{'rolling' if study.rotation else 'standing'} wheel")
     table = modal_table(study, out, progress=progress)
     bars = _progress.enabled(progress)
     steadies: dict[str, Steady] = {}
@@ -338,9 +338,10 @@ def top_modes(inst: pl.DataFrame, k: int = 3) -> pl.DataFrame:
 
 def case_lines(study: Study, op: OperatingPoint, s: Steady, runs: pl.DataFrame, inst: pl.DataFrame,
                td: pl.DataFrame | None, levels: dict) -> list[str]:
-    """What a reader needs of one case, in at most four lines under 100 characters: the
-    state, the verdict with its probability and Wilson interval, the top three modes, the
-    time-domain winner and the sound level. The rest is in the files."""
+    """What a reader needs of one case, in at most six lines of at most 100 characters: the
+    state and the verdict with its probability and Wilson interval, the top three modes with
+    frequency and mechanism, the time-domain winner and the sound level. The rest is in the
+    files."""
     done = runs.filter(pl.col("n_unstable") >= 0)
     k, n = int((done["n_unstable"] > 0).sum()), done.height
     low, high = outputs.wilson(pl.lit(k), pl.lit(n)) if n else (pl.lit(math.nan), pl.lit(math.nan))
@@ -350,19 +351,20 @@ def case_lines(study: Study, op: OperatingPoint, s: Steady, runs: pl.DataFrame, 
     lines = [f"{op.name}: {op.speed * KMH:.0f} km/h, mu {op.friction:g}, N {s.normal_force / 1e3:.1f} kN, "
              f"kappa {s.kappa:.4f} -> {verdict}: P = {k}/{n} = {k / max(n, 1):.2f} [{lo:.2f}, {hi:.2f}]"
              + (f", {failed} failed" if failed else "")]
-    top = top_modes(inst)
-    if top.height:
-        lines.append("  modes: " + "; ".join(f"{r['mode_label']} {r['frequency']:.0f} Hz {r['mechanism']} x{r['runs']}"
-                                            for r in top.iter_rows(named=True)))
+    for r in top_modes(inst).iter_rows(named=True):
+        lines.append(f"  {r['mode_label']} at {r['frequency']:.0f} Hz: {r['mechanism'].replace('_', ' ')}, "
+                     f"unstable in {r['runs']} of {n} runs")
     if td is not None and td.height:
         row = td.filter(pl.col("state") == "fastest run").row(0, named=True) if (td["state"] == "fastest run").any() \
             else td.row(0, named=True)
-        band = "" if row["winner_in_band"] else f" (outside the frequency domain's {row['fd_band']})"
-        grows = "grows" if row["growth_rate"] > 0 else "decays"
+        band = "" if row["winner_in_band"] else f", outside the sweep's {row['fd_band']}"
+        grows = "grows at" if row["growth_rate"] > 0 else "decays at"
         lines.append(f"  time domain ({row['state']}): {row['winning_label']} at {row['dominant_frequency']:.0f} Hz "
-                     f"{grows} {row['growth_rate']:.1f} 1/s{band}"
-                     + (f"; L_pA,max {levels['L_pA_max']:.1f} dB(A)" if "L_pA_max" in levels else ""))
-    return lines
+                     f"{grows} {abs(row['growth_rate']):.1f} 1/s{band}")
+    if "L_pA_max" in levels:
+        lines.append(f"  sound at 7.5 m: L_pA,max {levels['L_pA_max']:.1f} dB(A), "
+                     f"{levels['excess_over_squeal_free']:+.1f} dB over the squeal-free pass-by")
+    return [ln if len(ln) <= 100 else ln[:99] + "…" for ln in lines]
 
 
 def _time_domain(study: Study, op: OperatingPoint, s: Steady, table: Path, runs: pl.DataFrame,

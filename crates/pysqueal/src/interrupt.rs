@@ -14,7 +14,14 @@ pub const POLL: Duration = Duration::from_millis(50);
 /// Run `f` on a worker thread (it polls `token` and ticks it per unit of work) while this
 /// thread checks the signals every [`POLL`] and calls `hook(done)` when `token.done()` grows.
 /// For work that runs on other threads (rayon), where the signal check cannot be inline.
-pub fn watched<T, F>(py: Python<'_>, token: &Interrupt, hook: Option<&Py<PyAny>>, f: F) -> PyResult<T>
+/// `token` should be [`Interrupt::gated`] on this thread when there is a hook: each unit then
+/// waits for the hook, which so runs at a known unit of work.
+pub fn watched<T, F>(
+    py: Python<'_>,
+    token: &Interrupt,
+    hook: Option<&Py<PyAny>>,
+    f: F,
+) -> PyResult<T>
 where
     T: Send,
     F: FnOnce() -> BindResult<T> + Send,
@@ -44,14 +51,33 @@ where
             if let Err(e) = check {
                 token.set();
                 failure = Some(e);
+            } else {
+                token.ack(done);
             }
         }
-        let r = worker.join().unwrap_or_else(|_| Err(BindError::Panic("worker thread".into())));
+        let r = worker
+            .join()
+            .unwrap_or_else(|_| Err(BindError::Panic("worker thread".into())));
+        if failure.is_none() && r.is_ok() && token.done() > seen {
+            // the last units finished between two polls: the bar reaches its end
+            if let Some(h) = hook {
+                failure = h.call1(py, (token.done(),)).err();
+            }
+        }
         match failure {
             Some(e) => Err(e),
             None => r.map_err(PyErr::from),
         }
     })
+}
+
+/// The token of a watched call: gated on this thread when a hook will watch it.
+pub fn token(hooked: bool) -> Interrupt {
+    if hooked {
+        Interrupt::gated(std::thread::current())
+    } else {
+        Interrupt::default()
+    }
 }
 
 /// A monitor for work that runs on this thread with the GIL released: called at a bounded

@@ -16,7 +16,6 @@ use wheelfe::surface::surface_modes;
 
 use crate::error::BindError;
 use crate::interrupt::watched;
-use squeal_core::Interrupt;
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sound_surface_modes, m)?)?;
@@ -42,7 +41,7 @@ fn sound_surface_modes<'py>(
     progress: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let pts = crate::wheel::outline_points(&outline).map_err(BindError::from)?;
-    let token = Interrupt::default();
+    let token = crate::interrupt::token(progress.is_some());
     let t = token.clone();
     let modes = watched(py, &token, progress.as_ref(), move || {
         let outline = Outline::new(&pts)?;

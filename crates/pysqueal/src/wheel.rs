@@ -12,7 +12,9 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use squeal_core::Named;
 use squeal_core::modal::{ModalTable, Mode, ModeFamily, ModeType, RotationBlock, TreadPoint};
-use wheelfe::analysis::{Analysis, axisymmetric_modes, campbell_diagram, wheel_modes_interruptible};
+use wheelfe::analysis::{
+    Analysis, axisymmetric_modes, campbell_diagram, wheel_modes_interruptible,
+};
 use wheelfe::assembly::Boundary;
 use wheelfe::element::Material;
 use wheelfe::mesh::Mesh;
@@ -240,7 +242,7 @@ fn wheel_axisymmetric_modes<'py>(
     progress: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let pts = outline_points(&outline).map_err(BindError::from)?;
-    let token = Interrupt::default();
+    let token = crate::interrupt::token(progress.is_some());
     let t = token.clone();
     let a = watched(py, &token, progress.as_ref(), move || {
         let outline = Outline::new(&pts)?;
@@ -282,7 +284,7 @@ fn wheel_campbell<'py>(
     progress: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let pts = outline_points(&outline).map_err(BindError::from)?;
-    let token = Interrupt::default();
+    let token = crate::interrupt::token(progress.is_some());
     let t = token.clone();
     let rows = watched(py, &token, progress.as_ref(), move || {
         let outline = Outline::new(&pts)?;
@@ -349,7 +351,7 @@ fn wheel_geometry_modes<'py>(
     progress: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let g = geometry_from_dict(geometry)?;
-    let token = Interrupt::default();
+    let token = crate::interrupt::token(progress.is_some());
     let t = token.clone();
     let a = watched(py, &token, progress.as_ref(), move || {
         let damping = Damping {

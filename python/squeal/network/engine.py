@@ -247,7 +247,10 @@ def run_map(curves: list[Curve], cfg: NetworkConfig, out: str | Path, *, engine:
     todo = [c for c in curves if c.curve_id not in done]
     from tqdm.auto import tqdm
 
-    with tqdm(total=len(curves), initial=len(done), desc="squeal map", unit="curve", disable=not progress) as bar:
+    from squeal._progress import enabled
+
+    with tqdm(total=len(curves), initial=len(done), desc="squeal map", unit="curve",
+              disable=not enabled(progress)) as bar:
         if todo:
             if engine == "local":
                 _run_local(todo, cfg, out, workers, bar)
