@@ -200,20 +200,51 @@ d,360,0.1,left,60,15.0,60E1
 """
 
 
-def _marked(marker: str) -> list[int]:
-    """PIDs of live processes whose environment carries ``marker`` (the driver's children)."""
-    out = []
+def _stats() -> dict[int, tuple[int, str, str]]:
+    """pid -> (parent, start time, state) of every process (Linux /proc)."""
+    out = {}
     for d in Path("/proc").iterdir():
-        if not d.name.isdigit() or int(d.name) == os.getpid():
-            continue
-        try:
-            if marker.encode() in (d / "environ").read_bytes():
-                stat = (d / "stat").read_text()
-                if stat.rsplit(")", 1)[1].split()[0] != "Z":  # a zombie has ended
-                    out.append(int(d.name))
-        except OSError:
-            continue
+        if d.name.isdigit():
+            try:
+                rest = (d / "stat").read_text().rsplit(")", 1)[1].split()
+                out[int(d.name)] = (int(rest[1]), rest[19], rest[0])
+            except (OSError, IndexError, ValueError):
+                continue
     return out
+
+
+def _run_watched(argv, env) -> tuple[int, str, dict[int, str]]:
+    """Run the CLI, remembering every descendant it ever had (pid -> start time): a process
+    that outlives the driver is re-parented, so it must be known before."""
+    p = subprocess.Popen(argv, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    seen: dict[int, str] = {}
+    while p.poll() is None:
+        st = _stats()
+        tree, grew = {p.pid}, True
+        while grew:
+            kids = {q for q, (pp, _, _) in st.items() if pp in tree and q not in tree}
+            grew = bool(kids)
+            tree |= kids
+        seen.update({q: st[q][1] for q in tree - {p.pid}})
+        time.sleep(0.05)
+    return p.returncode, p.stderr.read(), seen
+
+
+def _alive(seen: dict[int, str]) -> list[int]:
+    st = _stats()
+    return [q for q, start in seen.items() if q in st and st[q][1] == start and st[q][2] != "Z"]
+
+
+def _left_after(seen: dict[int, str], seconds: float = 5.0) -> list[int]:
+    """The remembered processes still alive after waiting at most ``seconds`` for them (a bound
+    on their death, polled; not a timing assertion). Any left are killed, then reported."""
+    deadline = time.monotonic() + seconds
+    while _alive(seen) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    left = _alive(seen)
+    for q in left:
+        os.kill(q, signal.SIGKILL)
+    return left
 
 
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc; PR_SET_PDEATHSIG is Linux")
@@ -224,19 +255,15 @@ def test_map_driver_signals_end_the_workers(tmp_path, cache, sig, code):
     5 s deadline (a bound on a process's death, not a timing assertion)."""
     net = tmp_path / "net.csv"
     net.write_text(NET)
-    marker = f"SQUEAL_TEST_MARK={tmp_path}"
-    env = {**os.environ, "PYTHONPATH": str(ROOT / "python"), "SQUEAL_TEST_MARK": str(tmp_path),
-           "SQUEAL_NETWORK_TEST_SIGNAL_DRIVER": f"b:{sig}"}
-    r = subprocess.run([sys.executable, "-m", "squeal", "map", str(net), "--workers", "2", "--runs", "2",
-                        "--scenarios", "dry", "--no-progress", "--no-figures", "--out", str(tmp_path / "o")],
-                       env=env, capture_output=True, text=True, timeout=600)
-    assert r.returncode == code, r.stderr
+    env = {**os.environ, "PYTHONPATH": str(ROOT / "python"), "SQUEAL_NETWORK_TEST_SIGNAL_DRIVER": f"b:{sig}"}
+    code_, err, seen = _run_watched([sys.executable, "-m", "squeal", "map", str(net), "--workers", "2", "--runs",
+                                     "2", "--scenarios", "dry", "--no-progress", "--no-figures", "--out",
+                                     str(tmp_path / "o")], env)
+    assert code_ == code, err
     if sig != "SIGKILL":
-        assert r.stderr.strip().splitlines()[-1] == "aborted" and "Traceback" not in r.stderr
-    deadline = time.monotonic() + 5.0
-    while _marked(marker) and time.monotonic() < deadline:
-        time.sleep(0.1)
-    assert _marked(marker) == []
+        assert err.strip().splitlines()[-1] == "aborted" and "Traceback" not in err
+    assert len(seen) >= 2  # the workers (and multiprocessing's resource tracker) were seen
+    assert _left_after(seen) == []
     assert not (tmp_path / "o" / "risk" / "curve_id=d").exists()  # nothing ran after the signal's curve
 
 
@@ -268,7 +295,8 @@ def test_map_refusals(tmp_path, extra, says, monkeypatch, capsys):
     net = tmp_path / "net.csv"
     net.write_text(NET)
     code, err = _main(monkeypatch, capsys, "map", str(net), "--out", str(tmp_path / "o"), *extra)
-    assert code == 2 and says in err and err.count("\n") == 1, err
+    assert code == 2 and says in err and "Traceback" not in err, err
+    assert err.count("\n") == 1 or "Error: Invalid value" in err  # ours: one line; click's: its usage
 
 
 def _main(monkeypatch, capsys, *argv):
@@ -317,7 +345,7 @@ def test_case_file_bounds(edit, key):
 
 def test_case_file_speed_bound():
     text = case.example_text()
-    i = text.index("speed = ")
+    i = text.index("speed = 16.666667")
     j = text.index("\n", i)
     with pytest.raises(InputError, match=r"cases\[0\].speed"):
         case.parse(text[:i] + "speed = 1e9" + text[j:], "x.toml")
@@ -403,7 +431,7 @@ def test_time_domain_states_the_band():
     assert {"winner_in_band", "fd_band"} <= set(outputs.UNITS)
 
 
-def test_geometry_command(tmp_path, monkeypatch, capsys):
+def test_geometry_command(tmp_path, monkeypatch, capsys, refdir):
     r = CliRunner().invoke(cli, ["geometry", "--help"])
     assert ".whl" not in r.output and "--units" in r.output
     out = tmp_path / "g.parquet"
@@ -414,9 +442,11 @@ def test_geometry_command(tmp_path, monkeypatch, capsys):
     assert set(outputs.units_of(out)) == set(t.columns)
     assert sorted(set(t["lateral_shift"].to_list())) == [-0.002, 0.0, 0.002]
     assert not any(str(v).startswith("-0.0") and v == 0 for v in t["lateral_shift"])
-    # a rail file given as --wheel: blamed on the file, not on `lateral_shift`
-    code, err = _main(monkeypatch, capsys, "geometry", "--wheel", str(_rail_csv(tmp_path)))
-    assert code == 2 and "--wheel" in err and "Traceback" not in err, err
+    # a rail file given as --wheel, a gauge the wheelset does not fit: blamed on what was given
+    code, err = _main(monkeypatch, capsys, "geometry", "--wheel", str(refdir / "MBench_UIC60_v3.ban"))
+    assert code == 2 and "--wheel" in err and not err.startswith("error: invalid argument `lateral_shift`"), err
+    code, err = _main(monkeypatch, capsys, "geometry", "--gauge", "1.0")
+    assert code == 2 and err.startswith("error: --gauge 1.0 m"), err
     # millimetre CSV with --units mm
     mm = tmp_path / "s1002_mm.csv"
     s = squeal.profiles.s1002()
@@ -424,13 +454,6 @@ def test_geometry_command(tmp_path, monkeypatch, capsys):
     r = CliRunner().invoke(cli, ["geometry", "--wheel", str(mm), "--units", "mm", "--min-shift", "0",
                                  "--max-shift", "0", "--step", "0.001"])
     assert r.exit_code == 0, r.output
-
-
-def _rail_csv(tmp_path: Path) -> Path:
-    p = tmp_path / "rail.csv"
-    r = squeal.profiles.rail_60e1()
-    np.savetxt(p, np.column_stack([r.y, r.z]), delimiter=",")
-    return p
 
 
 # --- console ----------------------------------------------------------------------------------
@@ -446,11 +469,11 @@ def test_progress_off_without_a_terminal(capsys):
     assert seen == [0.5] and "\r" not in capsys.readouterr().err
 
 
-def test_cli_reproduce_console_is_short(tmp_path, small_table):
+def test_cli_reproduce_console_is_short(tmp_path, cache):
     """`squeal reproduce`'s console: at most 30 lines, none over 100 characters, no bar frames
     in a log; every case has its verdict with its interval."""
     r = _squeal("reproduce", "--paper-inputs", "--runs", "2", "--time-domain", "0.02", "--no-figures",
-                "--out", str(tmp_path / "o"), env={"SQUEAL_CACHE": str(tmp_path / "cache")})
+                "--out", str(tmp_path / "o"), env={"SQUEAL_CACHE": str(cache)})
     assert r.returncode == 0, r.stderr
     lines = r.stdout.splitlines()
     assert len(lines) <= 30 and max(map(len, lines)) <= 100, r.stdout
@@ -468,3 +491,20 @@ def test_readme_is_a_front_page():
     assert len(text.splitlines()) <= 250
     for doc in ("docs/results.md", "docs/speed.md", "docs/validation.md"):
         assert doc in text and (ROOT / doc).is_file()
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+def test_ray_map_driver_sigkill_leaves_no_process(tmp_path, cache):
+    """Ray: after SIGKILL of the driver (sent by the task of curve `b`), no process the run
+    started (raylet, GCS, agents, workers) is left 5 s later."""
+    pytest.importorskip("ray")
+    net = tmp_path / "net.csv"
+    net.write_text(NET)
+    env = {**os.environ, "PYTHONPATH": str(ROOT / "python"), "SQUEAL_NETWORK_TEST_SIGNAL_DRIVER": "b:SIGKILL"}
+    env.pop("RAY_ADDRESS", None)
+    code, err, seen = _run_watched([sys.executable, "-m", "squeal", "map", str(net), "--engine", "ray", "--runs",
+                                    "2", "--scenarios", "dry", "--no-progress", "--no-figures", "--out",
+                                    str(tmp_path / "o")], env)
+    assert code == -9, err
+    assert len(seen) >= 3  # raylet, GCS, workers
+    assert _left_after(seen) == []

@@ -54,8 +54,10 @@ def _scalar(name: str, value, *, positive: bool = False, low: float | None = Non
         raise _bad(name, f"must be a number, got {value!r}") from None
     if not math.isfinite(v) or (positive and v <= 0):
         raise _bad(name, f"must be finite{' and > 0' if positive else ''}, got {value!r}")
-    if (low is not None and v < low) or (high is not None and v > high):
-        raise _bad(name, f"must be in [{low:g}, {high:g}], got {value!r}")
+    if low is not None and v < low:
+        raise _bad(name, f"must be >= {low:g}, got {value!r}")
+    if high is not None and v > high:
+        raise _bad(name, f"must be <= {high:g}, got {value!r}")
     return v
 
 

@@ -171,7 +171,9 @@ def geometry(min_shift, max_shift, step, wheel_file, rail_file, units, gauge, ya
         t = contact.geometry_table(wheel, rail, shifts, yaw=yaw, gauge=gauge)
     except InputError as e:
         msg = str(e).replace("`yaw`", "--yaw").replace("`gauge`", "--gauge")
-        if "lateral_shift" in msg:  # the solver's failure, not a bad shift range
+        if "back_to_back" in msg:
+            msg = f"--gauge {gauge} m: the wheelset does not fit on this track ({e})"
+        elif "lateral_shift" in msg:  # the solver's failure, not a bad shift range
             msg = (f"no two-wheel contact for --wheel {wheel_file or 'S1002'} on --rail {rail_file or '60E1'} "
                    f"at --gauge {gauge} m, --yaw {yaw} rad over the shifts {min_shift}..{max_shift} m ({e})")
         raise InputError(msg) from None
@@ -369,9 +371,9 @@ def main() -> None:
     signal.signal(signal.SIGTERM, _on_sigterm)
     try:
         cli(standalone_mode=False)
-    except click.exceptions.Abort:  # click's own Ctrl-C (e.g. at a prompt)
+    except click.exceptions.Abort as e:  # click turns KeyboardInterrupt into Abort (from it)
         click.echo("aborted", err=True)
-        sys.exit(130)
+        sys.exit(143 if isinstance(e.__cause__ or e.__context__, Terminated) else 130)
     except click.ClickException as e:
         e.show()
         sys.exit(e.exit_code)

@@ -344,8 +344,11 @@ def case_lines(study: Study, op: OperatingPoint, s: Steady, runs: pl.DataFrame, 
     files."""
     done = runs.filter(pl.col("n_unstable") >= 0)
     k, n = int((done["n_unstable"] > 0).sum()), done.height
-    low, high = outputs.wilson(pl.lit(k), pl.lit(n)) if n else (pl.lit(math.nan), pl.lit(math.nan))
-    lo, hi = pl.select(low, high).row(0) if n else (math.nan, math.nan)
+    if n:
+        low, high = outputs.wilson(pl.lit(float(k)), pl.lit(float(n)))
+        lo, hi = pl.select(low.alias("low"), high.alias("high")).row(0)
+    else:
+        lo, hi = math.nan, math.nan
     failed = runs.height - n
     verdict = "squeals" if k else "stable"
     lines = [f"{op.name}: {op.speed * KMH:.0f} km/h, mu {op.friction:g}, N {s.normal_force / 1e3:.1f} kN, "

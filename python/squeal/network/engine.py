@@ -167,6 +167,8 @@ def _run_ray(todo, cfg, out, address, bar) -> None:
         raise InputError("--engine ray: ray is not installed (pip install 'squeal[ray]')") from None
     if not ray.is_initialized():
         check_ray_address(address)
+        if address is None:
+            _start_reaper()  # a local instance's processes end with this driver, however it ends
         ray.init(address=address, log_to_driver=False)
     task = ray.remote(num_cpus=cfg.settings.threads)(curve_task)
     cfg_ref = ray.put(cfg)  # one copy in the object store for every task
@@ -189,6 +191,68 @@ def _run_ray(todo, cfg, out, address, bar) -> None:
         for ref in pending:
             ray.cancel(ref, force=True)
         raise
+
+
+_REAPER = r"""
+import os, select, signal, sys
+
+driver = int(sys.argv[1])
+
+
+def stats():
+    out = {}
+    for d in os.listdir("/proc"):
+        if d.isdigit():
+            try:
+                with open("/proc/%s/stat" % d) as f:
+                    rest = f.read().rsplit(")", 1)[1].split()
+                out[int(d)] = (int(rest[1]), rest[19])  # parent, start time (against PID reuse)
+            except (OSError, IndexError, ValueError):
+                pass
+    return out
+
+
+known = {}
+while True:
+    # the driver's descendants, remembered while it lives (an orphan's parent becomes 1)
+    st = stats()
+    tree, grew = {driver}, True
+    while grew:
+        kids = {p for p, (pp, _) in st.items() if pp in tree and p not in tree and p != os.getpid()}
+        grew = bool(kids)
+        tree |= kids
+    known.update({p: st[p][1] for p in tree - {driver}})
+    if select.select([sys.stdin], [], [], 0.5)[0] and not os.read(sys.stdin.fileno(), 1):
+        break  # EOF: the driver has ended, by exit or by SIGKILL
+for p, start in known.items():
+    now = stats().get(p)
+    if now is not None and now[1] == start:
+        try:
+            os.kill(p, signal.SIGKILL)
+        except OSError:
+            pass
+"""
+
+
+def _start_reaper() -> None:
+    """Tie a local Ray instance to this driver (Linux). Ray's raylet, GCS and workers share
+    the driver's fate, but its agents (dashboard, runtime env) outlive a SIGKILLed driver. A
+    small reaper remembers the driver's descendants (every 0.5 s) and, when a pipe whose only
+    writer is this driver closes (at exit, or by the kernel on SIGKILL), SIGKILLs those still
+    alive (the same process: its start time is checked)."""
+    global _REAPER_PIPE
+    if not sys.platform.startswith("linux") or _REAPER_PIPE is not None:
+        return
+    import subprocess
+
+    read, write = os.pipe()  # not inheritable: no other process holds the writing end
+    subprocess.Popen([sys.executable, "-c", _REAPER, str(os.getpid())], stdin=read, start_new_session=True,
+                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    os.close(read)
+    _REAPER_PIPE = write  # held open for the driver's lifetime
+
+
+_REAPER_PIPE: int | None = None
 
 
 def check_ray_address(address: str | None) -> None:
@@ -239,6 +303,8 @@ def run_map(curves: list[Curve], cfg: NetworkConfig, out: str | Path, *, engine:
     else:
         raise InputError(f"--engine: must be \"local\" or \"ray\", got {engine!r}")
     done = _prepare(out, curves, cfg, resume)
+    if os.environ.get("SQUEAL_NETWORK_TEST_SIGNAL_DRIVER"):  # the test hook's target (risk.DRIVER_HOOK)
+        os.environ["SQUEAL_TEST_DRIVER_PID"] = str(os.getpid())
     # the wheel's modal table, computed (once, cached) here before any worker needs it: workers
     # starting on a cold cache would compute it together and write the same temporary file
     from squeal import study as st

@@ -102,7 +102,8 @@ def curve_task(curve: inputs.Curve, cfg: NetworkConfig) -> dict[str, pl.DataFram
         os.kill(os.getpid(), signal.SIGKILL)
     hook = os.environ.get(DRIVER_HOOK, "")
     if hook.partition(":")[0] == curve.curve_id:  # a test: the driver gets a real signal from here
-        os.kill(os.getppid(), getattr(signal, hook.partition(":")[2]))
+        driver = int(os.environ.get("SQUEAL_TEST_DRIVER_PID") or os.getppid())  # a Ray worker's parent is raylet
+        os.kill(driver, getattr(signal, hook.partition(":")[2]))
     settings = cfg.settings
     table = st.modal_table(settings.study())
     risk, runs, inst, mitig = [], [], [], []
