@@ -176,7 +176,7 @@ def test_cli_geometry_command(monkeypatch, capsys):
     assert "lateral_shift" in r.output and "contact_angle" in r.output
     assert r.output.count("left") >= 3 and r.output.count("right") >= 3
     code, _, err = _main(monkeypatch, capsys, "geometry", "--step", "0")
-    assert code == 2 and "--step" in err and err.count("\n") == 1
+    assert code == 2 and "Invalid value for '--step'" in err and "Traceback" not in err  # click's usage error
 
 
 def test_cli_reproduce_prints_a_verdict_per_case(tmp_path, monkeypatch):

@@ -277,8 +277,7 @@ def test_map_failed_points_exit_nonzero(tmp_path, cache):
     assert r.returncode == 1 and "1 of 2 points failed" in r.stderr and "'bad'" in r.stderr
     assert "Traceback" not in r.stderr
     assert not (tmp_path / "o" / "mitigation.parquet").exists()
-    risk = tmp_path / "o" / "risk.parquet"
-    assert set(outputs.units_of(risk)) == set(pl.read_parquet_schema(risk))
+    _read_every_file(tmp_path / "o")
     r = _squeal(*args, "--allow-failures", "--resume", "--out", str(tmp_path / "o"))
     assert r.returncode == 0 and "warning: 1 of 2 points failed" in r.stderr
 
@@ -413,8 +412,7 @@ def test_simulate_outputs_have_units_and_labels(tmp_path, small_table, cache):
     files = sorted((tmp_path / "o").glob("*.parquet"))
     assert [f.name for f in files] == ["transient_history.parquet", "transient_modes.parquet",
                                        "transient_summary.parquet"]
-    for f in files:
-        assert set(outputs.units_of(f)) == set(pl.read_parquet_schema(f)), f.name
+    _read_every_file(tmp_path / "o")
     modes = pl.read_parquet(tmp_path / "o" / "transient_modes.parquet")
     assert modes["coordinate"].is_unique().all()
     for c in ("frequency", "onset_frequency", "final_frequency"):
@@ -439,7 +437,7 @@ def test_geometry_command(tmp_path, monkeypatch, capsys, refdir):
                                  "--out", str(out)])
     assert r.exit_code == 0, r.output
     t = pl.read_parquet(out)
-    assert set(outputs.units_of(out)) == set(t.columns)
+    _read_every_file(tmp_path)
     assert sorted(set(t["lateral_shift"].to_list())) == [-0.002, 0.0, 0.002]
     assert not any(str(v).startswith("-0.0") and v == 0 for v in t["lateral_shift"])
     # a rail file given as --wheel, a gauge the wheelset does not fit: blamed on what was given
@@ -481,6 +479,28 @@ def test_cli_reproduce_console_is_short(tmp_path, cache):
     for c in case.paper_study().cases:
         assert any(ln.startswith(f"{c.name}:") and "P = " in ln and "[" in ln for ln in lines), r.stdout
     assert sum("wrote" in ln for ln in lines) == 1
+    _read_every_file(tmp_path / "o")
+
+
+def _read_every_file(out: Path) -> None:
+    """Every file a command wrote can be read back: parquet with its units for every column,
+    WAV with soundfile, the modal table CSV with squeal.wheel."""
+    import soundfile as sf
+
+    files = [f for f in out.rglob("*") if f.is_file() and not f.name.startswith(".")]
+    assert files
+    for f in files:
+        if f.suffix == ".parquet":
+            assert set(outputs.units_of(f)) == set(pl.read_parquet_schema(f)), f
+        elif f.suffix == ".wav":
+            x, fs = sf.read(f)
+            assert fs == 44100 and x.size and np.all(np.isfinite(x)), f
+        elif f.suffix == ".csv":
+            assert wheel.read_modal_table(f).frequencies.height, f
+        elif f.suffix == ".json":
+            json.loads(f.read_text())
+        else:
+            assert f.suffix == ".png", f
 
 
 # --- front page -------------------------------------------------------------------------------

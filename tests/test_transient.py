@@ -135,8 +135,8 @@ def test_cli_simulate(tmp_path):
 
     path = tmp_path / "case.toml"
     path.write_text(case.example_text())
-    res = CliRunner().invoke(cli, ["simulate", str(path), "--out", str(tmp_path / "out"), "--duration", "0.002",
-                                   "--no-figures"])
+    res = CliRunner().invoke(cli, ["simulate", str(path), "--out", str(tmp_path / "out"), "--duration", "0.004",
+                                   "--no-figures"])  # 0.004 s: the shortest run with a summary
     assert res.exit_code == 0, res.output
     assert "winner" in res.output and "modal fit" in res.output
     h = pl.read_parquet(tmp_path / "out" / "transient_history.parquet")

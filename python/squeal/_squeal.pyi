@@ -7,6 +7,7 @@ def _check_positive(x: float) -> float: ...
 # --- profiles -------------------------------------------------------------------------
 
 import numpy as _np
+from collections.abc import Callable as _Callable
 from numpy.typing import NDArray as _NDArray
 
 class _Profile:
@@ -138,6 +139,7 @@ def wheel_campbell(
     mesh_size: float | None,
     centrifugal: bool,
     rim_radius: float | None,
+    progress: _Callable[[float], object] | None = None,
 ) -> dict: ...
 def wheel_axisymmetric_modes(
     outline: _np.ndarray,
@@ -152,6 +154,7 @@ def wheel_axisymmetric_modes(
     damping: float,
     damping_low_order: float,
     rim_radius: float | None,
+    progress: _Callable[[float], object] | None = None,
 ) -> dict: ...
 def wheel_geometry_modes(
     geometry: dict[str, float],
@@ -163,6 +166,7 @@ def wheel_geometry_modes(
     mesh_size: float | None,
     damping: float,
     damping_low_order: float,
+    progress: _Callable[[float], object] | None = None,
 ) -> dict: ...
 def wheel_default_geometry(name: str) -> dict[str, float]: ...
 def sound_surface_modes(
@@ -175,6 +179,7 @@ def sound_surface_modes(
     fixed_radius: float | None,
     mesh_size: float,
     rim_radius: float | None,
+    progress: _Callable[[float], object] | None = None,
 ) -> dict: ...
 def wheel_geometry_outline(geometry: dict[str, float]) -> _np.ndarray: ...
 def wheel_mesh(outline: _np.ndarray, mesh_size: float | None = None) -> tuple[_np.ndarray, _np.ndarray, float]: ...
@@ -357,6 +362,7 @@ def _transient_simulate(
     poisson: float,
     settings: tuple[float, float, float | None, float, bool, float, int, float, float],
     initial_modal_velocity: list[float] | None,
+    progress: _Callable[[float], object] | None = None,
 ) -> dict[str, object]: ...
 
 

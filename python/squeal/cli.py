@@ -78,8 +78,11 @@ def _study(study, out: Path, runs, seed, threads, paper_inputs, no_progress, no_
                     progress=not no_progress, figures=not no_figures, echo=click.echo, time_domain=time_domain)
     names = ", ".join(n for n in ("summary", "probability", "table3", "runs", "instabilities", "time_domain",
                                   "wheel_modes") if n in tables)
-    click.echo(f"wrote {out}/: {names} (.parquet; units in docs/outputs.md)"
-               + ("" if no_figures else ", figures (.png)") + (", sound (.wav)" if time_domain > 0 else ""))
+    click.echo(f"wrote {out}/")
+    click.echo(f"  tables: {names} (.parquet; columns and units: docs/outputs.md)")
+    if not no_figures or time_domain > 0:
+        click.echo("  " + ", ".join((["figures (.png)"] if not no_figures else [])
+                                    + (["sound of the squealing cases (.wav)"] if time_domain > 0 else [])))
     click.echo(f"done in {time.perf_counter() - t0:.1f} s; Table 3 beside the paper's: table3.parquet")
 
 
