@@ -275,10 +275,11 @@ def test_cli_example_network_and_map(tmp_path, monkeypatch, capsys):
         cli_mod.main()
     err = capsys.readouterr().err
     assert e.value.code == 2 and err.count("\n") == 1 and "curve_id='tight', column `radius`" in err
-    one = tmp_path / "one.csv"  # a curve that fails at once (unknown rail): the command still succeeds
-    one.write_text("\n".join(CURVES.splitlines()[0::3]) + "\n")
+    one = tmp_path / "one.csv"  # a curve that fails at once (unknown rail): exit 1 (issue 28) unless
+    one.write_text("\n".join(CURVES.splitlines()[0::3]) + "\n")  # --allow-failures
     r = CliRunner().invoke(cli_mod.cli, ["map", str(one), "--out", str(tmp_path / "m"), "--runs", "2",
-                                         "--scenarios", "dry,humid", "--no-progress", "--no-figures"])
+                                         "--scenarios", "dry,humid", "--no-progress", "--no-figures",
+                                         "--allow-failures"])
     assert r.exit_code == 0, r.output
     risk = pl.read_parquet(tmp_path / "m" / "risk.parquet")
     assert risk["scenario"].to_list() == ["dry", "humid"] and (risk["status"] == "failed").all()

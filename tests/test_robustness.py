@@ -19,7 +19,7 @@ Each item of the issue's "What was found" and the test that now holds it:
 | 4. `--time-domain nan` turns it off silently | `test_cli_bounds` (`--time-domain nan`) |
 | 4. `envelope_interval=10.0` NaN summary | `test_api_bounds` (`duration` vs 20 envelope intervals) |
 | 4. `None` reported as NaN | `test_api_bounds` (`phi=None`, `a_weighting(None)`) |
-| 5. `--runs 1e9` (CLI, API, map) | `test_cli_bounds`, `test_api_bounds` (`monte_carlo(runs=0)`), `test_network_bounds` |
+| 5. `--runs 1e9` (CLI, API, map), an ETA of 13 000 h | `test_cli_bounds`, `test_api_bounds` (`monte_carlo(runs=0)`), `test_network_bounds`, `test_map_refuses_a_request_of_more_than_a_week` |
 | 5. `example-network --curves 1e7` | `test_cli_bounds` |
 | 5. `campbell([1e9])`, `a=10 m`, `speed=1e9`, `runs=0` | `test_api_bounds` |
 | 5. `analyse` with 20 000 modes, `campbell(f_max=1e9)` | `test_api_bounds` |
@@ -528,3 +528,13 @@ def test_ray_map_driver_sigkill_leaves_no_process(tmp_path, cache):
     assert code == -9, err
     assert len(seen) >= 3  # raylet, GCS, workers
     assert _left_after(seen) == []
+
+
+def test_map_refuses_a_request_of_more_than_a_week(tmp_path, monkeypatch, capsys):
+    """Estimated up front (runs × points × the measured cost of a run / cores), with the estimate."""
+    from squeal import network as nw
+
+    net = tmp_path / "net.csv"
+    nw.example_network(60 * (os.cpu_count() or 1), 0).write_csv(net)  # > a week at 10**6 runs a point
+    code, err = _main(monkeypatch, capsys, "map", str(net), "--runs", "1000000", "--out", str(tmp_path / "o"))
+    assert code == 2 and "days" in err and "more than a week" in err and err.count("\n") == 1, err

@@ -90,6 +90,23 @@ MODES_MAX = 5_000
 """Modes of a modal wheel (the built-in wheel has ~350 below 12 kHz)."""
 
 
+RUN_COST = 0.03
+"""Core-seconds of one Monte Carlo run of the faithful default (docs/speed.md: 31.8 ms on one
+thread, dev build), for up-front time estimates."""
+TIME_MAX = 7 * 24 * 3600.0
+"""s: a request estimated to run longer than a week on this machine is refused (split it)."""
+
+
+def check_time(what: str, name: str, runs: float) -> None:
+    """Refuse up front ``runs`` Monte Carlo runs that would take longer than TIME_MAX here."""
+    import os
+
+    est = runs * RUN_COST / (os.cpu_count() or 1)
+    if est > TIME_MAX:
+        raise _bad(name, f"{what} would take about {est / 86400:.0f} days on {os.cpu_count()} cores "
+                         f"({runs:.3g} runs at {RUN_COST * 1e3:.0f} ms each), more than a week; ask for less")
+
+
 def available_memory() -> int:
     """Bytes the machine can give now (Linux MemAvailable; otherwise 4 GiB)."""
     try:

@@ -79,11 +79,12 @@ def _study(study, out: Path, runs, seed, threads, paper_inputs, no_progress, no_
     names = ", ".join(n for n in ("summary", "probability", "table3", "runs", "instabilities", "time_domain",
                                   "wheel_modes") if n in tables)
     click.echo(f"wrote {out}/")
-    click.echo(f"  tables: {names} (.parquet; columns and units: docs/outputs.md)")
+    click.echo(f"  tables (.parquet): {names}")
     if not no_figures or time_domain > 0:
         click.echo("  " + ", ".join((["figures (.png)"] if not no_figures else [])
                                     + (["sound of the squealing cases (.wav)"] if time_domain > 0 else [])))
-    click.echo(f"done in {time.perf_counter() - t0:.1f} s; Table 3 beside the paper's: table3.parquet")
+    click.echo(f"done in {time.perf_counter() - t0:.1f} s; columns and units: docs/outputs.md; "
+               "Table 3 beside the paper's: table3.parquet")
 
 
 @cli.command()
@@ -264,6 +265,10 @@ def map_(network_file, vehicles, out, engine, address, workers, runs, seed, scen
     cfg = nw.NetworkConfig(vehicles=tuple(specs), scenarios=tuple(nw.scenarios(scenarios)),
                            settings=nw.Settings(runs=runs or 50, seed=seed, wheels=wheel_list),
                            mitigate=mitigate, threshold=threshold, levers=nw.mitigation.lever_names(levers))
+    from squeal._validate import check_time
+
+    points = sum(len(c.speeds) for c in curves) * len(cfg.vehicles) * len(cfg.scenarios) * len(wheel_list)
+    check_time(f"{points} points x {cfg.settings.runs} runs", "runs", points * cfg.settings.runs)
     t0 = time.perf_counter()
     try:
         tables = nw.run_map(curves, cfg, out, engine=engine, workers=workers, resume=resume,

@@ -105,3 +105,36 @@ fn blow_up_stops_with_a_clear_message() {
         Ok(_) => panic!("expected a blow-up, the run finished"),
     }
 }
+
+/// The monitor sees every output sample; `false` stops the run at that sample with the
+/// `interrupted` input error (the binding's Ctrl-C), and nothing after it is computed.
+#[test]
+fn monitor_stops_the_run_at_its_sample() {
+    let w = wheel(&[1500.0], &[1e-3], &[[0.0, 0.08, 0.03, 0.0]]);
+    let c = Case::new(
+        w,
+        Rail::Rigid,
+        contact::mechanics::CreepModel::ShenHedrickElkins,
+        [0.0, 0.01, 0.0],
+        falling(),
+        Directions::ALL,
+    );
+    let sys = c.system();
+    let o = options(0.01, 20e3); // 200 output samples
+    let mut seen = Vec::new();
+    let e = transient::simulate_monitored(&sys, &o, &mut |t| {
+        seen.push(t);
+        seen.len() < 50
+    })
+    .unwrap_err();
+    assert_eq!(name(e), "interrupted");
+    assert_eq!(seen.len(), 50);
+    assert!((seen[49] - 50.0 / 20e3).abs() < 1e-12, "{}", seen[49]);
+    let mut all = 0;
+    transient::simulate_monitored(&sys, &o, &mut |_| {
+        all += 1;
+        true
+    })
+    .unwrap();
+    assert_eq!(all, 200);
+}
