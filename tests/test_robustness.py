@@ -538,3 +538,17 @@ def test_map_refuses_a_request_of_more_than_a_week(tmp_path, monkeypatch, capsys
     nw.example_network(60 * (os.cpu_count() or 1), 0).write_csv(net)  # > a week at 10**6 runs a point
     code, err = _main(monkeypatch, capsys, "map", str(net), "--runs", "1000000", "--out", str(tmp_path / "o"))
     assert code == 2 and "days" in err and "more than a week" in err and err.count("\n") == 1, err
+
+
+def test_a_foreign_exception_is_one_line(monkeypatch, capsys):
+    """Whatever escapes (a bug: here a polars ComputeError) is one line and exit 1, never a
+    traceback (SQUEAL_TRACEBACK=1 shows it)."""
+    from squeal import cli as cli_mod
+
+    def broken(*_a, **_k):
+        raise pl.exceptions.ComputeError("a\nlong\ntrace")
+
+    monkeypatch.setattr(cli_mod, "_study", broken)
+    monkeypatch.delenv("SQUEAL_TRACEBACK", raising=False)
+    code, err = _main(monkeypatch, capsys, "reproduce", "--no-progress")
+    assert code == 1 and err.count("\n") == 1 and "ComputeError: a" in err and "Traceback" not in err

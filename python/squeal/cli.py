@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import os
 import signal
 import sys
 import time
@@ -396,4 +397,10 @@ def main() -> None:
         sys.exit(1)
     except MemoryError:
         click.echo("error: out of memory (ask for fewer runs, curves or a shorter duration)", err=True)
+        sys.exit(1)
+    except Exception as e:  # a bug: one line for the user, the traceback on request
+        if os.environ.get("SQUEAL_TRACEBACK"):
+            raise
+        click.echo(f"error: internal error ({type(e).__name__}: {str(e).splitlines()[0] if str(e) else ''}); "
+                   "please report it (SQUEAL_TRACEBACK=1 shows the traceback)", err=True)
         sys.exit(1)
