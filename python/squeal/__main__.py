@@ -1,3 +1,3 @@
-from squeal.cli import main
+from squeal.cli import run
 
-main()
+run()

@@ -130,10 +130,10 @@ def example() -> None:
 
 
 @cli.command()
-@click.option("--min-shift", type=Finite(min=-0.05, max=0.05), default=-0.010, show_default=True,
-              help="m, -0.05 to 0.05")
-@click.option("--max-shift", type=Finite(min=-0.05, max=0.05), default=0.010, show_default=True,
-              help="m, -0.05 to 0.05")
+@click.option("--min-shift", type=Finite(min=-0.1, max=0.1), default=-0.010, show_default=True,
+              help="m, -0.1 to 0.1")
+@click.option("--max-shift", type=Finite(min=-0.1, max=0.1), default=0.010, show_default=True,
+              help="m, -0.1 to 0.1")
 @click.option("--step", type=Finite(min=1e-6, max=0.1), default=0.001, show_default=True, help="m")
 @click.option("--wheel", "wheel_file", type=click.Path(dir_okay=False), default=None,
               help="wheel profile file (SIMPACK .prw, MiniProf .whe, CSV y,z); default S1002")
@@ -375,20 +375,48 @@ def _on_sigterm(signum, frame):
     raise Terminated()
 
 
+def _abort(code: int) -> None:
+    click.echo("aborted", err=True)
+    sys.exit(code)
+
+
+def run() -> None:
+    """The `squeal` command: :func:`main`, and after an abort an immediate exit. What finished
+    is on disk by then (written before the interrupt went on) and the workers are ended; the
+    interpreter's own teardown (matplotlib, polars) can take a second on a loaded machine, so
+    it is skipped (``os._exit``) once the streams are flushed."""
+    try:
+        main()
+    except SystemExit as e:
+        if e.code in (130, 143):
+            if "multiprocessing" in sys.modules:  # its queues' semaphores, or its tracker warns
+                try:
+                    from multiprocessing import util
+
+                    util._exit_function()
+                except Exception:  # a clean-up only: the exit goes on
+                    pass
+            for stream in (sys.stdout, sys.stderr):
+                try:
+                    stream.flush()
+                except (OSError, ValueError):
+                    pass
+            os._exit(e.code)
+        raise
+
+
 def main() -> None:
     # SIGTERM stops like Ctrl-C (what finished is kept), with the shell's code for it, 143
     signal.signal(signal.SIGTERM, _on_sigterm)
     try:
         cli(standalone_mode=False)
     except click.exceptions.Abort as e:  # click turns KeyboardInterrupt into Abort (from it)
-        click.echo("aborted", err=True)
-        sys.exit(143 if isinstance(e.__cause__ or e.__context__, Terminated) else 130)
+        _abort(143 if isinstance(e.__cause__ or e.__context__, Terminated) else 130)
     except click.ClickException as e:
         e.show()
         sys.exit(e.exit_code)
     except KeyboardInterrupt as e:
-        click.echo("aborted", err=True)
-        sys.exit(143 if isinstance(e, Terminated) else 130)
+        _abort(143 if isinstance(e, Terminated) else 130)
     except (InputError, ConvergenceError) as e:  # one line, no traceback
         click.echo(f"error: {e}", err=True)
         sys.exit(2)

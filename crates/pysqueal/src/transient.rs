@@ -54,7 +54,8 @@ fn run(
             )
         })
         .collect::<contact::Result<Vec<_>>>()?;
-    let sys = System::new(&wheel, rail, contacts)?;
+    // the rail fit is monitored too (Ctrl-C); its progress is not simulated time: no milestone
+    let sys = System::new_monitored(&wheel, rail, contacts, &mut |_| monitor(0.0))?;
     let mut o = Options::new(s.0, s.1);
     o.max_step = s.2;
     o.tolerance = s.3;

@@ -39,7 +39,37 @@ fn term(w: f64, wk: f64, z: f64) -> C64 {
 
 /// Fit `rail` (beam or table) over `[f_min, f_max]` (Hz).
 pub fn modal_fit(rail: &Rail, f_min: f64, f_max: f64) -> Result<RailFit> {
-    modal_fit_with(rail, f_min, f_max, PER_DECADE, &ZETAS)
+    modal_fit_monitored(rail, f_min, f_max, &mut |_| true)
+}
+
+/// Fits already made in this process (rail, band): a fit is a pure function of them and
+/// costs seconds (2000 track mobilities), while a study simulates one rail many times.
+static FITS: std::sync::Mutex<Vec<(Rail, (f64, f64), RailFit)>> = std::sync::Mutex::new(Vec::new());
+const FITS_KEPT: usize = 8;
+
+/// [`modal_fit`], remembered per (rail, band), calling `monitor(fraction done)` after each
+/// mobility evaluation and every 100 NNLS sweeps; `false` stops the fit with
+/// [`squeal_core::Interrupt::error`].
+pub fn modal_fit_monitored(
+    rail: &Rail,
+    f_min: f64,
+    f_max: f64,
+    monitor: &mut dyn FnMut(f64) -> bool,
+) -> Result<RailFit> {
+    let lock = || FITS.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some((_, _, fit)) = lock()
+        .iter()
+        .find(|(r, b, _)| r == rail && *b == (f_min, f_max))
+    {
+        return Ok(fit.clone());
+    }
+    let fit = fit_impl(rail, f_min, f_max, PER_DECADE, &ZETAS, monitor)?;
+    let mut fits = lock();
+    if fits.len() >= FITS_KEPT {
+        fits.remove(0);
+    }
+    fits.push((rail.clone(), (f_min, f_max), fit.clone()));
+    Ok(fit)
 }
 
 /// [`modal_fit`] with `per_decade` poles per decade, each with every damping in `zetas`.
@@ -49,6 +79,17 @@ pub fn modal_fit_with(
     f_max: f64,
     per_decade: f64,
     zetas: &[f64],
+) -> Result<RailFit> {
+    fit_impl(rail, f_min, f_max, per_decade, zetas, &mut |_| true)
+}
+
+fn fit_impl(
+    rail: &Rail,
+    f_min: f64,
+    f_max: f64,
+    per_decade: f64,
+    zetas: &[f64],
+    monitor: &mut dyn FnMut(f64) -> bool,
 ) -> Result<RailFit> {
     if !(f_min > 0.0 && f_max > f_min && f_max.is_finite()) {
         return Err(Error::input(
@@ -70,15 +111,22 @@ pub fn modal_fit_with(
             .collect()
     };
     let (fit_f, check_f) = (grid(400), grid(1600));
-    let target = |f: &[f64]| -> Vec<[C64; 2]> {
+    let stopped = || squeal_core::Interrupt::error("rail modal fit");
+    let total = (fit_f.len() + check_f.len()) as f64;
+    let mut done = 0.0;
+    let mut target = |f: &[f64]| -> Result<Vec<[C64; 2]>> {
         f.iter()
             .map(|&x| {
                 let m = rail.track_mobility(x);
-                [m[1][1], m[2][2]]
+                done += 1.0;
+                if !monitor(done / total) {
+                    return Err(stopped());
+                }
+                Ok([m[1][1], m[2][2]])
             })
             .collect()
     };
-    let (y_fit, y_check) = (target(&fit_f), target(&check_f));
+    let (y_fit, y_check) = (target(&fit_f)?, target(&check_f)?);
     let mut freq = Vec::new();
     let mut zeta = Vec::new();
     let mut shapes = Vec::new();
@@ -89,7 +137,9 @@ pub fn modal_fit_with(
             &fit_f,
             &y_fit.iter().map(|y| y[d]).collect::<Vec<_>>(),
             &poles,
-        );
+            &mut || monitor(1.0),
+        )
+        .ok_or_else(stopped)?;
         // error on the denser grid
         let mut e: f64 = 0.0;
         let mut sq = 0.0;
@@ -129,7 +179,13 @@ pub fn modal_fit_with(
 }
 
 /// Non-negative least squares of the relative error: coordinate descent on `AᵀA r = Aᵀb`.
-fn nnls_fit(f: &[f64], y: &[C64], poles: &[(f64, f64)]) -> Vec<f64> {
+/// `None` if `go` says stop (checked every 100 sweeps).
+fn nnls_fit(
+    f: &[f64],
+    y: &[C64],
+    poles: &[(f64, f64)],
+    go: &mut dyn FnMut() -> bool,
+) -> Option<Vec<f64>> {
     let nk = poles.len();
     // real rows: Re and Im of term/|y| per frequency
     let mut ata = vec![0.0; nk * nk];
@@ -150,7 +206,10 @@ fn nnls_fit(f: &[f64], y: &[C64], poles: &[(f64, f64)]) -> Vec<f64> {
         }
     }
     let mut r = vec![0.0; nk];
-    for _ in 0..20_000 {
+    for sweep in 0..20_000 {
+        if sweep % 100 == 0 && !go() {
+            return None;
+        }
         let mut change: f64 = 0.0;
         for i in 0..nk {
             let g: f64 = atb[i] - (0..nk).map(|j| ata[i * nk + j] * r[j]).sum::<f64>();
@@ -162,5 +221,5 @@ fn nnls_fit(f: &[f64], y: &[C64], poles: &[(f64, f64)]) -> Vec<f64> {
             break;
         }
     }
-    r
+    Some(r)
 }

@@ -31,11 +31,23 @@ impl System {
     /// The wheel (its rotation as set on it) and rail with one nonlinear contact per wheel
     /// contact point.
     pub fn new(wheel: &WheelModes, rail: &Rail, contacts: Vec<NonlinearContact>) -> Result<Self> {
+        Self::new_monitored(wheel, rail, contacts, &mut |_| true)
+    }
+
+    /// [`System::new`] whose rail fit (seconds for a beam rail, the first time) calls
+    /// `monitor` at a bounded interval and stops when it says so
+    /// ([`fit::modal_fit_monitored`]).
+    pub fn new_monitored(
+        wheel: &WheelModes,
+        rail: &Rail,
+        contacts: Vec<NonlinearContact>,
+        monitor: &mut dyn FnMut(f64) -> bool,
+    ) -> Result<Self> {
         // Beam and table rails enter as their passive modal fit over the squeal band.
         let (fitted, rail_fit_error) = match rail {
             Rail::Rigid | Rail::Modal(_) => (None, None),
             _ => {
-                let f = fit::modal_fit(rail, FIT_BAND.0, FIT_BAND.1)?;
+                let f = fit::modal_fit_monitored(rail, FIT_BAND.0, FIT_BAND.1, monitor)?;
                 (Some(f.rail), Some(f.error))
             }
         };
