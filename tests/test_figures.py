@@ -1,6 +1,6 @@
 """Figures and outputs of the study: each figure is produced with its axes labels and legend
 entries (checked on the matplotlib Figure objects, not on pixels), probability.parquet equals
-the README's polars snippet, units are stored, and --no-figures writes the tables only."""
+docs/results.md's polars snippet, units are stored, and --no-figures writes the tables only."""
 
 import re
 from pathlib import Path
@@ -117,7 +117,7 @@ def test_figure6_probability_bars(small):
 
 
 def _readme_snippet() -> str:
-    text = (ROOT / "README.md").read_text()
+    text = (ROOT / "docs" / "results.md").read_text()
     m = re.search(r"### Post-processing with polars.*?```python\n(.*?)```", text, re.S)
     return m.group(1)
 
@@ -187,21 +187,22 @@ def test_no_figures_writes_tables_only(tmp_path, monkeypatch):
         assert (tmp_path / "o" / f"{c.replace(' ', '_').lower()}_passby.wav").stat().st_size > 100_000
 
 
-def test_run_edited_case_prints_paper_values_only_for_the_papers_points(tmp_path, monkeypatch):
+def test_run_edited_case_has_paper_values_only_for_the_papers_points(tmp_path, monkeypatch):
     monkeypatch.setenv("SQUEAL_CACHE", str(tmp_path / "cache"))
     edited = tmp_path / "case.toml"
     edited.write_text(case.example_text().replace("friction = 0.35\n", "friction = 0.5\n", 1))
     r = CliRunner().invoke(cli, ["run", str(edited), "--paper-inputs", "--runs", "2", "--threads", "1",
                                  "--no-progress", "--no-figures", "--time-domain", "0", "--out", str(tmp_path / "o")])
     assert r.exit_code == 0, r.output
-    assert "paper_Case 1" not in r.output and "paper_Case 2" in r.output and "paper_Case 3" in r.output
-    assert "no paper values for Case 1" in r.output
+    t3 = pl.read_parquet(tmp_path / "o" / "table3.parquet")
+    has_paper = t3.filter(pl.col("quantity") == "normal_force").select("case", pl.col("paper").is_not_null())
+    assert dict(has_paper.iter_rows()) == {"Case 1": False, "Case 2": True, "Case 3": True}
     assert (tmp_path / "o" / "probability.parquet").is_file() and not list((tmp_path / "o").glob("*.png"))
 
 
 def test_readme_has_a_working_polars_example_per_table(small):
     *_, out = small
-    text = (ROOT / "README.md").read_text()
+    text = (ROOT / "docs" / "results.md").read_text()
     sec = text[text.index("### Post-processing with polars"):]
     code = re.findall(r"```python\n(.*?)```", sec, re.S)[1]
     for name in ("runs", "instabilities", "probability", "summary", "table3", "wheel_modes"):

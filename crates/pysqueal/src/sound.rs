@@ -14,7 +14,8 @@ use wheelfe::modes::solve;
 use wheelfe::outline::Outline;
 use wheelfe::surface::surface_modes;
 
-use crate::error::{BindError, detached};
+use crate::error::BindError;
+use crate::interrupt::watched;
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sound_surface_modes, m)?)?;
@@ -24,7 +25,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
 /// Surface integrals of the modes of a closed (r, z) outline; see
 /// `squeal.sound.surface_modes`.
 #[pyfunction]
-#[pyo3(signature = (outline, youngs_modulus, poisson, density, harmonics, f_max, fixed_radius, mesh_size, rim_radius, geometry=None, boundary="clamped_bore"))]
+#[pyo3(signature = (outline, youngs_modulus, poisson, density, harmonics, f_max, fixed_radius, mesh_size, rim_radius, geometry=None, boundary="clamped_bore", progress=None))]
 #[allow(clippy::too_many_arguments)]
 fn sound_surface_modes<'py>(
     py: Python<'py>,
@@ -39,6 +40,7 @@ fn sound_surface_modes<'py>(
     rim_radius: Option<f64>,
     geometry: Option<&Bound<'py, PyDict>>,
     boundary: &str,
+    progress: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     use wheelfe::analysis::{RIGID_BODY_HZ, WheelBoundary};
     let pts = crate::wheel::outline_points(&outline).map_err(BindError::from)?;
@@ -57,10 +59,12 @@ fn sound_surface_modes<'py>(
             .into());
         }
     };
-    let modes = detached(py, move || {
+    let token = crate::interrupt::token(progress.is_some());
+    let t = token.clone();
+    let modes = watched(py, &token, progress.as_ref(), move || {
         let outline = Outline::new(&pts)?;
         let mesh = Mesh::new(&outline, mesh_size)?;
-        let options = crate::wheel::fe_options(harmonics, f_max, fixed_radius, rim_radius);
+        let options = crate::wheel::fe_options(harmonics, f_max, fixed_radius, rim_radius, t);
         let material = crate::wheel::material(youngs_modulus, poisson, density);
         Ok(match held {
             WheelBoundary::ClampedBore => surface_modes(&solve(&mesh, &material, &options)?),

@@ -13,7 +13,8 @@ use pyo3::types::PyDict;
 use squeal_core::Named;
 use squeal_core::modal::{ModalTable, Mode, ModeFamily, ModeType, RotationBlock, TreadPoint};
 use wheelfe::analysis::{
-    Analysis, WheelBoundary, axisymmetric_modes, campbell_diagram, wheel_modes_on,
+    Analysis, WheelBoundary, axisymmetric_modes, campbell_diagram, wheel_modes_interruptible,
+    wheel_modes_on,
 };
 use wheelfe::assembly::Boundary;
 use wheelfe::axle::Restraint;
@@ -26,6 +27,8 @@ use wheelfe::wheel::WheelGeometry;
 use wheelfe::wheelset::Wheelset;
 
 use crate::error::{BindError, detached};
+use crate::interrupt::watched;
+use squeal_core::Interrupt;
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(wheel_axisymmetric_modes, m)?)?;
@@ -200,6 +203,7 @@ pub(crate) fn fe_options(
     f_max: f64,
     fixed_radius: Option<f64>,
     rim_radius: Option<f64>,
+    interrupt: Interrupt,
 ) -> Options {
     Options {
         harmonics,
@@ -209,6 +213,7 @@ pub(crate) fn fe_options(
             fixed_nodes: Vec::new(),
         },
         rim_radius,
+        interrupt,
         ..Options::default()
     }
 }
@@ -223,7 +228,7 @@ pub(crate) fn material(youngs_modulus: f64, poisson: f64, density: f64) -> Mater
 
 /// Modes of a closed (r, z) outline; see `squeal.wheel.axisymmetric_modes`.
 #[pyfunction]
-#[pyo3(signature = (outline, youngs_modulus, poisson, density, harmonics, f_max, fixed_radius, mesh_size, points, damping, damping_low_order, rim_radius))]
+#[pyo3(signature = (outline, youngs_modulus, poisson, density, harmonics, f_max, fixed_radius, mesh_size, points, damping, damping_low_order, rim_radius, progress=None))]
 #[allow(clippy::too_many_arguments)]
 fn wheel_axisymmetric_modes<'py>(
     py: Python<'py>,
@@ -239,11 +244,14 @@ fn wheel_axisymmetric_modes<'py>(
     damping: f64,
     damping_low_order: f64,
     rim_radius: Option<f64>,
+    progress: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let pts = outline_points(&outline).map_err(BindError::from)?;
-    let a = detached(py, move || {
+    let token = crate::interrupt::token(progress.is_some());
+    let t = token.clone();
+    let a = watched(py, &token, progress.as_ref(), move || {
         let outline = Outline::new(&pts)?;
-        let options = fe_options(harmonics, f_max, fixed_radius, rim_radius);
+        let options = fe_options(harmonics, f_max, fixed_radius, rim_radius, t);
         let damping = Damping {
             low_order: damping_low_order,
             n_ge_2: damping,
@@ -263,7 +271,7 @@ fn wheel_axisymmetric_modes<'py>(
 /// Campbell diagram of a closed (r, z) outline; see `squeal.wheel.campbell`. Columns as
 /// numpy arrays / lists, one entry per speed and wave.
 #[pyfunction]
-#[pyo3(signature = (outline, rotation_speeds, youngs_modulus, poisson, density, harmonics, f_max, fixed_radius, mesh_size, centrifugal, rim_radius))]
+#[pyo3(signature = (outline, rotation_speeds, youngs_modulus, poisson, density, harmonics, f_max, fixed_radius, mesh_size, centrifugal, rim_radius, progress=None))]
 #[allow(clippy::too_many_arguments)]
 fn wheel_campbell<'py>(
     py: Python<'py>,
@@ -278,11 +286,14 @@ fn wheel_campbell<'py>(
     mesh_size: Option<f64>,
     centrifugal: bool,
     rim_radius: Option<f64>,
+    progress: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let pts = outline_points(&outline).map_err(BindError::from)?;
-    let rows = detached(py, move || {
+    let token = crate::interrupt::token(progress.is_some());
+    let t = token.clone();
+    let rows = watched(py, &token, progress.as_ref(), move || {
         let outline = Outline::new(&pts)?;
-        let options = fe_options(harmonics, f_max, fixed_radius, rim_radius);
+        let options = fe_options(harmonics, f_max, fixed_radius, rim_radius, t);
         Ok(campbell_diagram(
             &outline,
             &material(youngs_modulus, poisson, density),
@@ -330,7 +341,7 @@ fn wheel_campbell<'py>(
 /// Modes of a parametric wheel held by `boundary` (`"wheelset"`, `"wheelset_free"`,
 /// `"clamped_bore"`); see `squeal.wheel.wheel_modes`.
 #[pyfunction]
-#[pyo3(signature = (geometry, youngs_modulus, poisson, density, harmonics, f_max, mesh_size, damping, damping_low_order, boundary="wheelset"))]
+#[pyo3(signature = (geometry, youngs_modulus, poisson, density, harmonics, f_max, mesh_size, damping, damping_low_order, boundary="wheelset", progress=None))]
 #[allow(clippy::too_many_arguments)]
 fn wheel_geometry_modes<'py>(
     py: Python<'py>,
@@ -344,10 +355,13 @@ fn wheel_geometry_modes<'py>(
     damping: f64,
     damping_low_order: f64,
     boundary: &str,
+    progress: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let g = geometry_from_dict(geometry)?;
     let boundary = wheel_boundary(&g, boundary).map_err(BindError::from)?;
-    let a = detached(py, move || {
+    let token = crate::interrupt::token(progress.is_some());
+    let t = token.clone();
+    let a = watched(py, &token, progress.as_ref(), move || {
         let damping = Damping {
             low_order: damping_low_order,
             n_ge_2: damping,
@@ -360,6 +374,7 @@ fn wheel_geometry_modes<'py>(
             f_max,
             mesh_size,
             damping,
+            t,
         )?)
     })?;
     analysis_to_dict(py, &a)

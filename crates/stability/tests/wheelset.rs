@@ -20,6 +20,7 @@ fn table() -> squeal_core::modal::ModalTable {
         3000.0,
         None,
         FeDamping::default(),
+        squeal_core::Interrupt::default(),
     )
     .unwrap()
     .table

@@ -21,6 +21,9 @@ pub struct Options {
     /// Nodes with `r ≥ rim_radius` form the rim whose motion names the mode type;
     /// `None`: the outer 15 % of the radial extent.
     pub rim_radius: Option<f64>,
+    /// Checked before and after every harmonic's eigen-solve (Ctrl-C from the binding);
+    /// ticked once per finished harmonic.
+    pub interrupt: squeal_core::Interrupt,
 }
 
 impl Default for Options {
@@ -31,6 +34,7 @@ impl Default for Options {
             boundary: Boundary::free(),
             method: Method::Auto,
             rim_radius: None,
+            interrupt: squeal_core::Interrupt::default(),
         }
     }
 }
@@ -108,6 +112,7 @@ pub(crate) fn check(options: &Options) -> Result<()> {
 
 /// What solving one assembled harmonic needs besides its matrices.
 pub(crate) struct Context<'a> {
+    interrupt: &'a squeal_core::Interrupt,
     mesh: &'a Mesh,
     material: &'a Material,
     lambda_max: f64,
@@ -118,13 +123,18 @@ pub(crate) struct Context<'a> {
 }
 
 impl<'a> Context<'a> {
-    pub(crate) fn new(mesh: &'a Mesh, material: &'a Material, options: &Options) -> Result<Self> {
+    pub(crate) fn new(
+        mesh: &'a Mesh,
+        material: &'a Material,
+        options: &'a Options,
+    ) -> Result<Self> {
         let (lo, hi) = mesh_bounds(mesh);
         let rim = match options.rim_radius {
             Some(r) => contact::error::finite("rim_radius", r)?,
             None => hi - 0.15 * (hi - lo),
         };
         Ok(Context {
+            interrupt: &options.interrupt,
             mesh,
             material,
             lambda_max: (2.0 * PI * options.f_max).powi(2),
@@ -138,7 +148,11 @@ impl<'a> Context<'a> {
     /// The modes of an assembled harmonic below `f_max`, identified, and their reduced
     /// eigenvectors (M-normalised).
     pub(crate) fn modes(&self, h: &Harmonic) -> Result<(HarmonicModes, Vec<Vec<f64>>)> {
+        // Ctrl-C is seen between the eigen-solves (each one bounded by the band)
+        self.interrupt.check("wheel FE")?;
         let pairs = eigen::solve(h, self.lambda_max, self.method)?;
+        self.interrupt.check("wheel FE")?;
+        self.interrupt.tick();
         let modes = pairs
             .lambda
             .iter()

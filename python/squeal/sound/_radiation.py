@@ -125,32 +125,37 @@ def surface_modes(
     f_max: float = 12000.0,
     mesh_size: float = 0.008,
     boundary: str = "wheelset",
+    progress=False,
 ) -> pl.DataFrame:
     """The wheel FE modes (held as ``boundary`` of :func:`squeal.wheel.wheel_modes`) integrated
     over the whole outer surface (on a wheelset, less the bore, which moves with the axle):
     one row per mode of each harmonic (``n, index, frequency, type, nodal_circles``, and per
     family ``*_area`` (m²), ``*_normal_square`` = ``∫ u_n² dS`` of the 3-D mass-normalised
-    shape, m⁴/kg). The GIL is released."""
+    shape, m⁴/kg). The GIL is released; Ctrl-C and ``progress`` as in
+    :func:`squeal.wheel.axisymmetric_modes`."""
     from dataclasses import asdict
 
-    from squeal.wheel import BOUNDARIES, WheelGeometry, _harmonics, _positive
+    from squeal.wheel import BOUNDARIES, WheelGeometry, _bar, _f_max, _harmonics, _positive
 
     if not isinstance(geometry, WheelGeometry):
         raise _bad("geometry", f"must be a WheelGeometry, got {type(geometry).__name__}")
     rim = 0.5 * geometry.nominal_diameter - geometry.rim_thickness
-    raw = _squeal.sound_surface_modes(
-        geometry.outline(),
-        _positive("youngs_modulus", youngs_modulus),
-        float(poisson),
-        _positive("density", density),
-        _harmonics(harmonics),
-        _positive("f_max", f_max),
-        geometry.bore_radius,
-        _positive("mesh_size", mesh_size),
-        rim,
-        asdict(geometry),
-        boundary if boundary in BOUNDARIES else _bad_boundary(boundary),
-    )
+    hs = _harmonics(harmonics)
+    with _bar(progress, len(hs)) as hook:
+        raw = _squeal.sound_surface_modes(
+            geometry.outline(),
+            _positive("youngs_modulus", youngs_modulus),
+            float(poisson),
+            _positive("density", density),
+            hs,
+            _f_max(f_max),
+            geometry.bore_radius,
+            _positive("mesh_size", mesh_size),
+            rim,
+            asdict(geometry),
+            boundary if boundary in BOUNDARIES else _bad_boundary(boundary),
+            progress=hook,
+        )
     return pl.DataFrame({k: np.asarray(v) if k != "type" else list(v) for k, v in raw.items()})
 
 
