@@ -138,6 +138,25 @@ def mech_linearise_fastsim_falling(
     mu0: NDArray[np.float64], lambda_: NDArray[np.float64], kappa: NDArray[np.float64],
     shear_modulus: float, poisson: float, nx: int, ny: int, bound: str,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]: ...
+def _nonsteady_transfer(
+    *,
+    normal_force: float,
+    a: float,
+    b: float,
+    xi: float,
+    eta: float,
+    phi: float,
+    friction: _FrictionLaw,
+    speed: float,
+    frequencies: _np.ndarray,
+    shear_modulus: float,
+    poisson: float,
+    memory_distance: float | None = None,
+    memory_velocity: float = 1e-3,
+    ny: int = 16,
+    cells_per_wavelength: float = 8.0,
+    f_max: float = 12000.0,
+) -> dict: ...
 def mech_creep_transfer_exact(
     normal_force: float, a: float, b: float, shear_modulus: float, poisson: float,
     creepage: tuple[float, float, float], friction: _FrictionLaw, speed: float,
@@ -303,6 +322,7 @@ class _MonteCarlo:
         shear_modulus: float = ..., poisson: float = 0.3,
         linearise: _Callable[[dict[str, _Any]], tuple[float, float, float, tuple[float, ...], tuple[float, ...]]]
         | None = None,
+        contact_dynamics: str = "steady", memory_distance: float = 1e-5, memory_velocity: float = 1e-3,
     ) -> None: ...
     @property
     def python_calls(self) -> int: ...

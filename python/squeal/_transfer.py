@@ -69,6 +69,33 @@ def _exact(normal_force: float, a: float, b: float, creepage: tuple[float, float
     return np.asarray(out).reshape(-1, 3, 3, 2)
 
 
+def _fastsim(normal_force: float, a: float, b: float, creepage: tuple[float, float, float], friction: Any,
+             speed: float, frequencies: np.ndarray, shear_modulus: float, poisson: float,
+             options: dict) -> np.ndarray:
+    """The fast model: the linearised non-steady FASTSIM of every Monte Carlo run
+    (``contact::mechanics::nonsteady``; docs/mechanics.md "Non-steady rolling, fast")."""
+    known = {"ny", "cells_per_wavelength", "f_max", "memory_distance", "memory_velocity"}
+    unknown = set(options) - known
+    if unknown:
+        raise InputError(f"invalid argument `{sorted(unknown)[0]}`: not an option of model 'fastsim'")
+    md = options.get("memory_distance")
+    mv = options.get("memory_velocity")
+    if md is None and mv is not None:
+        raise InputError("invalid argument `memory_velocity`: only with `memory_distance`")
+    out = _squeal._nonsteady_transfer(
+        normal_force=normal_force, a=a, b=b, xi=creepage[0], eta=creepage[1], phi=creepage[2],
+        friction=_friction(friction), speed=speed, frequencies=frequencies, shear_modulus=shear_modulus,
+        poisson=poisson, memory_distance=None if md is None else _num("memory_distance", md),
+        memory_velocity=1e-3 if mv is None else _num("memory_velocity", mv),
+        ny=_int("ny", options.get("ny", 16), 2, 400),
+        cells_per_wavelength=_num("cells_per_wavelength", options.get("cells_per_wavelength", 8.0)),
+        f_max=_num("f_max", options.get("f_max", max(12_000.0, float(frequencies.max())))))
+    if float(frequencies.max()) > out["valid_up_to"] * 1.001:
+        warnings.warn(f"creep_transfer: the fastsim grid resolves up to {out['valid_up_to']:.0f} Hz, below "
+                      f"{float(frequencies.max()):g} Hz (raise f_max or cells_per_wavelength)", stacklevel=4)
+    return np.stack([np.asarray(out["re"]), np.asarray(out["im"])], axis=-1).reshape(-1, 3, 3, 2)
+
+
 #: Fewest steps per wavelength V/f for which H is validated (CONTACT's reference: 10 at
 #: 8.3 kHz on Case 1); below it the result is flagged with a warning.
 MIN_STEPS_PER_WAVELENGTH = 8.0
@@ -87,7 +114,7 @@ def _check_resolution(model: str, f: np.ndarray, speed: float, a: float, options
 
 #: model name → implementation ``(normal_force, a, b, (ξ, η, φ), friction, speed, frequencies,
 #: shear_modulus, poisson, options) → array [k, out, in, re/im]``. A new model is one entry.
-TRANSFER_MODELS: dict[str, Callable[..., np.ndarray]] = {"exact": _exact}
+TRANSFER_MODELS: dict[str, Callable[..., np.ndarray]] = {"exact": _exact, "fastsim": _fastsim}
 
 
 def creep_transfer(model: str, *, normal_force: float, a: float, b: float, xi: float, eta: float, phi: float,
@@ -112,6 +139,12 @@ def creep_transfer(model: str, *, normal_force: float, a: float, b: float, xi: f
     the harmonic amplitude ``delta`` = 1e-5 after ``hold`` = 3 steps, fitted over two periods:
     a slow reference). ``frequencies``: 1-D, 0 … 20 kHz. Valid while the grid resolves the
     wavelength ``V/f`` (see docs/mechanics.md).
+
+    ``model="fastsim"``: the fast non-steady model of every Monte Carlo run (linearised
+    non-steady FASTSIM, Hertz pressure, Kalker's rolling and Mindlin's shift flexibilities;
+    :class:`FallingFriction` and :class:`ExponentialFriction` act per cell on the local slip),
+    on ``ny`` (16) strips with ``cells_per_wavelength`` (8) cells per traction wavelength at
+    ``f_max`` (12 kHz); friction memory as above (none unless ``memory_distance`` is given).
     """
     if not isinstance(model, str) or model not in TRANSFER_MODELS:
         raise InputError(f"invalid argument `model`: must be one of {sorted(TRANSFER_MODELS)}, got {model!r}")

@@ -35,8 +35,9 @@ pub fn local_law(f: &FrictionLaw) -> LocalLaw {
 }
 
 /// `H(f)` of the linearised non-steady FASTSIM: `re`, `im` of shape `(n_f · 9,)` in the order
-/// frequency, output (Fx, Fy, Mz), input (ξ, η, φ), normalised by `N` (not μ0 N), plus the
-/// steady forces, the adhesion fraction and the frequency the grid resolves.
+/// frequency, output (Fx, Fy, Mz), input (ξ, η, φ), normalised by `μ0 N` (the reference
+/// runs' convention), plus the steady forces, the adhesion fraction and the frequency the
+/// grid resolves.
 #[pyfunction]
 #[pyo3(signature = (*, normal_force, a, b, xi, eta, phi, friction, speed, frequencies,
     shear_modulus, poisson, memory_distance=None, memory_velocity=1e-3, ny=16,
@@ -84,6 +85,13 @@ fn _nonsteady_transfer<'py>(
             ..NonsteadyOptions::default()
         };
         let m = NonsteadyContact::new(&patch, [xi, eta, phi], law, memory, speed, o)?;
+        let mu0 = law.mu_static();
+        if !(mu0 > 0.0) {
+            return Err(BindError::from(Error::input(
+                "friction",
+                "needs a static friction > 0",
+            )));
+        }
         let (mut re, mut im) = (
             Vec::with_capacity(9 * freqs.len()),
             Vec::with_capacity(9 * freqs.len()),
@@ -92,8 +100,8 @@ fn _nonsteady_transfer<'py>(
             let h = m.transfer(C64::new(0.0, TAU * f));
             for row in h {
                 for v in row {
-                    re.push(v.re);
-                    im.push(v.im);
+                    re.push(v.re / mu0);
+                    im.push(v.im / mu0);
                 }
             }
         }
