@@ -327,11 +327,13 @@ PAPER_DIRECTIONS = ("lateral", "normal", "spin")
 def paper_model(study: Study) -> Study:
     """``study`` with the paper's own model (the built-in case's default before the faithful one,
     kept as a named variant): lateral, normal and spin coupled, a standing wheel, the wheel's
-    modal frequencies and damping fixed."""
+    modal frequencies and damping fixed, and the quasi-static contact (the paper's linearised
+    creep slope at every frequency, ``contact_dynamics = "steady"``)."""
     from dataclasses import replace
 
     fixed = {"frequency_scatter": 0.0, "damping": None, "low_order_damping": None}
-    return replace(study, directions=PAPER_DIRECTIONS, rotation=False, ranges={**study.ranges, **fixed})
+    return replace(study, directions=PAPER_DIRECTIONS, rotation=False, ranges={**study.ranges, **fixed},
+                   contact_dynamics="steady")
 
 
 def paper_study() -> Study:
