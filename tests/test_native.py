@@ -286,8 +286,8 @@ def _check_study(tmp_path, s, paper_inputs, counts, kappas, runs):
     assert one["runs"].equals(two["runs"]) and one["instabilities"].equals(two["instabilities"])
 
 
-@pytest.mark.parametrize("paper_inputs, counts, kappas", [(True, [41, 0, 0], [0.0071, 0.0122, 0.0057]),
-                                                           (False, [36, 0, 0], [0.0075, 0.0127, 0.0066])])
+@pytest.mark.parametrize("paper_inputs, counts, kappas", [(True, [39, 0, 0], [0.0071, 0.0122, 0.0057]),
+                                                           (False, [30, 0, 0], [0.0075, 0.0127, 0.0066])])
 def test_paper_model_gives_the_readme_counts(tmp_path, monkeypatch, paper_inputs, counts, kappas):
     """The README's "paper model" row (``case.paper_model``: lateral, normal and spin coupled,
     a standing wheel, fixed modes; 50 runs, seed 0): squealing runs per case on both routes,
@@ -303,7 +303,9 @@ def test_paper_model_gives_the_readme_counts(tmp_path, monkeypatch, paper_inputs
     before: κ 0.0113 -> 0.0071), 2 -> 36 on the full chain (the x60's bodies free along the
     track: η/ξ from 1.60 to 1.88, κ 0.0073 -> 0.0075).
     Then (issue 25, the wheelset) 34 -> 25 and 2 -> 1 with the wheel on its wheelset (issue 25, docs/wheelfe.md "The
-    wheelset"; wheel.boundary = "clamped_bore" still gives 34 and 2)."""
+    wheelset"; wheel.boundary = "clamped_bore" still gives 34 and 2). Both together, and the
+    mechanism labels by cause: 39 and 30 (the paper model keeps the quasi-static contact,
+    contact_dynamics = "steady")."""
     monkeypatch.setenv("SQUEAL_CACHE", str(tmp_path / "cache"))
     _check_study(tmp_path, case.paper_model(case.paper_study()), paper_inputs, counts, kappas, 50)
 
