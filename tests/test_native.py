@@ -324,15 +324,18 @@ def test_default_model_50_runs_regression_pin(tmp_path, monkeypatch, paper_input
     _check_study(tmp_path, case.paper_study(), paper_inputs, counts, kappas, 50)
 
 
-@pytest.mark.parametrize("paper_inputs, counts, kappas", [(True, [10, 10, 4], [0.0071, 0.0122, 0.0057]),
-                                                           (False, [10, 8, 6], [0.0075, 0.0127, 0.0066])])
+@pytest.mark.parametrize("paper_inputs, counts, kappas", [(True, [10, 10, 2], [0.0071, 0.0122, 0.0057]),
+                                                           (False, [10, 10, 10], [0.0075, 0.0127, 0.0066])])
 def test_default_model_gives_the_readme_counts(tmp_path, monkeypatch, paper_inputs, counts, kappas):
     """The faithful default (all four directions, the rolling wheel with its gyroscopic terms,
     the wheel's modal uncertainty): the first 10 runs of the README's 50 (seed 0; run i uses
     ChaCha stream i, so they are the same runs), where the 50 runs give 50/50/21 and 50/46/35
     (issue 25: before the paper route's Hertz fix and the x60's longitudinal freedom,
     [10, 0, 5] and [10, 9, 6], 50/0/24 and 50/49/31; 50/40/33 and [10, 6, 6] with the
-    multi-Hertzian curving contact, before issue 17)."""
+    multi-Hertzian curving contact, before issue 17). Issues 24 and 25 together (the
+    non-steady contact, the wheelset, the paper route's Hertz fix, the x60's freedom along the
+    track): [10, 10, 2] and [10, 10, 10]; the quasi-static contact gives the same first-10
+    counts (benches/contact_dynamics_study.py --runs 10)."""
     monkeypatch.setenv("SQUEAL_CACHE", str(tmp_path / "cache"))
     _check_study(tmp_path, case.paper_study(), paper_inputs, counts, kappas, 10)
 
