@@ -170,17 +170,39 @@ fn coulomb_response_matches_contact_transient() {
 fn zero_frequency_equals_the_steady_slope() {
     // H(0) of the linear route against central differences of the steady solver (every
     // entry, spin and Mz included); the issue asks 1e-3 of μN per unit creepage.
-    for fr in [coulomb(), fallmem()] {
+    // Also a partial-slip state of the same patch (creepages × 0.3), where the contact set is
+    // held fixed by the linearisation.
+    for (fr, c0) in [
+        (coulomb(), CREEP),
+        (fallmem(), CREEP),
+        (coulomb(), CREEP.map(|c| 0.3 * c)),
+    ] {
         let mut s = setup(None);
-        let h = linear(&mut s, &fr, &[0.0])[0];
+        let st = s.steady(c0, &fr).unwrap();
+        let h = frequency_response_with(&mut s, c0, &fr, &[0.0], &TransferOptions::default())
+            .unwrap()[0];
         let mut w = 0.0_f64;
+        // In partial slip the grid's steady force is piecewise smooth (each element switching
+        // between adhesion and slip is a kink): δ = 1e-6 moves 1 element and the difference
+        // is off by 5e-4 relative; δ = 1e-8 moves none (asserted), and the slope is the
+        // fixed-contact-set derivative the linear route computes.
+        let partial = st.n_adhesion > 0;
         for input in 0..3 {
-            let d = if input == 2 { 1e-3 } else { 1e-6 };
-            let (mut cp, mut cm) = (CREEP, CREEP);
+            let d = match (partial, input) {
+                (false, 2) => 1e-3,
+                (false, _) => 1e-6,
+                (true, 2) => 1e-8 / s.grid.x_half,
+                (true, _) => 1e-8,
+            };
+            let (mut cp, mut cm) = (c0, c0);
             cp[input] += d;
             cm[input] -= d;
-            let fp = s.steady(cp, &fr).unwrap().force;
-            let fm = s.steady(cm, &fr).unwrap().force;
+            let (sp, sm) = (s.steady(cp, &fr).unwrap(), s.steady(cm, &fr).unwrap());
+            assert_eq!(
+                (sp.n_adhesion, sm.n_adhesion),
+                (st.n_adhesion, st.n_adhesion)
+            );
+            let (fp, fm) = (sp.force, sm.force);
             for out in 0..3 {
                 let fd = (fp[out] - fm[out]) / (2.0 * d) / (MU * N);
                 assert!(h[out][input].im.abs() < 1e-12);
@@ -199,8 +221,9 @@ fn zero_frequency_equals_the_steady_slope() {
             }
         }
         println!(
-            "memory {:?}: max |H(0) − steady slope| = {w:e}",
-            fr.memory.is_some()
+            "memory {:?}, adhesion {}: max |H(0) − steady slope| = {w:e}",
+            fr.memory.is_some(),
+            st.n_adhesion
         );
         // measured 4.4e-7 (Coulomb), 4.3e-7 (falling law with memory): the difference's
         // O(δ²) and the steady tolerance (1e-9 μ p_max over δ = 1e-6), so 1.2e-6.

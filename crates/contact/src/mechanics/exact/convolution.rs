@@ -26,6 +26,8 @@ pub struct Convolver {
     inv_y: Arc<dyn Fft<f64>>,
     buf: Vec<C>,
     tbuf: Vec<C>,
+    /// Second spectrum buffer of [`Convolver::apply_complex`] (allocated on first use).
+    tbuf2: Vec<C>,
     scratch: Vec<C>,
 }
 
@@ -38,6 +40,18 @@ impl fmt::Debug for Convolver {
 /// A kernel's spectrum on the padded grid.
 #[derive(Clone, Debug)]
 pub struct Spectrum(Vec<C>);
+
+impl Spectrum {
+    /// `a + c b` of two spectra of the same grid.
+    pub(crate) fn combine(a: &Spectrum, b: &Spectrum, c: f64) -> Spectrum {
+        Spectrum(a.0.iter().zip(&b.0).map(|(x, y)| x + y * c).collect())
+    }
+
+    /// `c a`.
+    pub(crate) fn scaled(a: &Spectrum, c: f64) -> Spectrum {
+        Spectrum(a.0.iter().map(|x| x * c).collect())
+    }
+}
 
 /// The inverse of the symmetric 2 × 2 kernel matrix `[[xx, xy], [xy, yy]]` wavenumber by
 /// wavenumber (the periodic deconvolution on the padded grid), as spectra for
@@ -107,6 +121,7 @@ impl Convolver {
             inv_y,
             buf: vec![C::new(0.0, 0.0); mx * my],
             tbuf: vec![C::new(0.0, 0.0); mx * my],
+            tbuf2: Vec::new(),
             scratch: vec![C::new(0.0, 0.0); ns],
         }
     }
@@ -250,6 +265,89 @@ impl Convolver {
     }
 }
 
+impl Convolver {
+    /// A complex 2-vector field `v = (vr_x + i vi_x, vr_y + i vi_y)` convolved with the complex
+    /// symmetric kernel matrix `P + iQ` (`P`, `Q` real kernels `[xx, xy, yy]`):
+    /// `re = P vr − Q vi`, `im = P vi + Q vr`, in two forward and two inverse transforms
+    /// (half of four [`Convolver::apply2`]).
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn apply_complex(
+        &mut self,
+        p: [&Spectrum; 3],
+        q: [&Spectrum; 3],
+        vr: [&[f64]; 2],
+        vi: [&[f64]; 2],
+        re: [&mut [f64]; 2],
+        im: [&mut [f64]; 2],
+    ) {
+        let (mx, my) = (self.mx, self.my);
+        self.load(vr[0], Some(vr[1]));
+        self.forward(self.ny);
+        if self.tbuf2.len() != mx * my {
+            self.tbuf2 = vec![C::new(0.0, 0.0); mx * my];
+        }
+        std::mem::swap(&mut self.tbuf, &mut self.tbuf2); // tbuf2 = Z(vr)
+        self.load(vi[0], Some(vi[1]));
+        self.forward(self.ny); // tbuf = Z(vi)
+        let half = C::new(0.5, 0.0);
+        let mhalf_i = C::new(0.0, -0.5);
+        let i1 = C::new(0.0, 1.0);
+        let [pxx, pxy, pyy] = p;
+        let [qxx, qxy, qyy] = q;
+        // the outputs at k from the fields' parts at k: (re, im) packed as re_x + i re_y, …
+        let out = |k: usize, xr: C, yr: C, xi: C, yi: C| -> (C, C) {
+            let rx = pxx.0[k] * xr + pxy.0[k] * yr - qxx.0[k] * xi - qxy.0[k] * yi;
+            let ry = pxy.0[k] * xr + pyy.0[k] * yr - qxy.0[k] * xi - qyy.0[k] * yi;
+            let ix = pxx.0[k] * xi + pxy.0[k] * yi + qxx.0[k] * xr + qxy.0[k] * yr;
+            let iy = pxy.0[k] * xi + pyy.0[k] * yi + qxy.0[k] * xr + qyy.0[k] * yr;
+            (rx + i1 * ry, ix + i1 * iy)
+        };
+        for ix in 0..mx {
+            let jx = (mx - ix) % mx;
+            for iy in 0..my {
+                let jy = (my - iy) % my;
+                let a = ix * my + iy;
+                let b = jx * my + jy;
+                if b < a {
+                    continue;
+                }
+                let (za, zb) = (self.tbuf2[a], self.tbuf2[b]);
+                let (xr, yr) = ((za + zb.conj()) * half, (za - zb.conj()) * mhalf_i);
+                let (wa, wb) = (self.tbuf[a], self.tbuf[b]);
+                let (xi, yi) = ((wa + wb.conj()) * half, (wa - wb.conj()) * mhalf_i);
+                let (ra, ia) = out(a, xr, yr, xi, yi);
+                if b != a {
+                    let (rb, ib) = out(b, xr.conj(), yr.conj(), xi.conj(), yi.conj());
+                    self.tbuf2[b] = rb;
+                    self.tbuf[b] = ib;
+                }
+                self.tbuf2[a] = ra;
+                self.tbuf[a] = ia;
+            }
+        }
+        let nx = self.nx;
+        let [imx, imy] = im;
+        self.inverse(self.ny);
+        for iy in 0..self.ny {
+            for ix in 0..nx {
+                let z = self.buf[iy * mx + ix];
+                imx[iy * nx + ix] = z.re;
+                imy[iy * nx + ix] = z.im;
+            }
+        }
+        std::mem::swap(&mut self.tbuf, &mut self.tbuf2);
+        let [rex, rey] = re;
+        self.inverse(self.ny);
+        for iy in 0..self.ny {
+            for ix in 0..nx {
+                let z = self.buf[iy * mx + ix];
+                rex[iy * nx + ix] = z.re;
+                rey[iy * nx + ix] = z.im;
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -267,6 +365,57 @@ mod tests {
             }
         }
         u
+    }
+
+    #[test]
+    fn complex_kernel_product_equals_four_real_ones() {
+        let (nx, ny) = (6, 5);
+        let k = |s: f64| {
+            move |x: i64, y: i64| {
+                s / (1.0 + (x * x) as f64 + 2.0 * (y * y) as f64) + 0.1 * s * x as f64
+            }
+        };
+        let kxy = |x: i64, y: i64| (x * y) as f64 / (1.0 + (x * x + y * y) as f64);
+        let mut c = Convolver::new(nx, ny);
+        let (pxx, pxy, pyy) = (c.spectrum(k(1.0)), c.spectrum(kxy), c.spectrum(k(0.7)));
+        let (qxx, qxy, qyy) = (
+            c.spectrum(k(0.3)),
+            c.spectrum(|x, y| 0.5 * kxy(x, y)),
+            c.spectrum(k(-0.4)),
+        );
+        let n = nx * ny;
+        let f = |a: usize, b: usize| -> Vec<f64> {
+            (0..n).map(|i| ((i * a) % b) as f64 - 2.0).collect()
+        };
+        let (vrx, vry, vix, viy) = (f(7, 11), f(3, 5), f(5, 7), f(2, 9));
+        let mut o = vec![vec![0.0; n]; 4];
+        {
+            let (a, b) = o.split_at_mut(2);
+            let (r0, r1) = a.split_at_mut(1);
+            let (i0, i1) = b.split_at_mut(1);
+            c.apply_complex(
+                [&pxx, &pxy, &pyy],
+                [&qxx, &qxy, &qyy],
+                [&vrx, &vry],
+                [&vix, &viy],
+                [&mut r0[0], &mut r1[0]],
+                [&mut i0[0], &mut i1[0]],
+            );
+        }
+        let mut t = vec![vec![0.0; n]; 8];
+        let (a, b) = t.split_at_mut(4);
+        let [t0, t1, t2, t3] = a else { unreachable!() };
+        let [t4, t5, t6, t7] = b else { unreachable!() };
+        c.apply2(&pxx, &pxy, &pxy, &pyy, &vrx, &vry, t0, t1); // P vr
+        c.apply2(&qxx, &qxy, &qxy, &qyy, &vix, &viy, t2, t3); // Q vi
+        c.apply2(&pxx, &pxy, &pxy, &pyy, &vix, &viy, t4, t5); // P vi
+        c.apply2(&qxx, &qxy, &qxy, &qyy, &vrx, &vry, t6, t7); // Q vr
+        for i in 0..n {
+            assert!((o[0][i] - (t[0][i] - t[2][i])).abs() < 1e-12);
+            assert!((o[1][i] - (t[1][i] - t[3][i])).abs() < 1e-12);
+            assert!((o[2][i] - (t[4][i] + t[6][i])).abs() < 1e-12);
+            assert!((o[3][i] - (t[5][i] + t[7][i])).abs() < 1e-12);
+        }
     }
 
     #[test]

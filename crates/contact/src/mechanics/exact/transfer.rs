@@ -26,6 +26,7 @@
 //! [`frequency_response`] returns `h[k][out][in]` for each frequency `k`, outputs
 //! `[Fx, Fy, Mz]/(μ0 N)`, inputs `[ξ, η, φ]`.
 
+use super::convolution::Spectrum;
 use super::element::{ElementLin, element_lin};
 use super::gmres::{GmresWork, Operator, gmres};
 use super::memory::{FrictionMemory, MemoryLaw};
@@ -217,6 +218,7 @@ impl Linearised {
         let k0 = [cur[0] - zinv * sh[0], cur[2] - zinv * sh[2]];
         let kup = [cu[0] - zinv * su[0], cu[2] - zinv * su[2]];
         let pressure = s.pressure.clone();
+        let op_k = s.k.clone();
         let mut op = Op {
             nx,
             ny,
@@ -227,6 +229,22 @@ impl Linearised {
             k0,
             kup,
             adhesion: true,
+            pq: {
+                let (c, s) = (&op_k.current, &op_k.shifted);
+                let comb = |a: &Spectrum, b: &Spectrum, w: f64| Spectrum::combine(a, b, w);
+                [
+                    [
+                        comb(&c.bxx, &s.bxx, -zinv.re),
+                        comb(&c.bxy, &s.bxy, -zinv.re),
+                        comb(&c.byy, &s.byy, -zinv.re),
+                    ],
+                    [
+                        Spectrum::scaled(&s.bxx, -zinv.im),
+                        Spectrum::scaled(&s.bxy, -zinv.im),
+                        Spectrum::scaled(&s.byy, -zinv.im),
+                    ],
+                ]
+            },
             buf: vec![0.0; 8 * n],
         };
         op.adhesion = op.adhesion
@@ -310,6 +328,8 @@ struct Op<'a> {
     kup: [C; 2],
     /// Adhesion elements get the deconvolution-and-transport preconditioner (`dq = dx`).
     adhesion: bool,
+    /// `K = P + iQ` of this frequency (spectra `[xx, xy, yy]`).
+    pq: [[Spectrum; 3]; 2],
     buf: Vec<f64>,
 }
 
@@ -347,60 +367,26 @@ impl Operator for Op<'_> {
     fn apply(&mut self, v: &[f64], y: &mut [f64]) {
         let n = self.nx * self.ny;
         let (re, im) = v.split_at(2 * n);
-        let (a, rest) = self.buf.split_at_mut(4 * n);
-        let (ax_r, rest_a) = a.split_at_mut(n);
-        let (ay_r, rest_a) = rest_a.split_at_mut(n);
-        let (ax_i, ay_i) = rest_a.split_at_mut(n);
-        let (sx_r, rest) = rest.split_at_mut(n);
-        let (sy_r, rest) = rest.split_at_mut(n);
-        let (sx_i, sy_i) = rest.split_at_mut(n);
-        let (c, s) = (&self.setup.k.current, &self.setup.k.shifted);
-        let conv = &mut self.setup.conv;
-        conv.apply2(
-            &c.bxx,
-            &c.bxy,
-            &c.bxy,
-            &c.byy,
-            &re[..n],
-            &re[n..],
-            ax_r,
-            ay_r,
-        );
-        conv.apply2(
-            &c.bxx,
-            &c.bxy,
-            &c.bxy,
-            &c.byy,
-            &im[..n],
-            &im[n..],
-            ax_i,
-            ay_i,
-        );
-        conv.apply2(
-            &s.bxx,
-            &s.bxy,
-            &s.bxy,
-            &s.byy,
-            &re[..n],
-            &re[n..],
-            sx_r,
-            sy_r,
-        );
-        conv.apply2(
-            &s.bxx,
-            &s.bxy,
-            &s.bxy,
-            &s.byy,
-            &im[..n],
-            &im[n..],
-            sx_i,
-            sy_i,
+        let (kr, ki) = self.buf.split_at_mut(2 * n);
+        let (kx_r, ky_r) = kr.split_at_mut(n);
+        let (kx_i, rest) = ki.split_at_mut(n);
+        let ky_i = &mut rest[..n];
+        // K = (A − z⁻¹ A_s)/dq = P + iQ, P = (A − cos ωdt A_s)/dq, Q = sin ωdt A_s/dq
+        let [p, q] = &self.pq;
+        self.setup.conv.apply_complex(
+            [&p[0], &p[1], &p[2]],
+            [&q[0], &q[1], &q[2]],
+            [&re[..n], &re[n..]],
+            [&im[..n], &im[n..]],
+            [kx_r, ky_r],
+            [kx_i, ky_i],
         );
         let d = self.lin.d;
         let mut dq = vec![C::new(0.0, 0.0); 2 * n];
+        let (kr, ki) = self.buf.split_at(2 * n);
         for m in 0..n {
-            let kx = C::new(ax_r[m], ax_i[m]) - self.zinv * C::new(sx_r[m], sx_i[m]);
-            let ky = C::new(ay_r[m], ay_i[m]) - self.zinv * C::new(sy_r[m], sy_i[m]);
+            let kx = C::new(kr[m], ki[m]);
+            let ky = C::new(kr[n + m], ki[n + m]);
             dq[m] = C::new(re[m], im[m]) - kx / d[0];
             dq[n + m] = C::new(re[n + m], im[n + m]) - ky / d[1];
         }
