@@ -184,8 +184,8 @@ fn zero_frequency_equals_the_steady_slope() {
         let mut w = 0.0_f64;
         // In partial slip the grid's steady force is piecewise smooth (each element switching
         // between adhesion and slip is a kink): δ = 1e-6 moves 1 element and the difference
-        // is off by 5e-4 relative; δ = 1e-8 moves none (asserted), and the slope is the
-        // fixed-contact-set derivative the linear route computes.
+        // is off by up to 0.039 (2.2e-4 relative); δ = 1e-8 moves none (asserted), and the
+        // slope is the fixed-contact-set derivative the linear route computes.
         let partial = st.n_adhesion > 0;
         for input in 0..3 {
             let d = match (partial, input) {
