@@ -278,7 +278,7 @@ impl Linearised {
             split(&bc, &mut b);
             let (prods, rel) = gmres(&mut op, &b, &mut x, RESTART, MAX_PRODUCTS, rtol, work);
             products += prods;
-            if !(rel <= rtol * 10.0) {
+            if rel.is_nan() || rel > rtol * 10.0 {
                 result = Err(Error::Convergence {
                     what: "exact frequency response (GMRES)".into(),
                     iterations: MAX_PRODUCTS,
