@@ -1,8 +1,8 @@
 """Service-envelope sweep of the steady-curving solve (issue 17), both built-in vehicles.
 
 Envelope: R 80-5000 m (x60 from 150 m: before issue 25 its cars were held at their arcs and
-it "lifted" a wheel below ~110-160 m; it now takes R 80 m, docs/curving.md), cant 0-0.16 m, cant deficiency <= 1.5 m/s^2, cant excess <= 1.0 m/s^2,
-mu 0.1-0.6, both directions. Each (vehicle, R, cant, mu, direction) is a chain over speed,
+it "lifted" a wheel below ~110-160 m; it now takes R 80 m, docs/curving.md), cant 0-0.16 m,
+cant deficiency <= 1.5 m/s^2, cant excess <= 1.0 m/s^2, mu 0.1-0.6, both directions. Each (vehicle, R, cant, mu, direction) is a chain over speed,
 each point warm-started from the previous one (the first from tangent track).
 Prints failures and the time per solve. Run: PYTHONPATH=python python3 benches/curving_sweep.py
 """
