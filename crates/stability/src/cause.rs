@@ -23,7 +23,30 @@ use crate::coupling::Model;
 use crate::instability::Mechanism;
 use crate::nyquist::{NyquistOptions, Scratch, nyquist};
 use num_complex::Complex64 as C64;
+use std::cell::Cell;
 use std::f64::consts::TAU;
+
+thread_local! {
+    /// Set while a fallback sweep runs: that sweep's own instabilities are only counted, so
+    /// they are not classified (which would sweep again, without end, on an FRF-table rail).
+    static IN_FALLBACK: Cell<bool> = const { Cell::new(false) };
+}
+
+/// Resets [`IN_FALLBACK`] when the fallback sweep ends.
+struct Fallback;
+
+impl Fallback {
+    fn enter() -> Self {
+        IN_FALLBACK.with(|f| f.set(true));
+        Fallback
+    }
+}
+
+impl Drop for Fallback {
+    fn drop(&mut self) {
+        IN_FALLBACK.with(|f| f.set(false));
+    }
+}
 
 const ZERO: C64 = C64::new(0.0, 0.0);
 /// Newton tolerances relative to |s| (as `crate::closed_loop`).
@@ -139,6 +162,7 @@ fn survives(full: &Model, reduced: &Model, pole: Option<C64>, frequency: f64) ->
         f_max: 2.0 * frequency,
         ..Default::default()
     };
+    let _guard = Fallback::enter();
     nyquist(reduced, &o, &mut Scratch::new(reduced.dim())).is_ok_and(|r| r.net_count > 0)
 }
 
@@ -164,6 +188,10 @@ pub fn mode_group(model: &Model, r: usize) -> Vec<usize> {
 /// The mechanism of the instability at closed-loop pole `s = growth_rate + 2πi frequency`
 /// (growth rate NaN: not solved) whose dominant wheel mode is `r` (module doc).
 pub fn classify(model: &Model, r: usize, frequency: f64, growth_rate: f64) -> Mechanism {
+    if IN_FALLBACK.with(|f| f.get()) {
+        // an instability of a fallback sweep: counted, never reported
+        return Mechanism::FallingFriction;
+    }
     let pole = growth_rate
         .is_finite()
         .then(|| C64::new(growth_rate, TAU * frequency));
