@@ -302,10 +302,13 @@ fn strip_loads_are_continuous_through_the_flange_onset() {
     }
 }
 
+/// (area, rolling extent, lateral extent) of one connected region of CONTACT's map.
+type MapRegion = (f64, f64, f64);
+
 /// CONTACT's contact area of each case: elements in contact (NCON, 0.2 × 0.2 mm) and the
 /// contact map's connected regions, each as (elements, rolling extent, lateral extent) in m²
 /// and m (rows of the map run along the rail profile, columns in the rolling direction).
-fn contact_areas(side: &str) -> Vec<(f64, Vec<(f64, f64, f64)>)> {
+fn contact_areas(side: &str) -> Vec<(f64, Vec<MapRegion>)> {
     const CELL: f64 = 0.2e-3;
     let out = reference(&format!("mbench_a22_{side}.ref_out"));
     let lines: Vec<&str> = out.lines().collect();
