@@ -44,7 +44,8 @@ pub fn modal_fit(rail: &Rail, f_min: f64, f_max: f64) -> Result<RailFit> {
 
 /// Fits already made in this process (rail, band): a fit is a pure function of them and
 /// costs seconds (2000 track mobilities), while a study simulates one rail many times.
-static FITS: std::sync::Mutex<Vec<(Rail, (f64, f64), RailFit)>> = std::sync::Mutex::new(Vec::new());
+type Remembered = Vec<(Rail, (f64, f64), RailFit)>;
+static FITS: std::sync::Mutex<Remembered> = std::sync::Mutex::new(Vec::new());
 const FITS_KEPT: usize = 8;
 
 /// [`modal_fit`], remembered per (rail, band), calling `monitor(fraction done)` after each
