@@ -41,6 +41,7 @@ fn rigid_modes_carry_the_3d_mass_normalisation() {
         boundary: Boundary::free(),
         method: Method::Lanczos,
         rim_radius: None,
+        ..Options::default()
     };
     let y_p = 0.02;
     let a = axisymmetric_modes(
