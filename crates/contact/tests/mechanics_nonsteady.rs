@@ -540,3 +540,24 @@ fn print_timing() {
         m.cell()
     );
 }
+
+#[test]
+fn print_coarse() {
+    for (law, mem) in [(LocalLaw::Coulomb { mu: MU0 }, None), (falling(), Some(Memory::REFERENCE))] {
+        let fine = model(law, mem, NonsteadyOptions { ny: 48, cells_per_wavelength: 24.0, nx_max: 2000, ..Default::default() });
+        let h0 = fine.steady_jacobian();
+        let scale = h0.iter().flatten().fold(0.0_f64, |a, v| a.max(v.abs()));
+        for (ny, cpw) in [(4usize, 4.0), (6, 4.0), (6, 5.0), (8, 6.0)] {
+            let m = model(law, mem, NonsteadyOptions { ny, cells_per_wavelength: cpw, f_max: 10000.0, ..Default::default() });
+            let mut worst: f64 = 0.0;
+            for f in [0.0, 1000.0, 3000.0, 5000.0, 8300.0, 10000.0] {
+                let s = C64::new(0.0, TAU * f);
+                let (a, b) = (m.transfer(s), fine.transfer(s));
+                for i in 0..2 { for j in 0..2 { worst = worst.max((a[i][j] - b[i][j]).norm() / scale); } }
+            }
+            let t0 = std::time::Instant::now();
+            for k in 0..200 { std::hint::black_box(m.transfer(C64::new(0.0, 100.0 * k as f64))); }
+            println!("{law:?} ny {ny} cpw {cpw}: worst {worst:.4} of max|H0| per eval {:.1} us", t0.elapsed().as_secs_f64() / 200.0 * 1e6);
+        }
+    }
+}

@@ -181,8 +181,10 @@ impl PyMonteCarlo {
                     shear_modulus,
                     poisson,
                     memory: Some(memory),
-                    // 8 strips, 6 cells per traction wavelength at f_max: within 0.7 % of a grid
-                    // three times finer (contact tests, `default_grid_converged`)
+                    // 8 strips, 6 cells per traction wavelength at f_max: against a grid three
+                    // times finer, 1.1 % of max |H(0)| with Coulomb friction and 5.9 % with the
+                    // falling law and memory (which converges slowly in the cell size); the
+                    // cost of every H(s) grows with the cells (docs/mechanics.md)
                     options: NonsteadyOptions {
                         f_max: f_max.max(1.0),
                         ny: 8,
