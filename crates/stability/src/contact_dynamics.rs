@@ -9,7 +9,10 @@
 //! slowest transit time through the patch), whose error against the exact evaluation is
 //! held by `tests/contact_dynamics.rs`.
 
-use contact::mechanics::NonsteadyContact;
+use crate::montecarlo::SampledInputs;
+use contact::Result;
+use contact::mechanics::nonsteady::law::kraft_matching_force;
+use contact::mechanics::{LinearContact, Memory, NonsteadyContact, NonsteadyOptions, Patch};
 use num_complex::Complex64 as C64;
 use std::f64::consts::TAU;
 use std::sync::{Arc, OnceLock};
@@ -202,4 +205,71 @@ impl PartialEq for ContactDynamics {
     fn eq(&self, o: &Self) -> bool {
         self.law == o.law && self.f_max == o.f_max && self.df == o.df && self.table == o.table
     }
+}
+
+/// How each run's contact responds in frequency.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ContactDynamicsChoice {
+    /// Quasi-static: the run's linearisation `J` at every frequency.
+    Steady,
+    /// The non-steady contact (`contact::mechanics::nonsteady`) at the run's state: eq. (1)
+    /// as a law of the local slip (μ0, λ, κ of the run), with friction memory; `J` of the
+    /// linearisation is replaced by `H(s)`, the steady forces by the model's own.
+    NonSteady {
+        shear_modulus: f64,
+        poisson: f64,
+        memory: Option<Memory>,
+        options: NonsteadyOptions,
+    },
+}
+
+impl ContactDynamicsChoice {
+    pub fn name(&self) -> &'static str {
+        match self {
+            ContactDynamicsChoice::Steady => "steady",
+            ContactDynamicsChoice::NonSteady { .. } => "nonsteady",
+        }
+    }
+}
+
+/// The non-steady contact of one run at one contact, and its linear part (`J = H(0)`, the
+/// model's steady forces; `k_N`, N, V from the run's linearisation).
+pub fn nonsteady_contact(
+    choice: &ContactDynamicsChoice,
+    i: &SampledInputs,
+    linear: LinearContact,
+    f_max: f64,
+) -> Result<(LinearContact, Option<Arc<ContactDynamics>>)> {
+    let ContactDynamicsChoice::NonSteady {
+        shear_modulus,
+        poisson,
+        memory,
+        options,
+    } = *choice
+    else {
+        return Ok((linear, None));
+    };
+    let [a, b] = i.semi_axes;
+    let patch = Patch::new(i.normal_load, a, b, shear_modulus, poisson)?;
+    // eq. (1) as a local law: the one with the same steady force as eq. (1) at this state
+    let target = linear.steady_force[0].hypot(linear.steady_force[1]);
+    let coarse = NonsteadyOptions {
+        f_max: 1.0, // the steady force needs no time resolution: the coarsest grid
+        ..options
+    };
+    let (law, _) = kraft_matching_force(target, i.mu, i.lambda, i.kappa, |l| {
+        let m = NonsteadyContact::new(&patch, i.creepage, l, memory, i.speed, coarse)?;
+        let f = m.force();
+        Ok(f[0].hypot(f[1]) / i.normal_load)
+    })?;
+    let model = NonsteadyContact::new(&patch, i.creepage, law, memory, i.speed, options)?;
+    let n = i.normal_load;
+    let lin = LinearContact::new(
+        linear.normal_load,
+        linear.speed,
+        linear.normal_stiffness,
+        model.steady_jacobian(),
+        model.force().map(|f| f / n),
+    )?;
+    Ok((lin, Some(Arc::new(ContactDynamics::new(model, f_max)))))
 }

@@ -6,7 +6,7 @@
 //! so every run is reproducible on its own and the whole result is bit-identical for any
 //! number of threads or any chunking of the run range.
 
-use crate::contact_dynamics::ContactDynamics;
+pub use crate::contact_dynamics::{ContactDynamicsChoice, nonsteady_contact};
 use crate::coupling::{Contact, Directions, Model};
 use crate::modal::ModalTable;
 use crate::nyquist::{GridCache, NyquistOptions, NyquistResult, Scratch, nyquist_cached};
@@ -16,14 +16,12 @@ use crate::wheel::{DOF, WheelModes};
 pub use crate::wheel_scatter::WheelSample;
 use crate::wheel_scatter::{self, check_range};
 use contact::error::{finite, non_negative, positive};
-use contact::mechanics::nonsteady::law::kraft_matching_force;
-use contact::mechanics::{LinearContact, Memory, NonsteadyContact, NonsteadyOptions, Patch};
+use contact::mechanics::LinearContact;
 use contact::{Error, Result};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 use std::ops::Range;
-use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Nominal (steady curving) inputs of the squeal model, the paper's Table 3.
@@ -150,73 +148,6 @@ pub enum WheelSource {
         side: Side,
         damping: Damping,
     },
-}
-
-/// How each run's contact responds in frequency.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum ContactDynamicsChoice {
-    /// Quasi-static: the run's linearisation `J` at every frequency.
-    Steady,
-    /// The non-steady contact (`contact::mechanics::nonsteady`) at the run's state: eq. (1)
-    /// as a law of the local slip (μ0, λ, κ of the run), with friction memory; `J` of the
-    /// linearisation is replaced by `H(s)`, the steady forces by the model's own.
-    NonSteady {
-        shear_modulus: f64,
-        poisson: f64,
-        memory: Option<Memory>,
-        options: NonsteadyOptions,
-    },
-}
-
-impl ContactDynamicsChoice {
-    pub fn name(&self) -> &'static str {
-        match self {
-            ContactDynamicsChoice::Steady => "steady",
-            ContactDynamicsChoice::NonSteady { .. } => "nonsteady",
-        }
-    }
-}
-
-/// The non-steady contact of one run at one contact, and its linear part (`J = H(0)`, the
-/// model's steady forces; `k_N`, N, V from the run's linearisation).
-pub fn nonsteady_contact(
-    choice: &ContactDynamicsChoice,
-    i: &SampledInputs,
-    linear: LinearContact,
-    f_max: f64,
-) -> Result<(LinearContact, Option<Arc<ContactDynamics>>)> {
-    let ContactDynamicsChoice::NonSteady {
-        shear_modulus,
-        poisson,
-        memory,
-        options,
-    } = *choice
-    else {
-        return Ok((linear, None));
-    };
-    let [a, b] = i.semi_axes;
-    let patch = Patch::new(i.normal_load, a, b, shear_modulus, poisson)?;
-    // eq. (1) as a local law: the one with the same steady force as eq. (1) at this state
-    let target = linear.steady_force[0].hypot(linear.steady_force[1]);
-    let coarse = NonsteadyOptions {
-        f_max: 1.0, // the steady force needs no time resolution: the coarsest grid
-        ..options
-    };
-    let (law, _) = kraft_matching_force(target, i.mu, i.lambda, i.kappa, |l| {
-        let m = NonsteadyContact::new(&patch, i.creepage, l, memory, i.speed, coarse)?;
-        let f = m.force();
-        Ok(f[0].hypot(f[1]) / i.normal_load)
-    })?;
-    let model = NonsteadyContact::new(&patch, i.creepage, law, memory, i.speed, options)?;
-    let n = i.normal_load;
-    let lin = LinearContact::new(
-        linear.normal_load,
-        linear.speed,
-        linear.normal_stiffness,
-        model.steady_jacobian(),
-        model.force().map(|f| f / n),
-    )?;
-    Ok((lin, Some(Arc::new(ContactDynamics::new(model, f_max)))))
 }
 
 /// A Monte Carlo study.
