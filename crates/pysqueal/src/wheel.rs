@@ -13,8 +13,7 @@ use pyo3::types::PyDict;
 use squeal_core::Named;
 use squeal_core::modal::{ModalTable, Mode, ModeFamily, ModeType, RotationBlock, TreadPoint};
 use wheelfe::analysis::{
-    Analysis, WheelBoundary, axisymmetric_modes, campbell_diagram, wheel_modes_interruptible,
-    wheel_modes_on,
+    Analysis, WheelBoundary, axisymmetric_modes, campbell_diagram, wheel_modes_on,
 };
 use wheelfe::assembly::Boundary;
 use wheelfe::axle::Restraint;
