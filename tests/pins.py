@@ -59,11 +59,11 @@ PINS: dict[str, Pin] = {
     # n of 1000, and of 60 runs at each nominal η/ξ and κ (the README prints them as
     # probabilities to 2 digits). Exact counts.
     **{f"convergence.{n}": Pin(k, 0.5, "regression", "README, How sure is a count?")  # regression pin
-       for n, k in ((50, 34), (100, 58), (200, 102), (500, 264), (1000, 547))},
+       for n, k in ((50, 39), (100, 71), (200, 137), (500, 343), (1000, 707))},
     **{f"threshold.eta_xi.{i}": Pin(k, 0.5, "regression", "README, threshold table (η/ξ)")  # regression pin
-       for i, k in enumerate((0, 9, 20, 38, 48, 55, 58))},
+       for i, k in enumerate((6, 16, 31, 45, 52, 55, 60))},
     **{f"threshold.kappa.{i}": Pin(k, 0.5, "regression", "README, threshold table (κ)")  # regression pin
-       for i, k in enumerate((48, 43, 41, 38, 36, 30, 22))},
+       for i, k in enumerate((44, 45, 45, 45, 44, 43, 42))},
     # The service envelope (benches/curving_sweep.py grid, 504 points): 502 converge.
     "envelope.converged": Pin(502, 0.5, "regression", "docs/curving.md, service envelope; README Status"),  # regression pin
 }

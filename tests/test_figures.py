@@ -163,12 +163,19 @@ def test_no_figures_writes_tables_only(tmp_path, monkeypatch):
     """--no-figures writes every table and no PNG, also with the time domain and the sound on:
     the time-domain table, and a pass-by WAV for each squealing case, whose fastest run grows
     in the time domain too, at the closed-loop frequency of one of the frequency domain's
-    instabilities of that run (0.5 %, issue 14's linear-onset tolerance). The mode labels are
-    not compared: in a coupled (flutter) pair the frequency domain names the mode that
-    dominates the loop gain, the time domain the coordinate with the largest amplitude."""
+    instabilities of that run (0.5 %, issue 14's linear-onset tolerance) where the winner is in
+    the sweep's band; a winner outside it (the wheelset's rigid modes on the journal springs,
+    ~15–30 Hz) is flagged by the table itself. The case keeps the quasi-static contact
+    (`contact_dynamics = "steady"`): the time domain has no non-steady contact yet (issue 24),
+    and the check compares one model in two domains. The mode labels are not compared: in a
+    coupled (flutter) pair the frequency domain names the mode that dominates the loop gain,
+    the time domain the coordinate with the largest amplitude."""
     monkeypatch.setenv("SQUEAL_CACHE", str(tmp_path / "cache"))
-    r = CliRunner().invoke(cli, ["reproduce", "--paper-inputs", "--runs", "4", "--threads", "1", "--no-progress",
-                                 "--no-figures", "--time-domain", "0.2", "--out", str(tmp_path / "o")])
+    steady = tmp_path / "steady.toml"
+    steady.write_text(case.example_text().replace('contact_dynamics = "nonsteady"', 'contact_dynamics = "steady"'))
+    assert 'contact_dynamics = "steady"' in steady.read_text()
+    r = CliRunner().invoke(cli, ["run", str(steady), "--paper-inputs", "--runs", "4", "--threads", "1",
+                                 "--no-progress", "--no-figures", "--time-domain", "0.2", "--out", str(tmp_path / "o")])
     assert r.exit_code == 0, r.output
     for name in ("table3", "runs", "instabilities", "summary", "wheel_modes", "probability", "time_domain"):
         assert (tmp_path / "o" / f"{name}.parquet").is_file()
@@ -178,13 +185,18 @@ def test_no_figures_writes_tables_only(tmp_path, monkeypatch):
     inst = pl.read_parquet(tmp_path / "o" / "instabilities.parquet")
     squealing = sorted(inst["case"].unique())
     assert squealing, "the four Case 1 runs of seed 0 include unstable ones"
+    compared = 0
     for c in squealing:
         row = td.filter((pl.col("case") == c) & (pl.col("state") == "fastest run")).row(0, named=True)
         fd = inst.filter((pl.col("case") == c) & (pl.col("run") == row["run"]))
         assert row["growth_rate"] > 0 and row["fd_growth_rate"] > 0, row
-        f = fd["frequency"].to_numpy()
-        assert min(abs(f / row["dominant_frequency"] - 1)) < 5e-3, (row, f)
+        assert row["winner_in_band"] == (50.0 <= row["dominant_frequency"] <= 10_000.0), row
+        if row["winner_in_band"]:
+            f = fd["frequency"].to_numpy()
+            assert min(abs(f / row["dominant_frequency"] - 1)) < 5e-3, (row, f)
+            compared += 1
         assert (tmp_path / "o" / f"{c.replace(' ', '_').lower()}_passby.wav").stat().st_size > 100_000
+    assert compared >= 1, "no in-band winner compared"
 
 
 def test_run_edited_case_has_paper_values_only_for_the_papers_points(tmp_path, monkeypatch):

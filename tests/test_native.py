@@ -53,8 +53,13 @@ def _python_linearisation(s, op, steady, calls):
 
 def test_native_linearisation_is_the_python_one_bit_for_bit(paper_case1):
     """Same sampled inputs, same FASTSIM Jacobian: the native study and the escape hatch give
-    identical runs and instabilities (bit for bit), and only the hatch calls Python."""
+    identical runs and instabilities (bit for bit), and only the hatch calls Python. With the
+    quasi-static contact: a Python linearisation gives a steady slope only (the non-steady
+    contact needs the native path, which refuses the hatch)."""
+    import dataclasses
+
     s, op, steady, table = paper_case1
+    s = dataclasses.replace(s, contact_dynamics="steady")
     wheel = st.TableWheel(str(table), side=study._wheel_side(s), damping="paper")
     kw = dict(rail=study._rail(s), seed=3, threads=2, f_min=s.f_min, f_max=s.f_max, directions=s.directions)
     calls: list[int] = []

@@ -215,14 +215,17 @@ def test_case1_bisection_agrees_with_direct_monte_carlo():
     """Case 1 of the paper (curving inputs, axle 3 inner, μ 0.35, λ 0.65, 60 km/h): the
     friction-modifier lever λ found by bisection stops squeal, and the study's own pipeline
     (study.steady_state + squeal_case, an independent path) gives the same probabilities at
-    the value found and just before it."""
-    paper = case.paper_study()
+    the value found and just before it. With the quasi-static contact: with the non-steady
+    contact (the default) λ = 0 still leaves 2 of these 20 runs squealing, through mode
+    coupling at 6.3 and 8.4 kHz (growth 2–3 1/s; its H(s) at constant friction is not
+    dissipative), so the lever is "insufficient" there (docs/results.md)."""
+    paper = replace(case.paper_study(), contact_dynamics="steady")
     op = paper.cases[0]
     runs, seed, threshold = 20, 0, 0.05
     curve = nw.Curve("case1", paper.radius, paper.cant, paper.direction, 100.0, (op.speed,), "60E1",
                      inclination=paper.inclination)
     sc = nw.Scenario("case1", op.friction, paper.lambda_)
-    settings = nw.Settings(runs=runs, seed=seed, wheels=((paper.axle, paper.wheel_side),), threads=0)
+    settings = nw.Settings(runs=runs, seed=seed, wheels=((paper.axle, paper.wheel_side),), threads=0, base=paper)
     table = st.modal_table(paper)
     veh = nw.inputs.load_vehicle("x60")
     base = nw.evaluate(curve, veh, sc, op.speed, settings, table, seed)

@@ -50,6 +50,6 @@ def test_threshold_table_regression_pin(case1, name):
     for i, p in enumerate(points):
         check(f"threshold.{name}.{i}", int(_squealing(case1, p, 60).sum()))
     # the README prints them as probabilities of 60 runs to 2 digits
-    printed = {"eta_xi": [0.00, 0.15, 0.33, 0.63, 0.80, 0.92, 0.97],
-               "kappa": [0.80, 0.72, 0.68, 0.63, 0.60, 0.50, 0.37]}[name]
+    printed = {"eta_xi": [0.10, 0.27, 0.52, 0.75, 0.87, 0.92, 1.00],
+               "kappa": [0.73, 0.75, 0.75, 0.75, 0.73, 0.72, 0.70]}[name]
     assert [round(PINS[f"threshold.{name}.{i}"].value / 60, 2) for i in range(7)] == printed
