@@ -13,6 +13,7 @@ pub mod contact;
 pub mod fit;
 pub mod integrate;
 pub mod modal;
+pub mod options;
 pub mod propagator;
 pub mod result;
 
