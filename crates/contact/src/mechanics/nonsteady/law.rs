@@ -14,9 +14,8 @@
 //! Without it a falling local law makes the non-steady problem ill-posed (a cell's traction
 //! equation loses uniqueness once `|μ_s'| p_n` exceeds the cell's elastic stiffness `h/L`).
 
-use crate::error::{
-    Error, Result, finite, friction_coefficient, non_negative, positive, unit_interval,
-};
+use crate::error::{Error, Result, finite, non_negative};
+use crate::mechanics::friction::FrictionLaw;
 
 /// Local friction law `μ_s(σ)`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -35,27 +34,28 @@ pub enum LocalLaw {
 }
 
 impl LocalLaw {
+    /// The same checks and argument names as the patch-level law it stands for.
     pub fn validate(&self) -> Result<()> {
-        match *self {
-            LocalLaw::Coulomb { mu } => {
-                friction_coefficient("friction", mu)?;
-            }
-            LocalLaw::Kraft { mu0, lambda, kappa } => {
-                friction_coefficient("mu0", mu0)?;
-                unit_interval("lambda", lambda)?;
-                positive("kappa", kappa)?;
-            }
+        let law = match *self {
+            LocalLaw::Coulomb { mu } => FrictionLaw::Constant { mu },
+            LocalLaw::Kraft { mu0, lambda, kappa } => FrictionLaw::Falling {
+                mu0,
+                lambda,
+                kappa,
+                include_spin: false,
+            },
             LocalLaw::SlipVelocity {
                 mu0,
                 a_ratio,
                 b_decay,
-            } => {
-                friction_coefficient("mu0", mu0)?;
-                unit_interval("a_ratio", a_ratio)?;
-                non_negative("b_decay", b_decay)?;
-            }
-        }
-        Ok(())
+            } => FrictionLaw::Exponential {
+                mu0,
+                a_ratio,
+                b_decay,
+                include_spin: false,
+            },
+        };
+        law.validate()
     }
 
     /// μ at zero slip.
