@@ -53,6 +53,11 @@ from squeal.cli import cli
 from squeal.errors import InputError
 
 ROOT = Path(__file__).resolve().parents[1]
+# A child process must import the squeal this process imported: the installed wheel in CI
+# (``pip install .``; nothing to add), or ``python/`` in a dev build. Pointing it at
+# ``ROOT / "python"`` always would shadow the wheel with a tree that has no compiled extension.
+_SQUEAL_DIR = Path(squeal.__file__).resolve().parents[1]
+PYPATH = {"PYTHONPATH": str(_SQUEAL_DIR)} if _SQUEAL_DIR == ROOT / "python" else {}
 N0, V, A, B = 60e3, 20.0, 6e-3, 4e-3
 FRICTION = contact.FallingFriction(mu0=0.3, kappa=3e-3)
 
@@ -151,7 +156,7 @@ def _case_file(tmp_path: Path, table: Path, **edits) -> Path:
 
 
 def _squeal(*args, env=None, **kw) -> subprocess.CompletedProcess:
-    e = {**os.environ, "PYTHONPATH": str(ROOT / "python"), **(env or {})}
+    e = {**os.environ, **PYPATH, **(env or {})}
     return subprocess.run([sys.executable, "-m", "squeal", *args], env=e, capture_output=True, text=True,
                           timeout=600, **kw)
 
@@ -255,7 +260,7 @@ def test_map_driver_signals_end_the_workers(tmp_path, cache, sig, code):
     5 s deadline (a bound on a process's death, not a timing assertion)."""
     net = tmp_path / "net.csv"
     net.write_text(NET)
-    env = {**os.environ, "PYTHONPATH": str(ROOT / "python"), "SQUEAL_NETWORK_TEST_SIGNAL_DRIVER": f"b:{sig}"}
+    env = {**os.environ, **PYPATH, "SQUEAL_NETWORK_TEST_SIGNAL_DRIVER": f"b:{sig}"}
     code_, err, seen = _run_watched([sys.executable, "-m", "squeal", "map", str(net), "--workers", "2", "--runs",
                                      "2", "--scenarios", "dry", "--no-progress", "--no-figures", "--out",
                                      str(tmp_path / "o")], env)
@@ -520,7 +525,7 @@ def test_ray_map_driver_sigkill_leaves_no_process(tmp_path, cache):
     pytest.importorskip("ray")
     net = tmp_path / "net.csv"
     net.write_text(NET)
-    env = {**os.environ, "PYTHONPATH": str(ROOT / "python"), "SQUEAL_NETWORK_TEST_SIGNAL_DRIVER": "b:SIGKILL"}
+    env = {**os.environ, **PYPATH, "SQUEAL_NETWORK_TEST_SIGNAL_DRIVER": "b:SIGKILL"}
     env.pop("RAY_ADDRESS", None)
     code, err, seen = _run_watched([sys.executable, "-m", "squeal", "map", str(net), "--engine", "ray", "--runs",
                                     "2", "--scenarios", "dry", "--no-progress", "--no-figures", "--out",
