@@ -292,3 +292,130 @@ fn default_grid_converged() {
     assert!(worst <= 0.01, "default grid vs fine: {worst}");
     assert!(m.valid_up_to() >= 12_000.0 * 0.99);
 }
+
+/// The poles of `H(s)` in the right half-plane (`unstable_poles`): with Coulomb friction
+/// there are none; with a falling law and friction memory the leading cells' traction falls
+/// with the trial traction, and each such cell puts a pole at `s ~ 1/Δt`. Checked against the
+/// transfer itself: `|H|` grows without bound as `s` approaches the pole (a pole of order
+/// one: `|H(s)|·|s − s*|` tends to a constant).
+#[test]
+fn right_half_plane_poles_are_poles_of_h() {
+    let c = model(
+        LocalLaw::Coulomb { mu: MU0 },
+        None,
+        NonsteadyOptions::default(),
+    );
+    assert!(c.unstable_poles().is_empty());
+    assert!(c.check_marchable().is_ok());
+    for law in [
+        falling(),
+        LocalLaw::Kraft {
+            mu0: MU0,
+            lambda: 0.65,
+            kappa: 0.0108,
+        },
+    ] {
+        let m = model(law, Some(Memory::REFERENCE), NonsteadyOptions::default());
+        let poles = m.unstable_poles();
+        let (_, dt) = m.cell();
+        println!(
+            "{law:?}: {} poles in the right half-plane, fastest {:.3e} (1/Δt = {:.3e})",
+            poles.len(),
+            poles.first().map_or(0.0, |p| p.re),
+            1.0 / dt
+        );
+        assert!(!poles.is_empty());
+        assert!(m.check_marchable().is_err());
+        let p = poles[0];
+        let mag = |e: f64| {
+            let h = m.transfer(p * (1.0 + e));
+            h.iter().flatten().fold(0.0_f64, |a, v| a.max(v.norm())) * (p * e).norm()
+        };
+        // 1662 poles lie close together: within 1e-8 of s* this one dominates
+        let (a, b) = (mag(1e-8), mag(1e-10));
+        println!("|H|·|s − s*|: {a:.6e} at 1e-8, {b:.6e} at 1e-10");
+        // measured 4e-5 and 1.4e-3 (the Kraft law's fastest pole, s ~ 1e10, rounds worst)
+        assert!((a - b).abs() <= 4e-3 * b, "{a} vs {b}");
+    }
+}
+
+/// The time march (`march`, the time domain's contact) against `H(iω)` of the same cells:
+/// a harmonic creepage of amplitude 1e-7 about the Case 1 state, Coulomb friction (the
+/// falling law has right half-plane poles and is refused), marched 3 transits then 10
+/// periods; the force's harmonic fitted by least squares. The march replaces `sΔt` by
+/// second-order differences: the error is `O((ωΔt)²)`. Measured: see the printout; the
+/// tolerance is 3× the worst.
+#[test]
+fn march_matches_the_transfer() {
+    let p = case1();
+    let f = 5000.0;
+    let w = std::f64::consts::TAU * f;
+    let mut errors = Vec::new();
+    // measured 4.40e-4 and 1.10e-4: tolerances 3× those
+    for (dx, tol) in [(50e-6, 1.3e-3), (25e-6, 3.3e-4)] {
+        let m = NonsteadyContact::with_cell_length(
+            &p,
+            CREEP,
+            LocalLaw::Coulomb { mu: MU0 },
+            None,
+            V,
+            NonsteadyOptions {
+                ny: 8,
+                ..Default::default()
+            },
+            dx,
+        )
+        .unwrap();
+        m.check_marchable().unwrap();
+        let (_, dt) = m.cell();
+        let h0 = m.steady_jacobian();
+        let scale = h0.iter().flatten().fold(0.0_f64, |a, v| a.max(v.abs()));
+        let f0 = m.force().map(|x| x / p.normal_force);
+        let mut worst: f64 = 0.0;
+        for input in 0..2 {
+            let eps = 1e-7;
+            let mut st = m.steady_state();
+            let mut next = st.clone();
+            let transit = (2.0 * p.a / dx).ceil() as usize * 3;
+            let per = (1.0 / (f * dt)).round() as usize; // steps per period (integer: f·dt chosen so)
+            let n = transit + 10 * per;
+            let (mut ss, mut sc) = ([0.0; 3], [0.0; 3]);
+            let (mut nss, mut ncc, mut nsc) = (0.0, 0.0, 0.0);
+            for k in 1..=n {
+                let t = k as f64 * dt;
+                let mut c = CREEP;
+                c[input] += eps * (w * t).sin();
+                let fk = m.march(&st, c, &mut next).unwrap();
+                std::mem::swap(&mut st, &mut next);
+                if k > transit {
+                    let (s, co) = ((w * t).sin(), (w * t).cos());
+                    for o in 0..3 {
+                        ss[o] += (fk[o] - f0[o]) * s;
+                        sc[o] += (fk[o] - f0[o]) * co;
+                    }
+                    nss += s * s;
+                    ncc += co * co;
+                    nsc += s * co;
+                }
+            }
+            let h = m.transfer(C64::new(0.0, w));
+            let det = nss * ncc - nsc * nsc;
+            for o in 0..2 {
+                // F − F0 = ε (Re H sin + Im H cos)
+                let a = (ss[o] * ncc - sc[o] * nsc) / det / eps;
+                let b = (sc[o] * nss - ss[o] * nsc) / det / eps;
+                let e = (C64::new(a, b) - h[o][input]).norm() / scale;
+                worst = worst.max(e);
+            }
+        }
+        println!(
+            "dx {dx:.1e} (ωΔt = {:.3}): march vs H(iω) {worst:.3e} of max |H(0)|",
+            w * dt
+        );
+        assert!(worst <= tol, "{worst}");
+        errors.push(worst);
+    }
+    // second order: halving the step divides the error by ≈ 4 (measured 3.99)
+    let order = errors[0] / errors[1];
+    assert!(order >= 3.5, "error ratio {order}");
+}

@@ -11,7 +11,7 @@
 
 use crate::montecarlo::SampledInputs;
 use contact::Result;
-use contact::mechanics::nonsteady::law::kraft_matching_force;
+use contact::mechanics::nonsteady::law::eq1_as_local_law;
 use contact::mechanics::{LinearContact, Memory, NonsteadyContact, NonsteadyOptions, Patch};
 use num_complex::Complex64 as C64;
 use std::f64::consts::TAU;
@@ -253,15 +253,15 @@ pub fn nonsteady_contact(
     let patch = Patch::new(i.normal_load, a, b, shear_modulus, poisson)?;
     // eq. (1) as a local law: the one with the same steady force as eq. (1) at this state
     let target = linear.steady_force[0].hypot(linear.steady_force[1]);
-    let coarse = NonsteadyOptions {
-        f_max: 1.0, // the steady force needs no time resolution: the coarsest grid
-        ..options
-    };
-    let (law, _) = kraft_matching_force(target, i.mu, i.lambda, i.kappa, |l| {
-        let m = NonsteadyContact::new(&patch, i.creepage, l, memory, i.speed, coarse)?;
-        let f = m.force();
-        Ok(f[0].hypot(f[1]) / i.normal_load)
-    })?;
+    let law = eq1_as_local_law(
+        &patch,
+        i.creepage,
+        target,
+        (i.mu, i.lambda, i.kappa),
+        memory,
+        i.speed,
+        options,
+    )?;
     let model = NonsteadyContact::new(&patch, i.creepage, law, memory, i.speed, options)?;
     let n = i.normal_load;
     let lin = LinearContact::new(

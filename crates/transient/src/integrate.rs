@@ -8,6 +8,10 @@
 //! Implicit in the contact, the step is stable however stiff the Hertz spring and the creep
 //! damping; exact in the modes, it resolves every mode however high its frequency.
 //!
+//! A non-steady contact ([`NonlinearContact::with_nonsteady`]) carries a state: its cells
+//! are one step long (`dx = V h`), the step is fixed at the largest output-aligned `h` that
+//! resolves the contact as its options ask, its state advances once per accepted step.
+//!
 //! Step control: steps are `h_max/2^k`, aligned to the output grid. The local error is
 //! estimated by the distance of the solved `F_{n+1}` from its linear extrapolation from the
 //! two previous steps (`≈ F'' h²`, the curvature that the first-order hold misses); a step is
@@ -19,6 +23,8 @@ use crate::modal::{Coordinate, initial_state};
 pub use crate::options::Options;
 use crate::propagator::Coefficients;
 use crate::result::Output;
+use contact::mechanics::NonsteadyContact;
+use contact::mechanics::nonsteady::MarchState;
 use contact::{Error, Result};
 use faer::Mat;
 use faer::linalg::solvers::DenseSolveCore;
@@ -70,6 +76,16 @@ struct Solver<'a> {
     d: Vec<f64>,
     jac_version: usize,
     evaluations: usize,
+    /// Per contact, its time march if non-steady.
+    march: Vec<Option<March>>,
+}
+
+/// A non-steady contact's model on the step's cells, its state at the step's start and the
+/// scratch of a trial end state.
+struct March {
+    model: NonsteadyContact,
+    state: MarchState,
+    trial: MarchState,
 }
 
 impl<'a> Solver<'a> {
@@ -87,6 +103,7 @@ impl<'a> Solver<'a> {
             d: vec![0.0; 2 * m * m],
             jac_version: 0,
             evaluations: 0,
+            march: sys.contacts.iter().map(|_| None).collect(),
         };
         for c in &sys.coords {
             s.inp.extend_from_slice(&c.inp);
@@ -161,21 +178,70 @@ impl<'a> Solver<'a> {
         l.jac_version = self.jac_version;
     }
 
-    /// `G(y) − F0` for stacked `y = [u; v]`.
-    fn residual_force(&mut self, y: &[f64], out: &mut [f64]) {
-        let m = self.m;
+    /// Build the time march of every non-steady contact on cells of `V h`.
+    fn start_marches(&mut self, h: f64) -> Result<()> {
         for (ci, c) in self.sys.contacts.iter().enumerate() {
+            if let Some(model) = c.nonsteady_on(c.speed() * h)? {
+                model.check_marchable()?;
+                // at rest on these cells: the steady force of this grid, not the options'
+                let n0 = c.normal_load();
+                let f0 = c.assemble(n0, model.force().map(|x| x / n0));
+                self.steady[ci * DOF..(ci + 1) * DOF].copy_from_slice(&f0);
+                let state = model.steady_state();
+                self.march[ci] = Some(March {
+                    trial: state.clone(),
+                    state,
+                    model,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Contact `ci`'s force at the end of the step for the motion `u`, `v` (a non-steady
+    /// contact: marched from its state at the step's start).
+    fn contact_force(&mut self, ci: usize, u: &[f64], v: &[f64]) -> Result<[f64; DOF]> {
+        let c = &self.sys.contacts[ci];
+        match &mut self.march[ci] {
+            None => Ok(c.force(u, v)),
+            Some(mr) => {
+                let (n, cr) = c.normal_and_creepage(u, v);
+                let t = mr.model.march(&mr.state, cr, &mut mr.trial)?;
+                Ok(c.assemble(n, t))
+            }
+        }
+    }
+
+    /// Advance the non-steady contacts' states to the accepted end-of-step motion `y`.
+    fn commit(&mut self, y: &[f64]) -> Result<()> {
+        let m = self.m;
+        for ci in 0..self.march.len() {
             let o = ci * DOF;
-            let f = c.force(&y[o..o + DOF], &y[m + o..m + o + DOF]);
+            if self.march[ci].is_some() {
+                self.contact_force(ci, &y[o..o + DOF], &y[m + o..m + o + DOF])?;
+                let mr = self.march[ci].as_mut().expect("checked above");
+                std::mem::swap(&mut mr.state, &mut mr.trial);
+            }
+        }
+        Ok(())
+    }
+
+    /// `G(y) − F0` for stacked `y = [u; v]`.
+    fn residual_force(&mut self, y: &[f64], out: &mut [f64]) -> Result<()> {
+        let m = self.m;
+        for ci in 0..self.sys.contacts.len() {
+            let o = ci * DOF;
+            let f = self.contact_force(ci, &y[o..o + DOF], &y[m + o..m + o + DOF])?;
             for i in 0..DOF {
                 out[o + i] = f[i] - self.steady[o + i];
             }
         }
         self.evaluations += 1;
+        Ok(())
     }
 
     /// Central-difference Jacobian of the nonlinear law at `y`.
-    fn numeric_jacobian(&mut self, y: &[f64]) {
+    fn numeric_jacobian(&mut self, y: &[f64]) -> Result<()> {
         let m = self.m;
         for ci in 0..self.sys.contacts.len() {
             let c = &self.sys.contacts[ci];
@@ -193,8 +259,8 @@ impl<'a> Solver<'a> {
                 let (mut yp, mut ym) = (y.to_vec(), y.to_vec());
                 yp[idx] += h;
                 ym[idx] -= h;
-                let fp = c.force(&yp[o..o + DOF], &yp[m + o..m + o + DOF]);
-                let fm = c.force(&ym[o..o + DOF], &ym[m + o..m + o + DOF]);
+                let fp = self.contact_force(ci, &yp[o..o + DOF], &yp[m + o..m + o + DOF])?;
+                let fm = self.contact_force(ci, &ym[o..o + DOF], &ym[m + o..m + o + DOF])?;
                 for i in 0..DOF {
                     j[i][b] = (fp[i] - fm[i]) / (2.0 * h);
                 }
@@ -202,6 +268,7 @@ impl<'a> Solver<'a> {
             self.evaluations += 8;
             self.set_jacobian(ci, &j);
         }
+        Ok(())
     }
 }
 
@@ -234,6 +301,21 @@ pub fn simulate_monitored(
             "more than 2^20 steps per output interval",
         ));
     }
+    // A non-steady contact: the largest aligned step whose cells resolve it as asked.
+    let h_need = sys
+        .contacts
+        .iter()
+        .filter_map(|c| c.nonsteady().map(|n| n.model.cell().1))
+        .fold(f64::INFINITY, f64::min);
+    let marching = h_need.is_finite();
+    let j = j.max((dt_out / h_need.min(hmax_user)).log2().ceil().max(0.0) as u32);
+    if j > 20 {
+        return Err(Error::input(
+            "output_rate",
+            "the non-steady contact needs more than 2^20 steps per output interval",
+        ));
+    }
+    let fixed = opt.fixed_step || marching;
     let h_max = dt_out / f64::from(1u32 << j);
     let n_out = (opt.duration * opt.output_rate).round() as u64;
     let out_ticks: u64 = 1u64 << (j + LEVELS);
@@ -281,7 +363,12 @@ pub fn simulate_monitored(
     let mut y = vec![0.0; 2 * m];
     contact_motion(&sv, &z, &mut y);
     let mut f = vec![0.0; m];
-    sv.residual_force(&y, &mut f);
+    if marching {
+        sv.start_marches(h_max)?;
+        // the instantaneous response of a marched contact is far below its steady slope
+        sv.numeric_jacobian(&y)?;
+    }
+    sv.residual_force(&y, &mut f)?;
     // Error-scale floor: 1e-6 of the initial force level (so a decay by 10⁶ keeps its
     // relative accuracy), but not below 1e-10 of N0 (N0·√(ab)/1000 for the spin moment):
     // the creep models' own round-off and grid noise sit near there and would otherwise
@@ -363,12 +450,12 @@ pub fn simulate_monitored(
                 }
                 y[a] = v;
             }
-            sv.residual_force(&y, &mut g);
+            sv.residual_force(&y, &mut g)?;
             for i in 0..m {
                 r[i] = fd[i] - g[i];
             }
             if it == 4 || it == 12 {
-                sv.numeric_jacobian(&y);
+                sv.numeric_jacobian(&y)?;
                 sv.refresh(level);
             }
             let mut norm: f64 = 0.0;
@@ -407,8 +494,8 @@ pub fn simulate_monitored(
         let jump = JUMPS_STEPPED_OVER && last_reject.is_some_and(|e| err > 0.7 * e);
         // The first step has no extrapolation: its estimate is the first-order change of the
         // force, which is larger, so the run starts on small steps and grows them.
-        let ok = converged && (err <= 1.0 || jump || opt.fixed_step);
-        if !ok && lvl < LEVELS {
+        let ok = converged && (err <= 1.0 || jump || fixed);
+        if !ok && lvl < LEVELS && !marching {
             lvl += 1;
             rejected += 1;
             calm = 0;
@@ -430,6 +517,16 @@ pub fn simulate_monitored(
             });
         }
         // Accept.
+        if marching {
+            for a in 0..2 * m {
+                let mut v = yf[a];
+                for b in 0..m {
+                    v += level.s[a * m + b] * fd[b];
+                }
+                y[a] = v;
+            }
+            sv.commit(&y)?;
+        }
         for k in 0..nk {
             let mut g = C64::new(0.0, 0.0);
             for i in 0..m {
@@ -488,7 +585,7 @@ pub fn simulate_monitored(
         } else {
             calm = 0;
         }
-        if !opt.fixed_step && lvl > 0 && calm >= 4 && tick % (2u64 << (LEVELS - lvl)) == 0 {
+        if !fixed && lvl > 0 && calm >= 4 && tick % (2u64 << (LEVELS - lvl)) == 0 {
             lvl -= 1;
             calm = 0;
         }

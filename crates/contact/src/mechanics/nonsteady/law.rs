@@ -185,3 +185,29 @@ pub fn kraft_matching_force(
     let l = law((0.5 * (lo + hi)).exp());
     Ok((l, force_of(l)?))
 }
+
+/// [`kraft_matching_force`] on the non-steady contact itself: the local law whose steady
+/// `|F|/N` at `creepage` on `patch` equals `target` (eq. (1)'s, from the run's creep model),
+/// its steady state computed on the coarsest grid (`f_max` 1 Hz: the steady force needs no
+/// time resolution). Shared by the squeal model and the time domain.
+#[allow(clippy::too_many_arguments)]
+pub fn eq1_as_local_law(
+    patch: &crate::mechanics::patch::Patch,
+    creepage: [f64; 3],
+    target: f64,
+    (mu0, lambda, kappa): (f64, f64, f64),
+    memory: Option<Memory>,
+    speed: f64,
+    options: super::NonsteadyOptions,
+) -> Result<LocalLaw> {
+    let coarse = super::NonsteadyOptions {
+        f_max: 1.0,
+        ..options
+    };
+    let (law, _) = kraft_matching_force(target, mu0, lambda, kappa, |l| {
+        let m = super::NonsteadyContact::new(patch, creepage, l, memory, speed, coarse)?;
+        let f = m.force();
+        Ok(f[0].hypot(f[1]) / patch.normal_force)
+    })?;
+    Ok(law)
+}

@@ -13,14 +13,17 @@
 //! * [`law`]: the local friction law (the paper's eq. (1) of the local slip) and CONTACT's
 //!   friction memory;
 //! * [`cell`]: one cell's steady map and Jacobian;
-//! * [`model`]: [`NonsteadyContact`], the steady state and `H(s)`, analytic in `s`.
+//! * [`model`]: [`NonsteadyContact`], the steady state and `H(s)`, analytic in `s`;
+//! * [`march`]: the same contact marched in time, nonlinear (the time domain's).
 //!
 //! Validation against CONTACT's transient rolling on the paper's Case 1 patch:
 //! `tests/mechanics_nonsteady.rs` and docs/mechanics.md.
 
 pub mod cell;
 pub mod law;
+pub mod march;
 pub mod model;
 
 pub use law::{LocalLaw, Memory};
+pub use march::MarchState;
 pub use model::{NonsteadyContact, NonsteadyOptions, step_average};

@@ -92,17 +92,26 @@ struct Inputs {
     speed: f64,
     options: NonsteadyOptions,
     frozen: bool,
+    /// A cell length set by the caller (the time domain's step times V) instead of the
+    /// options' resolution rule.
+    dx: Option<f64>,
 }
 
 /// One cell of the linearised march: its Jacobian, its step's input matrix `−h G` (rows
 /// `p_x, p_y`, columns `ξ, η, φ`), its output weights and whether it is the strip's first.
+/// The cell's steady state (`pn`, `p`, `mu`) is what the time march ([`super::march`])
+/// starts from.
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct LinCell {
-    jac: M3,
-    input: [[f64; 3]; 2],
+pub(super) struct LinCell {
+    pub(super) jac: M3,
+    pub(super) input: [[f64; 3]; 2],
     /// `[w, w·x, −w·y]/N`: `Fx/N += w p_x`, `Fy/N += w p_y`, `Mz/N += w (x p_y − y p_x)`.
-    out: [f64; 3],
-    first: bool,
+    pub(super) out: [f64; 3],
+    pub(super) first: bool,
+    pub(super) pn: f64,
+    pub(super) h: f64,
+    pub(super) p: [f64; 2],
+    pub(super) mu: f64,
 }
 
 /// Steady state and linearised non-steady response of one patch (see the module doc).
@@ -112,10 +121,10 @@ pub struct NonsteadyContact {
     dx: f64,
     dt: f64,
     /// Time-scale ratios `r_i = L_shift,i / L_i` of the traction components (x, y).
-    ratio: [f64; 2],
+    pub(super) ratio: [f64; 2],
     force: [f64; 3],
     adhesion: f64,
-    cells: Vec<LinCell>,
+    pub(super) cells: Vec<LinCell>,
 }
 
 /// `(1 − e^{−u})/u`, the mean of `e^{s t}` over a step of `u = s Δt` ending at `t = 0`.
@@ -179,7 +188,36 @@ impl NonsteadyContact {
             speed,
             options,
             frozen: false,
+            dx: None,
         })
+    }
+
+    /// [`NonsteadyContact::new`] on cells of length `dx` (m) instead of the options' rule
+    /// (`ny` still from the options): the time domain marches one cell per step of `dx/V`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn with_cell_length(
+        patch: &Patch,
+        creepage: [f64; 3],
+        law: LocalLaw,
+        memory: Option<Memory>,
+        speed: f64,
+        options: NonsteadyOptions,
+        dx: f64,
+    ) -> Result<Self> {
+        positive("dx", dx)?;
+        let n = 2.0 * patch.a / dx;
+        if !(2.0..=4000.0).contains(&n) {
+            return Err(Error::input(
+                "dx",
+                format!("gives {n:.1} cells along the patch; 2..=4000 allowed"),
+            ));
+        }
+        let mut m = Self::new(patch, creepage, law, memory, speed, options)?;
+        if m.dx != dx {
+            m.inputs.dx = Some(dx);
+            m = Self::build(m.inputs)?;
+        }
+        Ok(m)
     }
 
     /// The same state with μ frozen at each cell's steady value: the response without the
@@ -204,7 +242,7 @@ impl NonsteadyContact {
         let nx = (2.0 * a * o.f_max * o.cells_per_wavelength * rmax / v)
             .ceil()
             .clamp(o.nx_min as f64, o.nx_max as f64) as usize;
-        let dx = 2.0 * a / nx as f64;
+        let dx = i.dx.unwrap_or(2.0 * a / nx as f64);
         let dt = dx / v;
         let params = CellParams {
             law: &i.law,
@@ -267,6 +305,10 @@ impl NonsteadyContact {
                     input: [[-h / l1, 0.0, h * y / l3], [0.0, -h / l2, -h * xm / l3]],
                     out: [w / n, w * x / n, -w * y / n],
                     first: k == 0,
+                    pn: p0 * shape(x, y),
+                    h,
+                    p: c.p,
+                    mu: c.mu,
                 });
             }
         }
@@ -385,6 +427,52 @@ impl NonsteadyContact {
             }
         }
         h
+    }
+
+    /// The poles of `H(s)` in the right half-plane (1/s), fastest first. The march is a
+    /// cascade from the leading edge, so `H`'s poles are the zeros of each cell's
+    /// `det(I + A_pp diag(ρ) u)`, `u = sΔt` (`sΔt/2` for a strip's first cell). A slipping
+    /// cell whose traction falls as its trial traction grows (`A_pp` negative along the slip:
+    /// a falling μ, memory or not) has a real zero at `u = −1/(ρ A) > 0`: with the falling law
+    /// nearly every slipping cell does. The poles sit at `s ≳ 1/Δt`, the grid's own scale
+    /// (they move out as the grid is refined), far above the squeal band: the squeal model
+    /// uses `H` near the imaginary axis, where it is analytic; the march in time diverges
+    /// ([`super::march`] refuses such a model). docs/mechanics.md discusses what it means.
+    pub fn unstable_poles(&self) -> Vec<C64> {
+        let rho = [self.ratio[0] - 1.0, self.ratio[1] - 1.0];
+        let mut out = Vec::new();
+        for c in &self.cells {
+            let j = &c.jac;
+            // det(I + A R u) = 1 + t u + d u², A R = [[j00 ρ0, j01 ρ1], [j10 ρ0, j11 ρ1]]
+            let t = j[0][0] * rho[0] + j[1][1] * rho[1];
+            let d = (j[0][0] * j[1][1] - j[0][1] * j[1][0]) * rho[0] * rho[1];
+            // a rank-one A_pp (a slipping cell with constant μ) has d = 0 up to rounding
+            let roots: Vec<C64> = if d.abs() <= 1e-10 * (t * t).max(1.0) {
+                if t != 0.0 {
+                    vec![C64::new(-1.0 / t, 0.0)]
+                } else {
+                    vec![]
+                }
+            } else {
+                let disc = C64::new(t * t - 4.0 * d, 0.0).sqrt();
+                vec![(-t + disc) / (2.0 * d), (-t - disc) / (2.0 * d)]
+            };
+            let step = if c.first { 0.5 * self.dt } else { self.dt };
+            out.extend(roots.into_iter().filter(|u| u.re > 0.0).map(|u| u / step));
+        }
+        out.sort_by(|a, b| b.re.total_cmp(&a.re));
+        out
+    }
+
+    /// The cells' constant inputs (the time march's, [`super::march`]).
+    pub(super) fn cell_params(&self) -> CellParams<'_> {
+        let [l1, l2, _] = Fastsim::flexibilities(&self.inputs.patch);
+        CellParams {
+            law: &self.inputs.law,
+            memory: self.inputs.memory.as_ref(),
+            flex: [l1, l2],
+            speed: self.inputs.speed,
+        }
     }
 
     /// `H(0)`: the steady Jacobian `∂(F/N)/∂c` of this model.
