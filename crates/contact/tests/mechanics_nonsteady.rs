@@ -319,9 +319,10 @@ fn right_half_plane_poles_are_poles_of_h() {
         let poles = m.unstable_poles();
         let (_, dt) = m.cell();
         println!(
-            "{law:?}: {} poles in the right half-plane, fastest {:.3e} (1/Δt = {:.3e})",
+            "{law:?}: {} poles in the right half-plane, fastest {:.3e}, slowest {:.3e} (1/Δt = {:.3e})",
             poles.len(),
             poles.first().map_or(0.0, |p| p.re),
+            poles.last().map_or(0.0, |p| p.re),
             1.0 / dt
         );
         assert!(!poles.is_empty());
