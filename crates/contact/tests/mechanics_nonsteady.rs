@@ -169,6 +169,7 @@ fn coulomb_against_contact_transient() {
         NonsteadyOptions::default(),
     );
     let (other, yy, n) = worst(&m, "coulomb");
+    println!("coulomb: other {other:.4}, eta->fy {yy:.4}");
     assert_eq!(n, 24, "4 entries at 0, 1, 2, 3, 5, 8.3 kHz");
     assert!(other <= 0.082, "worst entry error {other}");
     assert!(yy <= 0.22, "eta->fy error {yy}");
@@ -187,6 +188,7 @@ fn falling_memory_against_contact_transient() {
         NonsteadyOptions::default(),
     );
     let (other, yy, n) = worst(&m, "falling_mem10um");
+    println!("falling+memory: other {other:.4}, eta->fy {yy:.4}");
     assert_eq!(n, 12, "4 entries at 0, 5, 8.3 kHz");
     assert!(other <= 0.088, "worst entry error {other}");
     assert!(yy <= 1.0, "eta->fy error {yy}");
@@ -289,6 +291,7 @@ fn default_grid_converged() {
             }
         }
     }
+    println!("default grid vs fine: {worst:.4}");
     assert!(worst <= 0.01, "default grid vs fine: {worst}");
     assert!(m.valid_up_to() >= 12_000.0 * 0.99);
 }
