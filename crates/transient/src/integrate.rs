@@ -182,12 +182,12 @@ impl<'a> Solver<'a> {
     fn start_marches(&mut self, h: f64) -> Result<()> {
         for (ci, c) in self.sys.contacts.iter().enumerate() {
             if let Some(model) = c.nonsteady_on(c.speed() * h)? {
-                model.check_marchable()?;
                 // at rest on these cells: the steady force of this grid, not the options'
                 let n0 = c.normal_load();
                 let f0 = c.assemble(n0, model.force().map(|x| x / n0));
                 self.steady[ci * DOF..(ci + 1) * DOF].copy_from_slice(&f0);
-                let state = model.steady_state();
+                model.check_marchable()?;
+                let state = model.steady_state()?;
                 self.march[ci] = Some(March {
                     trial: state.clone(),
                     state,

@@ -5,65 +5,67 @@
 //! rolling with `DQ = DX`): cell `k` at `t_n` holds the material that was in cell `k − 1` at
 //! `t_{n−1}`, plus the rigid slip of the step at the step's mean creepage (trapezoidal, the
 //! time-domain form of [`super::step_average`]; the leading cell's material entered half a
-//! step ago: `(c_{n−1} + 3c_n)/4`). The shift flexibility's term `ρ Δt ∂p/∂t` of
-//! [`super::model`] at a fixed point of the patch is the second-order backward difference
-//! `ρ (3p_n − 4p_{n−1} + p_{n−2})/2`, so the cell's equation `p = C(p_t − ρ(…), μ_up)`
-//! (`C` the cell's steady map, [`super::cell`]) is implicit in `p`; it is solved by Newton
-//! with the cell's Jacobian. Linearised, one step is the transfer of [`super::model`] with
-//! `sΔt` replaced by its second-order discrete forms: the two agree to `O((ωΔt)²)`
-//! (`crates/transient/tests/nonsteady.rs` measures it on the closed-loop growth rate).
+//! step ago: `(c_{n−1} + 3c_n)/4`), plus the shift flexibility's uniform term of
+//! [`super::shift`], `−(ρ_i/S)(F_i(t_n) − F_i(t_{n−1}))` (half of it in a strip's first cell).
+//! That term depends on the step's own force: the two unknowns `F_x, F_y` are solved by Newton
+//! with the march's response to a uniform offset, measured once at the steady state.
+//! Linearised, one step is the transfer of [`super::shift`] with `φ(sΔt)` and `1 − e^{−sΔt/2}`
+//! replaced by their second-order discrete forms: the two agree to `O((ωΔt)²)`
+//! (`tests/mechanics_nonsteady.rs`).
 
-use super::cell::{Cell, CellParams, solve_cell};
+use super::cell::solve_cell;
 use super::model::NonsteadyContact;
 use crate::error::{Error, Result};
 
-/// Traction (Pa) and μ of every cell at the last two times (`p`, `mu` at `t_n`; `p_old` at
-/// `t_{n−1}`), in the order of [`NonsteadyContact`]'s cells.
+/// Traction (Pa) and μ of every cell at `t_n` (in the order of [`NonsteadyContact`]'s cells),
+/// the creepage and `[Fx, Fy, Mz]/N` there, and the march's response to a uniform offset.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MarchState {
     p: Vec<[f64; 2]>,
-    p_old: Vec<[f64; 2]>,
     mu: Vec<f64>,
-    /// The creepage `[ξ, η, φ]` at `t_n`.
     creepage: [f64; 3],
+    force: [f64; 3],
+    /// `∂(F_x, F_y)/N / ∂(u_x, u_y)` (1/Pa) of one step from the steady state.
+    offset: [[f64; 2]; 2],
 }
 
 impl MarchState {
     pub fn creepage(&self) -> [f64; 3] {
         self.creepage
     }
+
+    /// `[Fx, Fy, Mz]/N` at `t_n`.
+    pub fn force(&self) -> [f64; 3] {
+        self.force
+    }
 }
 
-impl NonsteadyContact {
-    /// Refuse a model with a pole in the right half-plane ([`NonsteadyContact::unstable_poles`]):
-    /// marched in time it diverges at the grid's own rate.
-    pub fn check_marchable(&self) -> Result<()> {
-        let p = self.unstable_poles();
-        match p.first() {
-            None => Ok(()),
-            Some(s) => Err(Error::input(
-                "contact_dynamics",
-                format!(
-                    "the fast non-steady contact has {} unstable pole(s) at this state (fastest s = {:.3e} 1/s, \
-                     at the grid's scale): slipping cells whose traction falls as the slip grows (a falling μ), \
-                     with the shift flexibility's rate term, diverge on their own; it cannot be marched in time. \
-                     Constant friction, or the quasi-static contact (contact_dynamics = \"steady\"), can",
-                    p.len(),
-                    s.re
-                ),
-            )),
-        }
-    }
+const MAX_ITER: usize = 30;
 
+impl NonsteadyContact {
     /// The steady state, as history: the march from it at the steady creepage stays there.
-    pub fn steady_state(&self) -> MarchState {
-        let p: Vec<[f64; 2]> = self.cells.iter().map(|c| c.p).collect();
-        MarchState {
-            p_old: p.clone(),
-            p,
+    pub fn steady_state(&self) -> Result<MarchState> {
+        let mut st = MarchState {
+            p: self.cells.iter().map(|c| c.p).collect(),
             mu: self.cells.iter().map(|c| c.mu).collect(),
             creepage: self.creepage(),
+            force: self.force().map(|f| f / self.normal_force()),
+            offset: [[0.0; 2]; 2],
+        };
+        let mut next = st.clone();
+        let eps = 1e-7 * self.normal_force()
+            / (std::f64::consts::PI * self.semi_axes().iter().product::<f64>());
+        for i in 0..2 {
+            let mut u = [0.0; 2];
+            u[i] = eps;
+            let fp = self.sweep(&st, st.creepage, u, &mut next)?;
+            u[i] = -eps;
+            let fm = self.sweep(&st, st.creepage, u, &mut next)?;
+            for o in 0..2 {
+                st.offset[o][i] = (fp[o] - fm[o]) / (2.0 * eps);
+            }
         }
+        Ok(st)
     }
 
     /// One step of `Δt = dx/V` from `state` (at `t_n`) to the creepage `creepage` at
@@ -74,14 +76,55 @@ impl NonsteadyContact {
         creepage: [f64; 3],
         next: &mut MarchState,
     ) -> Result<[f64; 3]> {
-        let n = self.cells.len();
-        if state.p.len() != n {
+        if state.p.len() != self.cells.len() {
             return Err(Error::input("state", "a march state of another contact"));
         }
+        let d = self.shift_gain(1.0);
+        // Newton on y = F/N: u = −D (y − y_n); G(y) = y − sweep(u(y)); G' = I + T_u D
+        let t = state.offset;
+        let m = [
+            [1.0 + t[0][0] * d[0], t[0][1] * d[1]],
+            [t[1][0] * d[0], 1.0 + t[1][1] * d[1]],
+        ];
+        let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+        let mut y = [state.force[0], state.force[1]];
+        let tol = 1e-13 * self.cell_params().law.mu_static();
+        for _ in 0..MAX_ITER {
+            let u = [
+                -d[0] * (y[0] - state.force[0]),
+                -d[1] * (y[1] - state.force[1]),
+            ];
+            let f = self.sweep(state, creepage, u, next)?;
+            let g = [y[0] - f[0], y[1] - f[1]];
+            if g[0].abs().max(g[1].abs()) <= tol {
+                next.force = f;
+                return Ok(f);
+            }
+            y[0] -= (m[1][1] * g[0] - m[0][1] * g[1]) / det;
+            y[1] -= (-m[1][0] * g[0] + m[0][0] * g[1]) / det;
+        }
+        Err(Error::Convergence {
+            what: "non-steady contact step".into(),
+            iterations: MAX_ITER,
+            residual: f64::NAN,
+            detail: "the patch's total force and its shift did not agree".into(),
+        })
+    }
+
+    /// The cells from the leading edge with the uniform trial offset `u` (Pa; half in a
+    /// strip's first cell); `[Fx, Fy, Mz]/N`.
+    fn sweep(
+        &self,
+        state: &MarchState,
+        creepage: [f64; 3],
+        u: [f64; 2],
+        next: &mut MarchState,
+    ) -> Result<[f64; 3]> {
+        let n = self.cells.len();
         next.p.resize(n, [0.0; 2]);
-        next.p_old.resize(n, [0.0; 2]);
         next.mu.resize(n, 0.0);
         next.creepage = creepage;
+        next.offset = state.offset;
         let par = self.cell_params();
         let mu_lead = par.law.mu_static();
         let c0 = state.creepage;
@@ -89,32 +132,25 @@ impl NonsteadyContact {
         let mean_lead: [f64; 3] = std::array::from_fn(|k| 0.25 * (c0[k] + 3.0 * creepage[k]));
         let mut f = [0.0; 3];
         for (i, c) in self.cells.iter().enumerate() {
-            let (cm, up, mu_up, half) = if c.first {
+            let (cm, up, mu_up, w) = if c.first {
                 (&mean_lead, [0.0; 2], mu_lead, 0.5)
             } else {
                 (&mean_full, state.p[i - 1], state.mu[i - 1], 1.0)
             };
-            let rho = [half * (self.ratio[0] - 1.0), half * (self.ratio[1] - 1.0)];
             let pt = [
-                up[0] + c.input[0][0] * cm[0] + c.input[0][1] * cm[1] + c.input[0][2] * cm[2],
-                up[1] + c.input[1][0] * cm[0] + c.input[1][1] * cm[1] + c.input[1][2] * cm[2],
+                up[0]
+                    + c.input[0][0] * cm[0]
+                    + c.input[0][1] * cm[1]
+                    + c.input[0][2] * cm[2]
+                    + w * u[0],
+                up[1]
+                    + c.input[1][0] * cm[0]
+                    + c.input[1][1] * cm[1]
+                    + c.input[1][2] * cm[2]
+                    + w * u[1],
             ];
-            // p = C(b − 1.5 ρ p), b = p_t + ρ (2 p_{n} − ½ p_{n−1}) of this cell
-            let (p1, p2) = (state.p[i], state.p_old[i]);
-            let b = [
-                pt[0] + rho[0] * (2.0 * p1[0] - 0.5 * p2[0]),
-                pt[1] + rho[1] * (2.0 * p1[1] - 0.5 * p2[1]),
-            ];
-            let s = solve_implicit(&par, c.h, c.pn, b, rho, mu_up, p1).ok_or_else(|| {
-                Error::Convergence {
-                    what: "non-steady contact cell".into(),
-                    iterations: MAX_ITER,
-                    residual: f64::NAN,
-                    detail: format!("cell {i} of {n}: the traction did not converge"),
-                }
-            })??;
+            let s = solve_cell(&par, c.h, c.pn, pt, mu_up, false)?;
             next.p[i] = s.p;
-            next.p_old[i] = p1;
             next.mu[i] = s.mu;
             f[0] += c.out[0] * s.p[0];
             f[1] += c.out[0] * s.p[1];
@@ -122,68 +158,4 @@ impl NonsteadyContact {
         }
         Ok(f)
     }
-}
-
-const MAX_ITER: usize = 60;
-
-/// `p = C(b − 1.5 ρ∘p, μ_up)`: the adhering solution if it adheres (closed form), else Newton
-/// with the cell's Jacobian (`J = I + 1.5 A_pp diag ρ`) and a backtracking line search on the
-/// residual (the map has a kink where the cell starts to slip). `None`: not converged.
-fn solve_implicit(
-    par: &CellParams,
-    h: f64,
-    pn: f64,
-    b: [f64; 2],
-    rho: [f64; 2],
-    mu_up: f64,
-    start: [f64; 2],
-) -> Option<Result<Cell>> {
-    let q_of = |p: [f64; 2]| [b[0] - 1.5 * rho[0] * p[0], b[1] - 1.5 * rho[1] * p[1]];
-    let stick = [b[0] / (1.0 + 1.5 * rho[0]), b[1] / (1.0 + 1.5 * rho[1])];
-    match solve_cell(par, h, pn, q_of(stick), mu_up, false) {
-        Ok(s) if !s.slip => return Some(Ok(s)),
-        Err(e) => return Some(Err(e)),
-        _ => {}
-    }
-    let scale = (pn * par.law.mu_static()).max(1e-300);
-    let tol = 1e-12 * scale;
-    let eval = |p: [f64; 2]| -> Result<(Cell, [f64; 2], f64)> {
-        let s = solve_cell(par, h, pn, q_of(p), mu_up, false)?;
-        let r = [p[0] - s.p[0], p[1] - s.p[1]];
-        Ok((s, r, r[0].hypot(r[1])))
-    };
-    let mut p = start;
-    let (mut s, mut r, mut nr) = match eval(p) {
-        Ok(v) => v,
-        Err(e) => return Some(Err(e)),
-    };
-    for _ in 0..MAX_ITER {
-        if nr <= tol {
-            return Some(Ok(s));
-        }
-        let j = &s.jac;
-        let m = [
-            [1.0 + 1.5 * j[0][0] * rho[0], 1.5 * j[0][1] * rho[1]],
-            [1.5 * j[1][0] * rho[0], 1.0 + 1.5 * j[1][1] * rho[1]],
-        ];
-        let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
-        let d = [
-            (m[1][1] * r[0] - m[0][1] * r[1]) / det,
-            (-m[1][0] * r[0] + m[0][0] * r[1]) / det,
-        ];
-        let mut t = 1.0;
-        loop {
-            let pn_ = [p[0] - t * d[0], p[1] - t * d[1]];
-            let (s2, r2, n2) = match eval(pn_) {
-                Ok(v) => v,
-                Err(e) => return Some(Err(e)),
-            };
-            if n2 < nr || t < 1e-4 {
-                (p, s, r, nr) = (pn_, s2, r2, n2);
-                break;
-            }
-            t *= 0.5;
-        }
-    }
-    (nr <= 1e3 * tol).then_some(Ok(s))
 }

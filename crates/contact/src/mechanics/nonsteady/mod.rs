@@ -14,6 +14,7 @@
 //!   friction memory;
 //! * [`cell`]: one cell's steady map and Jacobian;
 //! * [`model`]: [`NonsteadyContact`], the steady state and `H(s)`, analytic in `s`;
+//! * [`shift`]: `H(s)`: the march and the shift flexibility's loop through the total force;
 //! * [`march`]: the same contact marched in time, nonlinear (the time domain's).
 //!
 //! Validation against CONTACT's transient rolling on the paper's Case 1 patch:
@@ -23,6 +24,7 @@ pub mod cell;
 pub mod law;
 pub mod march;
 pub mod model;
+pub mod shift;
 
 pub use law::{LocalLaw, Memory};
 pub use march::MarchState;

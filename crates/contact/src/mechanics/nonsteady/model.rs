@@ -119,7 +119,7 @@ pub(super) struct LinCell {
 pub struct NonsteadyContact {
     inputs: Inputs,
     dx: f64,
-    dt: f64,
+    pub(super) dt: f64,
     /// Time-scale ratios `r_i = L_shift,i / L_i` of the traction components (x, y).
     pub(super) ratio: [f64; 2],
     force: [f64; 3],
@@ -369,99 +369,6 @@ impl NonsteadyContact {
     pub fn valid_up_to(&self) -> f64 {
         let r = self.ratio[0].max(self.ratio[1]).max(1.0);
         self.inputs.speed / (r * self.dx * self.inputs.options.cells_per_wavelength)
-    }
-
-    /// `H(s) = ∂(F/N)/∂c` at complex `s` (1/s), `[output][input]`: outputs `[Fx, Fy, Mz]/N`
-    /// (-, -, m), inputs `[ξ, η, φ]` (-, -, 1/m).
-    pub fn transfer(&self, s: C64) -> [[C64; 3]; 3] {
-        let zero = C64::new(0.0, 0.0);
-        let one = C64::new(1.0, 0.0);
-        let rho = [self.ratio[0] - 1.0, self.ratio[1] - 1.0];
-        let uf = s * self.dt;
-        let uh = uf * 0.5;
-        let (zf, zh) = ((-uf).exp(), (-uh).exp());
-        let _ = zh;
-        let (pf, ph) = (step_average(uf), step_average(uh));
-        let mut h = [[zero; 3]; 3];
-        let mut t = [[zero; 3]; 3]; // ∂X/∂c of the current cell, X = (p_x, p_y, μ)
-        for c in &self.cells {
-            let (u, phi) = if c.first { (uh, ph) } else { (uf, pf) };
-            // material transport of the upstream state, plus the step's rigid slip
-            let mut q = [[zero; 3]; 3];
-            for k in 0..3 {
-                for r in 0..3 {
-                    let tr = if c.first { zero } else { zf * t[r][k] };
-                    q[r][k] = if r < 2 { tr + phi * c.input[r][k] } else { tr };
-                }
-            }
-            // (I + A_pp ρ u) δp = A_pp δp_t + A_pμ δμ_prev; δμ = A_μp (δp_t − ρ u δp) + A_μμ δμ_prev
-            let j = &c.jac;
-            let m = [
-                [one + j[0][0] * rho[0] * u, j[0][1] * rho[1] * u],
-                [j[1][0] * rho[0] * u, one + j[1][1] * rho[1] * u],
-            ];
-            let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
-            let inv = [
-                [m[1][1] / det, -m[0][1] / det],
-                [-m[1][0] / det, m[0][0] / det],
-            ];
-            let mut nt = [[zero; 3]; 3];
-            for k in 0..3 {
-                let rhs = [
-                    q[0][k] * j[0][0] + q[1][k] * j[0][1] + q[2][k] * j[0][2],
-                    q[0][k] * j[1][0] + q[1][k] * j[1][1] + q[2][k] * j[1][2],
-                ];
-                let px = inv[0][0] * rhs[0] + inv[0][1] * rhs[1];
-                let py = inv[1][0] * rhs[0] + inv[1][1] * rhs[1];
-                nt[0][k] = px;
-                nt[1][k] = py;
-                nt[2][k] = (q[0][k] - rho[0] * u * px) * j[2][0]
-                    + (q[1][k] - rho[1] * u * py) * j[2][1]
-                    + q[2][k] * j[2][2];
-            }
-            t = nt;
-            for k in 0..3 {
-                h[0][k] += t[0][k] * c.out[0];
-                h[1][k] += t[1][k] * c.out[0];
-                h[2][k] += t[1][k] * c.out[1] + t[0][k] * c.out[2];
-            }
-        }
-        h
-    }
-
-    /// The poles of `H(s)` in the right half-plane (1/s), fastest first. The march is a
-    /// cascade from the leading edge, so `H`'s poles are the zeros of each cell's
-    /// `det(I + A_pp diag(ρ) u)`, `u = sΔt` (`sΔt/2` for a strip's first cell). A slipping
-    /// cell whose traction falls as its trial traction grows (`A_pp` negative along the slip:
-    /// a falling μ, memory or not) has a real zero at `u = −1/(ρ A) > 0`: with the falling law
-    /// nearly every slipping cell does. The poles sit at `s ≳ 1/Δt`, the grid's own scale
-    /// (they move out as the grid is refined), far above the squeal band: the squeal model
-    /// uses `H` near the imaginary axis, where it is analytic; the march in time diverges
-    /// ([`super::march`] refuses such a model). docs/mechanics.md discusses what it means.
-    pub fn unstable_poles(&self) -> Vec<C64> {
-        let rho = [self.ratio[0] - 1.0, self.ratio[1] - 1.0];
-        let mut out = Vec::new();
-        for c in &self.cells {
-            let j = &c.jac;
-            // det(I + A R u) = 1 + t u + d u², A R = [[j00 ρ0, j01 ρ1], [j10 ρ0, j11 ρ1]]
-            let t = j[0][0] * rho[0] + j[1][1] * rho[1];
-            let d = (j[0][0] * j[1][1] - j[0][1] * j[1][0]) * rho[0] * rho[1];
-            // a rank-one A_pp (a slipping cell with constant μ) has d = 0 up to rounding
-            let roots: Vec<C64> = if d.abs() <= 1e-10 * (t * t).max(1.0) {
-                if t != 0.0 {
-                    vec![C64::new(-1.0 / t, 0.0)]
-                } else {
-                    vec![]
-                }
-            } else {
-                let disc = C64::new(t * t - 4.0 * d, 0.0).sqrt();
-                vec![(-t + disc) / (2.0 * d), (-t - disc) / (2.0 * d)]
-            };
-            let step = if c.first { 0.5 * self.dt } else { self.dt };
-            out.extend(roots.into_iter().filter(|u| u.re > 0.0).map(|u| u / step));
-        }
-        out.sort_by(|a, b| b.re.total_cmp(&a.re));
-        out
     }
 
     /// The cells' constant inputs (the time march's, [`super::march`]).
