@@ -144,6 +144,11 @@ def _end_workers(ex: ProcessPoolExecutor) -> None:
 def _run_local(todo, cfg, out, workers, bar) -> None:
     # spawn: a forked child would inherit the parent's native thread pool in an unknown state.
     # Not a `with` block: its exit waits for every submitted curve, even on Ctrl-C.
+    # The resource tracker, a process of its own started with this environment, warns when a
+    # killed worker's semaphore is already gone: noise on stderr after "aborted" (seen under load).
+    quiet = "ignore::UserWarning:multiprocessing.resource_tracker"
+    if quiet not in os.environ.get("PYTHONWARNINGS", ""):
+        os.environ["PYTHONWARNINGS"] = ",".join(filter(None, (os.environ.get("PYTHONWARNINGS"), quiet)))
     ex = ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn"), initializer=tie_to_parent,
                              initargs=(os.getpid(),))
     try:
