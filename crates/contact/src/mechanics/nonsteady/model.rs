@@ -12,11 +12,10 @@
 //! `z = e^{−sΔt}`, with `A_k` the cell's steady Jacobian ([`super::cell`]), `G_k` FASTSIM's
 //! rigid slip per unit creepage at the step's midpoint, and `φ(u) = (1 − e^{−u})/u` the
 //! average of `e^{st}` over the step (the rigid slip accumulated over it, as CONTACT's
-//! step-averaged creepage). Unrolled, `H(s) = φ(sΔt/2) P_½(z) + φ(sΔt) P_1(z)`: two matrix
-//! polynomials in `z` (the first cells' half steps and the full steps) of degree `n_x − 1`,
-//! computed once per patch (`O(n_y n_x²)`), each `H(s)` then costs one Horner sweep.
+//! step-averaged creepage).
 //! At `s = 0`, `H(0)` is the exact Jacobian of the steady march (FASTSIM's forward-mode
-//! Jacobian with the local law and the memory).
+//! Jacobian with the local law and the memory). The shift flexibility's uniform term and the
+//! loop it closes through the total force: [`super::shift`], where `transfer` lives.
 //!
 //! **Validity.** The transport is exact between cells; the resolution of a perturbation of
 //! wavelength `V/f` needs several cells per wavelength: `valid_up_to` is `V/(dx ·
