@@ -143,3 +143,21 @@ def test_cli_simulate(tmp_path):
     assert "winner" in res.output and "modal fit" in res.output
     h = pl.read_parquet(tmp_path / "out" / "transient_history.parquet")
     assert h.columns[:4] == ["time", "vx", "vy", "vz"]
+
+
+def test_nonsteady_contact_in_time():
+    """The squeal model's non-steady contact marched in time (the Rust tests check it against
+    H(iω) and the closed-loop pole): it runs on fixed steps of one cell, and refuses what it
+    cannot march, naming the argument."""
+    st = _state(speed=2.0)
+    kw = dict(friction=FRICTION, model="fastsim", rail=_rail(), duration=0.002, envelope_interval=1e-4,
+              output_rate=40e3, nx=20, ny=20)
+    r = transient.simulate(_wheel(), st, contact_dynamics="nonsteady", **kw)
+    assert r.stats["rejected"] == 0 and r.stats["max_step"] == r.stats["min_step"]
+    # one cell per step: 2a/(V h) cells along the patch, at least the 6 per wavelength at 12 kHz
+    assert 2 * A / (2.0 * r.stats["max_step"]) >= 6 * 12e3 * 2 * A / 2.0
+    for bad, name in ((dict(contact_dynamics="quasi"), "contact_dynamics"),
+                      (dict(contact_dynamics="nonsteady", model="she"), "contact_dynamics"),
+                      (dict(contact_dynamics="nonsteady", memory_distance=-1.0), "memory_distance")):
+        with pytest.raises(InputError, match=f"`{name}`"):
+            transient.simulate(_wheel(), st, **{**kw, **bad})

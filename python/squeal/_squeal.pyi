@@ -414,6 +414,7 @@ def _transient_simulate(
     settings: tuple[float, float, float | None, float, bool, float, int, float, float],
     initial_modal_velocity: list[float] | None,
     progress: _Callable[[float], object] | None = None,
+    dynamics: tuple[float, float] | None = None,
 ) -> dict[str, object]: ...
 
 

@@ -108,7 +108,8 @@ def simulate(wheel: WheelModes, state: ContactState | Sequence[ContactState], *,
              max_step: float | None = None, tolerance: float = 1e-3, fixed_step: bool = False,
              envelope_interval: float = 2e-4, max_velocity_ratio: float = 1.0,
              initial_modal_velocity=None, shear_modulus: float = STEEL_G, poisson: float = STEEL_NU,
-             progress=False, **options: Any) -> TransientResult:
+             progress=False, contact_dynamics: str = "steady", memory_distance: float = 1e-5,
+             memory_velocity: float = 1e-3, **options: Any) -> TransientResult:
     """Simulate the vibration from a small seeded start about the steady ``state``.
 
     ``friction``: a friction law (or a number, constant μ); ``model``: a creep model of
@@ -128,6 +129,13 @@ def simulate(wheel: WheelModes, state: ContactState | Sequence[ContactState], *,
     refused before it starts. Ctrl-C stops the run within 50 ms of work (KeyboardInterrupt).
     ``progress``: ``True`` for a bar over the simulated time, or a callable ``f(t)`` called
     at every 1 % of it (what it raises stops the run and is raised here).
+
+    ``contact_dynamics``: ``"steady"`` (the creep model at the instantaneous creepages) or
+    ``"nonsteady"``: the squeal model's non-steady contact marched in time (its traction and
+    friction memory carried from step to step; ``model`` must be ``"fastsim"``, ``friction``
+    constant or the paper's falling law; CONTACT's friction memory ``memory_distance`` (m),
+    ``memory_velocity`` (m/s)). It runs on fixed steps of one cell (``dx/V``, the largest
+    output-aligned step that resolves the patch at 12 kHz): docs/mechanics.md, "In time".
     """
     if not isinstance(wheel, WheelModes):
         raise _bad("wheel", f"must be WheelModes, got {type(wheel).__name__}")
@@ -160,6 +168,15 @@ def simulate(wheel: WheelModes, state: ContactState | Sequence[ContactState], *,
                 None if max_step is None else _scalar("max_step", max_step), _scalar("tolerance", tolerance),
                 bool(fixed_step), _scalar("initial_velocity", initial_velocity), int(seed),
                 env, _scalar("max_velocity_ratio", max_velocity_ratio))
+    if contact_dynamics not in ("steady", "nonsteady"):
+        raise _bad("contact_dynamics", f"must be \"steady\" or \"nonsteady\", got {contact_dynamics!r}")
+    dynamics = None
+    if contact_dynamics == "nonsteady":
+        if model != "fastsim":
+            raise _bad("contact_dynamics", f"\"nonsteady\" is the non-steady FASTSIM: it needs model=\"fastsim\", "
+                                           f"got {model!r}")
+        dynamics = (_scalar("memory_distance", memory_distance, positive=True),
+                    _scalar("memory_velocity", memory_velocity))
     init = None
     if initial_modal_velocity is not None:
         init = _finite_array("initial_modal_velocity", initial_modal_velocity, 1).tolist()
@@ -169,7 +186,7 @@ def simulate(wheel: WheelModes, state: ContactState | Sequence[ContactState], *,
 
     progress = _sigint_hook(progress, dur)
     with bar(progress, total=dur, desc="squeal time domain", unit="s") as hook:
-        d = _squeal._transient_simulate(*args, progress=hook)
+        d = _squeal._transient_simulate(*args, progress=hook, dynamics=dynamics)
     return _result(d)
 
 

@@ -6,7 +6,7 @@ use crate::interrupt::Inline;
 use crate::mechanics::{PyCreepModel, PyFrictionLaw};
 use crate::modes::PyWheelModes;
 use crate::rail::PyRail;
-use contact::mechanics::Patch;
+use contact::mechanics::{Memory, NonsteadyOptions, Patch};
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -36,14 +36,32 @@ fn run(
     material: (f64, f64),
     s: Settings,
     initial: Option<Vec<f64>>,
+    dynamics: Option<(f64, f64)>,
     monitor: &mut dyn FnMut(f64) -> bool,
 ) -> BindResult<(Output, Option<[f64; 2]>)> {
     let dirs = Directions::from_names(directions)?;
+    // the squeal model's non-steady contact (the Monte Carlo's grid: 8 strips, 6 cells per
+    // wavelength at 12 kHz), marched in time
+    let nonsteady = |c: NonlinearContact| -> contact::Result<NonlinearContact> {
+        match dynamics {
+            None => Ok(c),
+            Some((distance, velocity)) => {
+                let memory = Memory { distance, velocity };
+                memory.validate()?;
+                let options = NonsteadyOptions {
+                    ny: 8,
+                    cells_per_wavelength: 6.0,
+                    ..Default::default()
+                };
+                c.with_nonsteady(Some(memory), options)
+            }
+        }
+    };
     let contacts = states
         .iter()
         .map(|&(n, v, a, b, xi, eta, phi, angle)| {
             let patch = Patch::new(n, a, b, material.0, material.1)?;
-            NonlinearContact::new(
+            nonsteady(NonlinearContact::new(
                 model.clone(),
                 patch,
                 v,
@@ -51,7 +69,7 @@ fn run(
                 friction,
                 angle,
                 dirs,
-            )
+            )?)
         })
         .collect::<contact::Result<Vec<_>>>()?;
     // the rail fit is monitored too (Ctrl-C); its progress is not simulated time: no milestone
@@ -74,7 +92,7 @@ fn run(
 /// hook: what it raises stops the run and is raised here).
 #[allow(clippy::too_many_arguments)]
 #[pyfunction]
-#[pyo3(signature = (wheel, rotation, states, model, friction, rail, directions, shear_modulus, poisson, settings, initial_modal_velocity, progress=None))]
+#[pyo3(signature = (wheel, rotation, states, model, friction, rail, directions, shear_modulus, poisson, settings, initial_modal_velocity, progress=None, dynamics=None))]
 fn _transient_simulate<'py>(
     py: Python<'py>,
     wheel: PyRef<'_, PyWheelModes>,
@@ -89,6 +107,7 @@ fn _transient_simulate<'py>(
     settings: Settings,
     initial_modal_velocity: Option<Vec<f64>>,
     progress: Option<Py<PyAny>>,
+    dynamics: Option<(f64, f64)>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let (w, rail) = (wheel.turning(rotation)?, rail.inner.clone());
     let (model, friction) = (model.inner.clone(), friction.inner);
@@ -105,6 +124,7 @@ fn _transient_simulate<'py>(
             (shear_modulus, poisson),
             settings,
             initial_modal_velocity,
+            dynamics,
             &mut |t| mon.check(t),
         );
         failure = mon.failure.take();

@@ -38,14 +38,14 @@ impl NonsteadyContact {
         [(self.ratio[0] - 1.0) * k, (self.ratio[1] - 1.0) * k]
     }
 
-    /// The march's responses `y[out][in]` of `F/N` to the creepages (`in` 0..3) and, if
-    /// `offsets`, to the uniform offsets `u_x, u_y` (`in` 3, 4; Pa).
-    fn responses(&self, s: C64, offsets: bool) -> [[C64; 5]; 3] {
+    /// The march's responses `y[out][in]` of `F/N` to the creepages (`in` 0..3, unless
+    /// `offsets_only`) and to the uniform offsets `u_x, u_y` (`in` 3, 4; Pa).
+    fn responses(&self, s: C64, offsets_only: bool) -> [[C64; 5]; 3] {
         let uf = s * self.dt;
         let uh = uf * 0.5;
         let (zf, zh) = ((-uf).exp(), (-uh).exp());
         let (pf, ph) = (step_average(uf), step_average(uh));
-        let nin = if offsets { 5 } else { 3 };
+        let k0 = if offsets_only { 3 } else { 0 };
         let mut y = [[ZERO; 5]; 3];
         let mut t = [[ZERO; 5]; 3]; // ∂X/∂input of the current cell, X = (p_x, p_y, μ)
         for c in &self.cells {
@@ -55,7 +55,7 @@ impl NonsteadyContact {
                 (pf, ONE - zf)
             };
             let mut q = [[ZERO; 5]; 3];
-            for k in 0..nin {
+            for k in k0..5 {
                 for r in 0..3 {
                     let tr = if c.first { ZERO } else { zf * t[r][k] };
                     let inp = match (r, k) {
@@ -67,7 +67,7 @@ impl NonsteadyContact {
                 }
             }
             let j = &c.jac;
-            for k in 0..nin {
+            for k in k0..5 {
                 for r in 0..3 {
                     t[r][k] = q[0][k] * j[r][0] + q[1][k] * j[r][1] + q[2][k] * j[r][2];
                 }
@@ -82,7 +82,7 @@ impl NonsteadyContact {
     /// `H(s) = ∂(F/N)/∂c` at complex `s` (1/s), `[output][input]`: outputs `[Fx, Fy, Mz]/N`
     /// (-, -, m), inputs `[ξ, η, φ]` (-, -, 1/m).
     pub fn transfer(&self, s: C64) -> [[C64; 3]; 3] {
-        let y = self.responses(s, true);
+        let y = self.responses(s, false);
         let d = self.shift_gain(1.0);
         let m = [
             [ONE + d[0] * y[0][3], d[0] * y[0][4]],
@@ -131,8 +131,9 @@ impl NonsteadyContact {
     /// Refuse a model with poles in the right half-plane (marched in time it would diverge
     /// on its own): none are known with the uniform shift term, the check keeps it so.
     pub fn check_marchable(&self) -> crate::error::Result<()> {
+        // the determinant is a polynomial of degree ≈ 2 n_x in ζ: 8 samples per degree
         let nx = (2.0 * self.semi_axes()[0] / self.cell().0).ceil() as usize;
-        let n = self.right_half_plane_zeros(1.0, 64 * nx.max(8));
+        let n = self.right_half_plane_zeros(1.0, 16 * nx.max(8));
         if n == 0 {
             return Ok(());
         }
