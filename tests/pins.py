@@ -72,8 +72,9 @@ PINS: dict[str, Pin] = {
 #: pinned yet, and the test that would hold it skips, saying so. Counts are exact (integers).
 CONTACT_DEPENDENT: dict[str, object | None] = {
     # squealing runs of 50 per case (seed 0), default model; tests/test_native.py
-    "default.paper_inputs.squealing": None,  # regression pin: README had [50, 0, 24]
-    "default.full_chain.squealing": None,  # regression pin: README had [50, 49, 31]
+    # session 7 (the uniform shift term of the non-steady contact), benches/contact_dynamics_study.py
+    "default.paper_inputs.squealing": [50, 50, 3],  # regression pin
+    "default.full_chain.squealing": [50, 50, 50],  # regression pin
     # not yet with a test (the lead adds one beside the number when it is re-measured):
     "exact_table": None,  # regression pin: README had 38 / 10 / 3 / 41 (exact rolling contact)
     "time_domain.headline": None,  # regression pin: README had 15.63 1/s at 8301.8 Hz, 0.16 m/s

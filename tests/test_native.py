@@ -265,10 +265,12 @@ def test_constants_come_from_the_engine():
     assert math.isclose(st.FallingFrictionContact().shear_modulus, 2.1e11 / 2.6)
 
 
-def _check_study(tmp_path, s, paper_inputs, counts, kappas, runs):
+def _check_study(tmp_path, s, paper_inputs, counts, kappas, runs, threads=(1, 2)):
+    """``threads=(2,)``: the counts only (the 1-against-2-thread bytes are held by the
+    10-run test of the same study)."""
     kw = dict(paper_inputs=paper_inputs, progress=False, figures=False, echo=lambda *_: None, runs=runs)
-    one = study.run(s, tmp_path / "one", threads=1, **kw)
-    two = study.run(s, tmp_path / "two", threads=2, **kw)
+    one = study.run(s, tmp_path / "one", threads=threads[0], **kw)
+    two = study.run(s, tmp_path / "two", threads=threads[-1], **kw) if len(threads) > 1 else one
     per_case = one["summary"].filter(pl.col("mode_label") == "")
     assert per_case["squealing_runs"].to_list() == counts
     # the runs table says the same, run by run
@@ -316,20 +318,21 @@ def test_paper_model_gives_the_readme_counts(tmp_path, monkeypatch, paper_inputs
 
 
 @pytest.mark.parametrize("paper_inputs, name, kappas", [
-    (True, "default.paper_inputs.squealing", [0.0113, 0.0193, 0.0090]),
-    (False, "default.full_chain.squealing", [0.0073, 0.0123, 0.0064])])
+    (True, "default.paper_inputs.squealing", [0.0071, 0.0122, 0.0057]),
+    (False, "default.full_chain.squealing", [0.0075, 0.0127, 0.0066])])
 def test_default_model_50_runs_regression_pin(tmp_path, monkeypatch, paper_inputs, name, kappas):
     """The README's results table for the faithful default, all 50 runs (seed 0): a regression
     pin of our own counts, held in tests/pins.py (CONTACT_DEPENDENT; skipped until filled in,
-    as issue 24 changes the default contact). ~10 s per route with a release build."""
+    as issue 24 changes the default contact). On 2 threads only: ~1–2.5 s per run of Cases 1
+    and 2 with the non-steady contact (dev build, benches/contact_dynamics_study.py)."""
     from pins import contact_dependent
 
     counts = list(contact_dependent(name))
     monkeypatch.setenv("SQUEAL_CACHE", str(tmp_path / "cache"))
-    _check_study(tmp_path, case.paper_study(), paper_inputs, counts, kappas, 50)
+    _check_study(tmp_path, case.paper_study(), paper_inputs, counts, kappas, 50, threads=(2,))
 
 
-@pytest.mark.parametrize("paper_inputs, counts, kappas", [(True, [10, 10, 2], [0.0071, 0.0122, 0.0057]),
+@pytest.mark.parametrize("paper_inputs, counts, kappas", [(True, [10, 10, 0], [0.0071, 0.0122, 0.0057]),
                                                            (False, [10, 10, 10], [0.0075, 0.0127, 0.0066])])
 def test_default_model_gives_the_readme_counts(tmp_path, monkeypatch, paper_inputs, counts, kappas):
     """The faithful default (all four directions, the rolling wheel with its gyroscopic terms,
@@ -340,7 +343,8 @@ def test_default_model_gives_the_readme_counts(tmp_path, monkeypatch, paper_inpu
     multi-Hertzian curving contact, before issue 17). Issues 24 and 25 together (the
     non-steady contact, the wheelset, the paper route's Hertz fix, the x60's freedom along the
     track): [10, 10, 2] and [10, 10, 10]; the quasi-static contact gives the same first-10
-    counts (benches/contact_dynamics_study.py --runs 10)."""
+    counts (benches/contact_dynamics_study.py --runs 10). Session 7 (the non-steady contact's
+    shift term as a uniform shift of the patch): [10, 10, 0] and [10, 10, 10]."""
     monkeypatch.setenv("SQUEAL_CACHE", str(tmp_path / "cache"))
     _check_study(tmp_path, case.paper_study(), paper_inputs, counts, kappas, 10)
 
