@@ -277,7 +277,7 @@ def _check_study(tmp_path, s, paper_inputs, counts, kappas, runs, threads=(1, 2)
     squealing = one["runs"].group_by("case", maintain_order=True).agg((pl.col("n_unstable") > 0).sum())
     assert squealing["n_unstable"].to_list() == counts
     # Identical runs write identical files, byte for byte (issue 17), on 1 and 2 threads.
-    for name in ("summary", "probability", "runs", "instabilities"):
+    for name in ("summary", "probability", "runs", "instabilities") if len(threads) > 1 else ():
         a, b = (tmp_path / d / f"{name}.parquet" for d in ("one", "two"))
         assert a.read_bytes() == b.read_bytes(), name
     kappa = one["table3"].filter(pl.col("quantity") == "kappa")["ours"].to_list()
