@@ -18,7 +18,7 @@
 //! swept instead over an octave either side of the instability: it survives if that sweep
 //! finds an instability.
 
-use crate::complex_s::{SPlane, det_in_place};
+use crate::complex_s::{SPlane, Shared, det_in_place};
 use crate::coupling::Model;
 use crate::instability::Mechanism;
 use crate::nyquist::{NyquistOptions, Scratch, nyquist};
@@ -61,20 +61,28 @@ const MAX_STEPS: usize = 4000;
 const DEGENERATE: f64 = 1e-6;
 
 /// `f(s, ε) = det(I − G₀(s) − ε (G₁(s) − G₀(s)))` of a full model (1) and a reduced one (0).
+/// Each [`SPlane`] keeps its last `s`, so `f` at one `s` for two ε (the predictor's `f_ε`)
+/// evaluates the models once; `shared` is what the reduced model has in common with the full
+/// one, evaluated once per `s`.
 struct Homotopy<'a> {
     full: SPlane<'a>,
     reduced: SPlane<'a>,
+    shared: Option<Shared>,
     g: Vec<C64>,
     m: usize,
 }
 
 impl Homotopy<'_> {
     fn f(&mut self, s: C64, e: f64) -> C64 {
-        self.g.copy_from_slice(self.full.open_loop(s));
-        let g0 = self.reduced.open_loop(s);
+        self.full.open_loop(s);
+        let g0 = match self.shared {
+            Some(shared) => self.reduced.open_loop_sharing(s, &self.full, shared),
+            None => self.reduced.open_loop(s),
+        };
+        let g1 = self.full.open_loop(s); // held: no evaluation
         let m = self.m;
-        for (idx, (g, &r)) in self.g.iter_mut().zip(g0).enumerate() {
-            *g = -(r + e * (*g - r));
+        for (idx, ((g, &full), &r)) in self.g.iter_mut().zip(g1).zip(g0).enumerate() {
+            *g = -(r + e * (full - r));
             if idx / m == idx % m {
                 *g += 1.0;
             }
@@ -111,15 +119,20 @@ impl Homotopy<'_> {
         let mut e = 1.0;
         let mut s = self.newton(s0, e, NEWTON_ITER, TRACK_TOL)?;
         let mut de: f64 = 0.05;
+        // ds/dε at the current (s, ε): kept when a step fails, as s and ε are unchanged
+        let mut slope: Option<C64> = None;
         for _ in 0..MAX_STEPS {
             if e <= 0.0 {
                 return self.newton(s, 0.0, NEWTON_ITER, FINAL_TOL).or(Some(s));
             }
             de = de.min(e);
-            let fs = self.d_ds(s, e);
-            let h = 1e-6;
-            let fe = (self.f(s, e) - self.f(s, e - h)) / h;
-            let pred = s + (fe / fs) * de;
+            let ds_de = *slope.get_or_insert_with(|| {
+                let fs = self.d_ds(s, e);
+                let h = 1e-6;
+                let fe = (self.f(s, e) - self.f(s, e - h)) / h;
+                fe / fs
+            });
+            let pred = s + ds_de * de;
             let step = (pred - s).norm();
             let target = (e - de).max(0.0);
             match self.newton(pred, target, NEWTON_ITER, TRACK_TOL) {
@@ -127,6 +140,7 @@ impl Homotopy<'_> {
                     s = sn;
                     e = target;
                     de *= 1.5;
+                    slope = None;
                 }
                 _ => {
                     de *= 0.5;
@@ -141,8 +155,14 @@ impl Homotopy<'_> {
 }
 
 /// Does the pole `pole` of `full` (or, without it, the instability near `frequency`)
-/// survive in `reduced`?
-fn survives(full: &Model, reduced: &Model, pole: Option<C64>, frequency: f64) -> bool {
+/// survive in `reduced` (which has `shared` in common with `full`)?
+fn survives(
+    full: &Model,
+    reduced: &Model,
+    shared: Shared,
+    pole: Option<C64>,
+    frequency: f64,
+) -> bool {
     if let Some(s0) = pole
         && let (Some(a), Some(b)) = (SPlane::new(full), SPlane::new(reduced))
     {
@@ -150,6 +170,7 @@ fn survives(full: &Model, reduced: &Model, pole: Option<C64>, frequency: f64) ->
         let mut h = Homotopy {
             full: a,
             reduced: b,
+            shared: Some(shared),
             g: vec![ZERO; m * m],
             m,
         };
@@ -195,7 +216,9 @@ pub fn classify(model: &Model, r: usize, frequency: f64, growth_rate: f64) -> Me
     let pole = growth_rate
         .is_finite()
         .then(|| C64::new(growth_rate, TAU * frequency));
-    if survives(model, &model.with_constant_friction(), pole, frequency) {
+    // the constant-friction variant: the same wheel and rail
+    let frozen = model.with_constant_friction();
+    if survives(model, &frozen, Shared::Mobility, pole, frequency) {
         return Mechanism::ModeCoupling;
     }
     let group = mode_group(model, r);
@@ -209,7 +232,8 @@ pub fn classify(model: &Model, r: usize, frequency: f64, growth_rate: f64) -> Me
         wheel,
         ..model.clone()
     };
-    if survives(model, &alone, pole, frequency) {
+    // the same contacts
+    if survives(model, &alone, Shared::Laws, pole, frequency) {
         Mechanism::FallingFriction
     } else {
         Mechanism::FallingFrictionShared

@@ -134,17 +134,21 @@ pub fn track(p: &mut SPlane, s0: C64, margin: f64) -> Option<C64> {
     let mut l = -margin.ln();
     let mut s = newton(p, s0, l.exp(), NEWTON_ITER, TRACK_TOL)?;
     let mut dl = (l_end - l).min(0.05);
+    // (f_s, slope) at the current (s, k): kept when a step fails, as s and k are unchanged
+    let mut at: Option<(C64, C64)> = None;
     for _ in 0..MAX_STEPS {
         if l >= l_end {
             return newton(p, s, 1.0, NEWTON_ITER, FINAL_TOL).or(Some(s));
         }
         dl = dl.min(l_end - l);
-        let k = l.exp();
-        let fs = d_ds(p, s, k);
-        // f(s, k) = 0 on the track, so a one-sided difference in ln k costs one evaluation.
-        let dk: f64 = 1e-6;
-        let fl = p.char_fn(s, k * dk.exp()) / dk;
-        let slope = -fl / fs;
+        let (fs, slope) = *at.get_or_insert_with(|| {
+            let k = l.exp();
+            let fs = d_ds(p, s, k);
+            // f(s, k) = 0 on the track, so a one-sided difference in ln k costs one evaluation.
+            let dk: f64 = 1e-6;
+            let fl = p.char_fn(s, k * dk.exp()) / dk;
+            (fs, -fl / fs)
+        });
         let pred = s + slope * dl;
         let step = (pred - s).norm();
         match newton_from(p, pred, (l + dl).exp(), NEWTON_ITER, TRACK_TOL, Some(fs)) {
@@ -152,6 +156,7 @@ pub fn track(p: &mut SPlane, s0: C64, margin: f64) -> Option<C64> {
                 s = sn;
                 l += dl;
                 dl *= 1.5;
+                at = None;
             }
             _ => {
                 dl *= 0.5;

@@ -273,7 +273,20 @@ fn wheel_mobility_s_with(
     }
 }
 
-/// Evaluator of `f(s, k) = det(I − k G(s))` for one model, with its scratch.
+/// What two models of a homotopy (`crate::cause`) have in common, so that it is evaluated
+/// once per `s`: the same wheel and rail (the constant-friction variant), or the same contacts
+/// (a reduced wheel). The shared part is computed by the same code on the same inputs, so
+/// sharing it gives the same bits.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Shared {
+    Mobility,
+    Laws,
+}
+
+/// Evaluator of `f(s, k) = det(I − k G(s))` for one model, with its scratch. It keeps the
+/// mobility, the contact laws and `G` of the last `s` it evaluated: the root loci ask for the
+/// same `s` at several gains (`f` is affine in `k`), and for the contact's non-steady `H(s)`
+/// that evaluation is most of the cost.
 pub struct SPlane<'a> {
     model: &'a Model,
     laws: Vec<Law>,
@@ -281,7 +294,12 @@ pub struct SPlane<'a> {
     rail_blocks: Option<Blocks>,
     h: Vec<[f64; 2]>,
     y: Vec<C64>,
+    /// The contact laws `A(s)` per contact.
+    a: Vec<[[C64; DOF]; DOF]>,
     g: Vec<C64>,
+    /// The `s` that `y`, `a` and `g` hold.
+    last: Option<C64>,
+    work: Vec<C64>,
 }
 
 impl<'a> SPlane<'a> {
@@ -301,8 +319,17 @@ impl<'a> SPlane<'a> {
             model,
             h: Vec::new(),
             y: vec![ZERO; m * m],
+            a: vec![[[ZERO; DOF]; DOF]; model.contacts.len()],
             g: vec![ZERO; m * m],
+            last: None,
+            work: vec![ZERO; m * m],
         })
+    }
+
+    /// Whether the scratch holds `s` (bit for bit).
+    fn holds(&self, s: C64) -> bool {
+        self.last
+            .is_some_and(|l| l.re.to_bits() == s.re.to_bits() && l.im.to_bits() == s.im.to_bits())
     }
 
     /// Total mobility `Y_w(s) + Y_r(s)` into the scratch.
@@ -325,25 +352,28 @@ impl<'a> SPlane<'a> {
         }
     }
 
-    /// The open loop `G(s) = A(s) Y(s)` (row-major `dim × dim`).
-    pub fn open_loop(&mut self, s: C64) -> &[C64] {
-        self.mobility(s);
-        let m = self.model.dim();
+    /// Every contact's law `A(s)` into the scratch.
+    fn contact_laws(&mut self, s: C64) {
         let inv_s = 1.0 / s;
-        self.g.fill(ZERO);
         for (c, (av, au)) in self.laws.iter().enumerate() {
             // a frequency-dependent contact: its law at this s (exact, off the axis too)
-            let dynamic = self.model.contacts[c]
-                .dynamics
-                .is_some()
-                .then(|| self.model.law_s(c, s, None));
+            self.a[c] = if self.model.contacts[c].dynamics.is_some() {
+                self.model.law_s(c, s, None)
+            } else {
+                std::array::from_fn(|i| std::array::from_fn(|k| av[i][k] + inv_s * au[i][k]))
+            };
+        }
+    }
+
+    /// `G = A Y` from the scratch.
+    fn close(&mut self, s: C64) {
+        let m = self.model.dim();
+        self.g.fill(ZERO);
+        for (c, a) in self.a.iter().enumerate() {
             for i in 0..DOF {
                 let row = c * DOF + i;
                 for k in 0..DOF {
-                    let a = match &dynamic {
-                        Some(l) => l[i][k],
-                        None => av[i][k] + inv_s * au[i][k],
-                    };
+                    let a = a[i][k];
                     if a == ZERO {
                         continue;
                     }
@@ -354,6 +384,36 @@ impl<'a> SPlane<'a> {
                 }
             }
         }
+        self.last = Some(s);
+    }
+
+    /// The open loop `G(s) = A(s) Y(s)` (row-major `dim × dim`).
+    pub fn open_loop(&mut self, s: C64) -> &[C64] {
+        if !self.holds(s) {
+            self.mobility(s);
+            self.contact_laws(s);
+            self.close(s);
+        }
+        &self.g
+    }
+
+    /// [`SPlane::open_loop`] of a model that has `shared` in common with `other`'s, which
+    /// holds `s` (evaluated just before): the shared part is copied from `other`.
+    pub fn open_loop_sharing(&mut self, s: C64, other: &SPlane, shared: Shared) -> &[C64] {
+        debug_assert!(other.holds(s));
+        if !self.holds(s) {
+            match shared {
+                Shared::Mobility => {
+                    self.y.copy_from_slice(&other.y);
+                    self.contact_laws(s);
+                }
+                Shared::Laws => {
+                    self.mobility(s);
+                    self.a.copy_from_slice(&other.a);
+                }
+            }
+            self.close(s);
+        }
         &self.g
     }
 
@@ -361,12 +421,12 @@ impl<'a> SPlane<'a> {
     pub fn char_fn(&mut self, s: C64, k: f64) -> C64 {
         let m = self.model.dim();
         self.open_loop(s);
-        for (idx, v) in self.g.iter_mut().enumerate() {
-            *v = -k * *v;
+        for (idx, (v, &g)) in self.work.iter_mut().zip(&self.g).enumerate() {
+            *v = -k * g;
             if idx / m == idx % m {
                 *v += 1.0;
             }
         }
-        det_in_place(&mut self.g, m)
+        det_in_place(&mut self.work, m)
     }
 }
