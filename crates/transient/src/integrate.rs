@@ -19,12 +19,11 @@
 //! force component, and doubled when it is below a fifth of it.
 
 use crate::contact::{DOF, NonlinearContact};
+use crate::marched::Marches;
 use crate::modal::{Coordinate, initial_state};
 pub use crate::options::Options;
 use crate::propagator::Coefficients;
 use crate::result::Output;
-use contact::mechanics::NonsteadyContact;
-use contact::mechanics::nonsteady::MarchState;
 use contact::{Error, Result};
 use faer::Mat;
 use faer::linalg::solvers::DenseSolveCore;
@@ -76,16 +75,8 @@ struct Solver<'a> {
     d: Vec<f64>,
     jac_version: usize,
     evaluations: usize,
-    /// Per contact, its time march if non-steady.
-    march: Vec<Option<March>>,
-}
-
-/// A non-steady contact's model on the step's cells, its state at the step's start and the
-/// scratch of a trial end state.
-struct March {
-    model: NonsteadyContact,
-    state: MarchState,
-    trial: MarchState,
+    /// The non-steady contacts' time marches.
+    march: Marches,
 }
 
 impl<'a> Solver<'a> {
@@ -103,7 +94,7 @@ impl<'a> Solver<'a> {
             d: vec![0.0; 2 * m * m],
             jac_version: 0,
             evaluations: 0,
-            march: sys.contacts.iter().map(|_| None).collect(),
+            march: Marches::new(sys.contacts.len()),
         };
         for c in &sys.coords {
             s.inp.extend_from_slice(&c.inp);
@@ -178,52 +169,9 @@ impl<'a> Solver<'a> {
         l.jac_version = self.jac_version;
     }
 
-    /// Build the time march of every non-steady contact on cells of `V h`.
-    fn start_marches(&mut self, h: f64) -> Result<()> {
-        for (ci, c) in self.sys.contacts.iter().enumerate() {
-            if let Some(model) = c.nonsteady_on(c.speed() * h)? {
-                // at rest on these cells: the steady force of this grid, not the options'
-                let n0 = c.normal_load();
-                let f0 = c.assemble(n0, model.force().map(|x| x / n0));
-                self.steady[ci * DOF..(ci + 1) * DOF].copy_from_slice(&f0);
-                model.check_marchable()?;
-                let state = model.steady_state()?;
-                self.march[ci] = Some(March {
-                    trial: state.clone(),
-                    state,
-                    model,
-                });
-            }
-        }
-        Ok(())
-    }
-
-    /// Contact `ci`'s force at the end of the step for the motion `u`, `v` (a non-steady
-    /// contact: marched from its state at the step's start).
+    /// Contact `ci`'s force at the end of the step for the motion `u`, `v`.
     fn contact_force(&mut self, ci: usize, u: &[f64], v: &[f64]) -> Result<[f64; DOF]> {
-        let c = &self.sys.contacts[ci];
-        match &mut self.march[ci] {
-            None => Ok(c.force(u, v)),
-            Some(mr) => {
-                let (n, cr) = c.normal_and_creepage(u, v);
-                let t = mr.model.march(&mr.state, cr, &mut mr.trial)?;
-                Ok(c.assemble(n, t))
-            }
-        }
-    }
-
-    /// Advance the non-steady contacts' states to the accepted end-of-step motion `y`.
-    fn commit(&mut self, y: &[f64]) -> Result<()> {
-        let m = self.m;
-        for ci in 0..self.march.len() {
-            let o = ci * DOF;
-            if self.march[ci].is_some() {
-                self.contact_force(ci, &y[o..o + DOF], &y[m + o..m + o + DOF])?;
-                let mr = self.march[ci].as_mut().expect("checked above");
-                std::mem::swap(&mut mr.state, &mut mr.trial);
-            }
-        }
-        Ok(())
+        self.march.force(ci, &self.sys.contacts[ci], u, v)
     }
 
     /// `G(y) − F0` for stacked `y = [u; v]`.
@@ -364,7 +312,7 @@ pub fn simulate_monitored(
     contact_motion(&sv, &z, &mut y);
     let mut f = vec![0.0; m];
     if marching {
-        sv.start_marches(h_max)?;
+        sv.march.start(&sys.contacts, h_max, &mut sv.steady)?;
         // the instantaneous response of a marched contact is far below its steady slope
         sv.numeric_jacobian(&y)?;
     }
@@ -525,7 +473,7 @@ pub fn simulate_monitored(
                 }
                 y[a] = v;
             }
-            sv.commit(&y)?;
+            sv.march.commit(&sys.contacts, &y)?;
         }
         for k in 0..nk {
             let mut g = C64::new(0.0, 0.0);

@@ -12,6 +12,7 @@
 pub mod contact;
 pub mod fit;
 pub mod integrate;
+mod marched;
 pub mod modal;
 pub mod options;
 pub mod propagator;
