@@ -151,3 +151,38 @@ fn marched_contact_at_rest_stays_at_rest() {
         assert!(worst <= 10.0 * f64::EPSILON * fmax, "{worst}");
     }
 }
+
+/// The same case at full amplitude: started at 2 mm/s, the march holds through 40 ms of cells
+/// changing between adhesion and slip every period (measured: 8.9e-3 m/s at the end, 372 Hz;
+/// grown from 1e-4 m/s over 0.12 s it settles in a limit cycle at 8.2e-3 m/s, 375 Hz — that run
+/// takes ~4 min here, so it is `--ignored`).
+#[test]
+fn nonsteady_contact_holds_at_full_amplitude() {
+    let s = full_amplitude(0.04, 2e-3);
+    assert!(
+        s.limit_cycle_amplitude > 2e-3 && s.limit_cycle_amplitude < 2e-2,
+        "{s:?}"
+    );
+}
+
+#[test]
+#[ignore]
+fn nonsteady_contact_reaches_a_limit_cycle() {
+    let s = full_amplitude(0.12, 1e-4);
+    assert!(s.limit_cycle_reached, "{s:?}");
+}
+
+fn full_amplitude(duration: f64, v0: f64) -> transient::Summary {
+    let c = contact_at(2.0, falling(), Some(Memory::REFERENCE));
+    let w = wheel(&[1500.0], &[1e-3], &[[0.0, 0.08, 0.03, 0.0]]);
+    let sys = System::new(&w, &modal_rail(), vec![c]).unwrap();
+    let mut o = options(duration, 40_000.0);
+    o.initial_velocity = v0;
+    let out = transient::simulate(&sys, &o).unwrap();
+    let s = out.summary();
+    println!(
+        "limit cycle {} at {:.3e} m/s, {:.1} Hz",
+        s.limit_cycle_reached, s.limit_cycle_amplitude, s.dominant_frequency
+    );
+    s
+}

@@ -104,9 +104,37 @@ pub fn solve_cell(
         }
         s = next;
     }
+    if !ok {
+        // Newton kept landing near one end of the bracket (a residual that bends, far from the
+        // steady state): bisect what is left. Only reached where the loop above failed, so a
+        // solve that converged there is unchanged.
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if res(mid).0 < 0.0 {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+            if hi - lo <= 1e-15 * hi.abs().max(1e-12) {
+                s = 0.5 * (lo + hi);
+                ok = true;
+                break;
+            }
+        }
+    }
     let (mu, dmu_ds, dmu_dprev) = step_mu(c, h, s, mu_prev);
     let rs = dmu_ds * pn + k;
-    if !ok || rs <= 0.0 {
+    if !ok {
+        return Err(Error::Convergence {
+            what: "non-steady contact cell".into(),
+            iterations: 300,
+            residual: res(s).0,
+            detail: format!(
+                "the slip of a cell did not converge (slip {s:.3e}, trial |p| {r:.3e} Pa)"
+            ),
+        });
+    }
+    if rs <= 0.0 {
         // The cell's traction equation has lost uniqueness: the falling slope outweighs the
         // cell's stiffness. Friction memory (or a longer d_c, or a coarser cell) is needed.
         return Err(Error::input(

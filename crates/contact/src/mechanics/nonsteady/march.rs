@@ -40,7 +40,7 @@ impl MarchState {
     }
 }
 
-const MAX_ITER: usize = 30;
+const MAX_ITER: usize = 40;
 
 impl NonsteadyContact {
     /// The steady state, as history: the march from it at the steady creepage stays there.
@@ -80,26 +80,42 @@ impl NonsteadyContact {
             return Err(Error::input("state", "a march state of another contact"));
         }
         let d = self.shift_gain(1.0);
-        // Newton on y = F/N: u = −D (y − y_n); G(y) = y − sweep(u(y)); G' = I + T_u D
-        let t = state.offset;
-        let m = [
-            [1.0 + t[0][0] * d[0], t[0][1] * d[1]],
-            [t[1][0] * d[0], 1.0 + t[1][1] * d[1]],
-        ];
-        let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+        // Newton on y = F/N: u = −D (y − y_n); G(y) = y − sweep(u(y)); G' = I + T_u D, T_u the
+        // march's response to a uniform offset: the steady state's first, re-measured where
+        // the iteration is slow (far from the steady state more cells slip and T_u changes)
+        let mut t = state.offset;
         let mut y = [state.force[0], state.force[1]];
         let tol = 1e-13 * self.cell_params().law.mu_static();
-        for _ in 0..MAX_ITER {
+        let eps = 1e-7 * self.normal_force()
+            / (std::f64::consts::PI * self.semi_axes().iter().product::<f64>());
+        for it in 0..MAX_ITER {
             let u = [
                 -d[0] * (y[0] - state.force[0]),
                 -d[1] * (y[1] - state.force[1]),
             ];
+            if it == 4 || it == 10 {
+                for i in 0..2 {
+                    let (mut up, mut um) = (u, u);
+                    up[i] += eps;
+                    um[i] -= eps;
+                    let fp = self.sweep(state, creepage, up, next)?;
+                    let fm = self.sweep(state, creepage, um, next)?;
+                    for o in 0..2 {
+                        t[o][i] = (fp[o] - fm[o]) / (2.0 * eps);
+                    }
+                }
+            }
             let f = self.sweep(state, creepage, u, next)?;
             let g = [y[0] - f[0], y[1] - f[1]];
             if g[0].abs().max(g[1].abs()) <= tol {
                 next.force = f;
                 return Ok(f);
             }
+            let m = [
+                [1.0 + t[0][0] * d[0], t[0][1] * d[1]],
+                [t[1][0] * d[0], 1.0 + t[1][1] * d[1]],
+            ];
+            let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
             y[0] -= (m[1][1] * g[0] - m[0][1] * g[1]) / det;
             y[1] -= (-m[1][0] * g[0] + m[0][0] * g[1]) / det;
         }
