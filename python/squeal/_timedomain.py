@@ -28,7 +28,7 @@ INITIAL_VELOCITY = 1e-4
 
 COLUMNS = ("case", "state", "run", "duration", "winning_mode", "winning_label", "winning_structure",
            "dominant_frequency", "growth_rate", "limit_cycle_amplitude", "limit_cycle_reached",
-           "fd_unstable_modes", "fd_growth_rate", "winner_in_band", "fd_band")
+           "fd_unstable_modes", "fd_growth_rate", "winner_in_band", "fd_band", "reduced_frequency")
 
 
 def _simulate(study, wheel_modes, state, friction, duration: float, seed: int, progress=False):
@@ -75,9 +75,13 @@ def _of_run(study, s, table: Path, r: dict):
     return w, state, contact.FallingFriction(mu0=r["mu"], kappa=r["kappa"], lambda_=r["lambda"])
 
 
-def _row(study, case: str, state: str, run, duration: float, res, labels, inst: pl.DataFrame) -> dict:
+def _row(study, case: str, state: str, run, duration: float, res, labels, inst: pl.DataFrame,
+         contact=None) -> dict:
     """Both domains use the same modes (the case's modal table); the frequency domain looks for
-    instabilities in [f_min, f_max] only, so the row says whether the winner lies in it."""
+    instabilities in [f_min, f_max] only, so the row says whether the winner lies in it. The
+    time domain's contact is quasi-static: ``reduced_frequency`` (f·2a/V of the winner) says how
+    far it is from its range (f·2a/V ≪ 1; the non-steady contact in time is too dear here,
+    docs/transient.md)."""
     m = res.summary
     label = labels.label(m.winning_mode) if m.winning_structure == "wheel" else f"rail {m.winning_mode}"
     fd = inst.sort("growth_rate", descending=True) if inst.height else inst
@@ -88,7 +92,9 @@ def _row(study, case: str, state: str, run, duration: float, res, labels, inst: 
             "fd_unstable_modes": ", ".join(fd["mode_label"].to_list()) if fd.height else "",
             "fd_growth_rate": float(fd["growth_rate"].max()) if fd.height else math.nan,
             "winner_in_band": bool(study.f_min <= m.dominant_frequency <= study.f_max),
-            "fd_band": f"{study.f_min:g}-{study.f_max:g} Hz"}
+            "fd_band": f"{study.f_min:g}-{study.f_max:g} Hz",
+            "reduced_frequency": (m.dominant_frequency * 2.0 * contact.a / contact.speed) if contact is not None
+            else math.nan}
 
 
 def time_domain(study, op, s, table: Path, runs: pl.DataFrame, inst: pl.DataFrame, *, duration: float,
@@ -110,14 +116,15 @@ def time_domain(study, op, s, table: Path, runs: pl.DataFrame, inst: pl.DataFram
     res = _simulate(study, w, state, fr, duration, seed, progress)
     rows.append(_row(study, op.name, "nominal", None, duration, res, labels,
                      nominal_fd.with_columns(pl.Series("mode_label", [labels.label(int(k)) for k in
-                                                                      nominal_fd["mode"]], dtype=pl.Utf8))))
+                                                                      nominal_fd["mode"]], dtype=pl.Utf8)), state))
     ok = inst.filter(pl.col("growth_rate").is_finite())
     if ok.height:
         run = int(ok.sort(["growth_rate", "run"], descending=[True, False])["run"][0])
         r = runs.filter(pl.col("run") == run).row(0, named=True)
         w, state, fr = _of_run(study, s, table, r)
         fastest = _simulate(study, w, state, fr, duration, seed, progress)
-        rows.append(_row(study, op.name, "fastest run", run, duration, fastest, labels, inst.filter(pl.col("run") == run)))
+        rows.append(_row(study, op.name, "fastest run", run, duration, fastest, labels, inst.filter(pl.col("run") == run),
+                         state))
     return pl.DataFrame(rows, schema={c: _SCHEMA[c] for c in COLUMNS}, orient="row"), sound_source(fastest, res)
 
 
@@ -134,7 +141,7 @@ _SCHEMA = {"case": pl.Utf8, "state": pl.Utf8, "run": pl.Int64, "duration": pl.Fl
            "winning_label": pl.Utf8, "winning_structure": pl.Utf8, "dominant_frequency": pl.Float64,
            "growth_rate": pl.Float64, "limit_cycle_amplitude": pl.Float64, "limit_cycle_reached": pl.Boolean,
            "fd_unstable_modes": pl.Utf8, "fd_growth_rate": pl.Float64, "winner_in_band": pl.Boolean,
-           "fd_band": pl.Utf8}
+           "fd_band": pl.Utf8, "reduced_frequency": pl.Float64}
 
 
 def _linear(study, state, friction):

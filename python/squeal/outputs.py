@@ -34,7 +34,7 @@ UNITS: dict[str, str] = {
     # time_domain.parquet (squeal._timedomain)
     "state": "", "duration": "s", "winning_mode": "", "winning_label": "", "winning_structure": "",
     "dominant_frequency": "Hz", "limit_cycle_amplitude": "m/s", "limit_cycle_reached": "",
-    "fd_unstable_modes": "", "fd_growth_rate": "1/s", "winner_in_band": "", "fd_band": "",
+    "fd_unstable_modes": "", "fd_growth_rate": "1/s", "winner_in_band": "", "fd_band": "", "reduced_frequency": "-",
     # <case>_spectrum.parquet (squeal.sound.case_sound)
     "kind": "", "level": "dB re 20 µPa", "level_a": "dB(A) re 20 µPa",
     # transient_{history,modes,summary}.parquet (squeal.transient.write)

@@ -375,6 +375,8 @@ def case_lines(study: Study, op: OperatingPoint, s: Steady, runs: pl.DataFrame, 
         row = td.filter(pl.col("state") == "fastest run").row(0, named=True) if (td["state"] == "fastest run").any() \
             else td.row(0, named=True)
         band = "" if row["winner_in_band"] else f", outside the sweep's {row['fd_band']}"
+        if row.get("reduced_frequency", 0.0) > 1.0:  # NaN compares False
+            band += f"; quasi-static contact at f·2a/V = {row['reduced_frequency']:.1f}, outside its range"
         grows = "grows at" if row["growth_rate"] > 0 else "decays at"
         lines.append(f"  time domain ({row['state']}): {row['winning_label']} at {row['dominant_frequency']:.0f} Hz "
                      f"{grows} {abs(row['growth_rate']):.1f} 1/s{band}")
