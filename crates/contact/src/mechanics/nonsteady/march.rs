@@ -88,12 +88,13 @@ impl NonsteadyContact {
         let tol = 1e-13 * self.cell_params().law.mu_static();
         let eps = 1e-7 * self.normal_force()
             / (std::f64::consts::PI * self.semi_axes().iter().product::<f64>());
-        for it in 0..MAX_ITER {
+        let (mut g_prev, mut slow) = (f64::INFINITY, false);
+        for _ in 0..MAX_ITER {
             let u = [
                 -d[0] * (y[0] - state.force[0]),
                 -d[1] * (y[1] - state.force[1]),
             ];
-            if it == 4 || it == 10 {
+            if slow {
                 for i in 0..2 {
                     let (mut up, mut um) = (u, u);
                     up[i] += eps;
@@ -107,10 +108,14 @@ impl NonsteadyContact {
             }
             let f = self.sweep(state, creepage, u, next)?;
             let g = [y[0] - f[0], y[1] - f[1]];
-            if g[0].abs().max(g[1].abs()) <= tol {
+            let gn = g[0].abs().max(g[1].abs());
+            if gn <= tol {
                 next.force = f;
                 return Ok(f);
             }
+            // contracting by less than 10× per step: the offset response has moved, re-measure
+            slow = gn > 0.1 * g_prev;
+            g_prev = gn;
             let m = [
                 [1.0 + t[0][0] * d[0], t[0][1] * d[1]],
                 [t[1][0] * d[0], 1.0 + t[1][1] * d[1]],
