@@ -43,6 +43,13 @@ impl MarchState {
 const MAX_ITER: usize = 40;
 
 impl NonsteadyContact {
+    /// The uniform offset (Pa) of the central differences of the march's response to it:
+    /// 1e-7 of the mean pressure.
+    fn offset_step(&self) -> f64 {
+        1e-7 * self.normal_force()
+            / (std::f64::consts::PI * self.semi_axes().iter().product::<f64>())
+    }
+
     /// The steady state, as history: the march from it at the steady creepage stays there.
     pub fn steady_state(&self) -> Result<MarchState> {
         let mut st = MarchState {
@@ -53,8 +60,7 @@ impl NonsteadyContact {
             offset: [[0.0; 2]; 2],
         };
         let mut next = st.clone();
-        let eps = 1e-7 * self.normal_force()
-            / (std::f64::consts::PI * self.semi_axes().iter().product::<f64>());
+        let eps = self.offset_step();
         for i in 0..2 {
             let mut u = [0.0; 2];
             u[i] = eps;
@@ -86,8 +92,7 @@ impl NonsteadyContact {
         let mut t = state.offset;
         let mut y = [state.force[0], state.force[1]];
         let tol = 1e-13 * self.cell_params().law.mu_static();
-        let eps = 1e-7 * self.normal_force()
-            / (std::f64::consts::PI * self.semi_axes().iter().product::<f64>());
+        let eps = self.offset_step();
         let (mut g_prev, mut slow) = (f64::INFINITY, false);
         for _ in 0..MAX_ITER {
             let u = [
