@@ -172,23 +172,7 @@ impl NonsteadyContact {
         speed: f64,
         options: NonsteadyOptions,
     ) -> Result<Self> {
-        positive("speed", speed)?;
-        law.validate()?;
-        if let Some(m) = &memory {
-            m.validate()?;
-        }
-        options.validate()?;
-        crate::mechanics::creep::check_creepage(creepage)?;
-        Self::build(Inputs {
-            patch: *patch,
-            creepage,
-            law,
-            memory,
-            speed,
-            options,
-            frozen: false,
-            dx: None,
-        })
+        Self::checked(patch, creepage, law, memory, speed, options, None)
     }
 
     /// [`NonsteadyContact::new`] on cells of length `dx` (m) instead of the options' rule
@@ -211,12 +195,36 @@ impl NonsteadyContact {
                 format!("gives {n:.1} cells along the patch; 2..=4000 allowed"),
             ));
         }
-        let mut m = Self::new(patch, creepage, law, memory, speed, options)?;
-        if m.dx != dx {
-            m.inputs.dx = Some(dx);
-            m = Self::build(m.inputs)?;
+        Self::checked(patch, creepage, law, memory, speed, options, Some(dx))
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn checked(
+        patch: &Patch,
+        creepage: [f64; 3],
+        law: LocalLaw,
+        memory: Option<Memory>,
+        speed: f64,
+        options: NonsteadyOptions,
+        dx: Option<f64>,
+    ) -> Result<Self> {
+        positive("speed", speed)?;
+        law.validate()?;
+        if let Some(m) = &memory {
+            m.validate()?;
         }
-        Ok(m)
+        options.validate()?;
+        crate::mechanics::creep::check_creepage(creepage)?;
+        Self::build(Inputs {
+            patch: *patch,
+            creepage,
+            law,
+            memory,
+            speed,
+            options,
+            frozen: false,
+            dx,
+        })
     }
 
     /// The same state with μ frozen at each cell's steady value: the response without the
